@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.20)
+project(bcu VERSION 0.1.0 LANGUAGES C CXX)
+
+# BCU firmware, hardware abstraction layer and host plant simulator.
+# BCU_PLATFORM selects the HAL backend linked under the firmware: "host" (lockstep simulator) or "cortex-m".
+set(BCU_PLATFORM "host" CACHE STRING "HAL backend: host or cortex-m")
+option(BCU_BUILD_TESTS "Build the GoogleTest suite (host only)" ON)
+option(BCU_SANITIZE "Build with ASan and UBSan (host only)" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(BCU_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined,float-divide-by-zero -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-divide-by-zero)
+endif()
+
+add_subdirectory(firmware)
+add_subdirectory(hal)
+
+if(BCU_PLATFORM STREQUAL "host")
+  enable_testing()
+  add_subdirectory(sim_host)
+  if(BCU_BUILD_TESTS)
+    add_subdirectory(tests)
+  endif()
+  add_subdirectory(tools)
+endif()

@@ -1,0 +1,47 @@
+// Hardware abstraction layer: everything the BCU application can read from or write to the outside world.
+// One implementation per platform is chosen at link time (host simulator, each Cortex-M board).
+// Only signals a real BCU has cross this boundary: no plant truth.
+#ifndef HAL_BCU_HAL_HPP
+#define HAL_BCU_HAL_HPP
+
+#include <cstdint>
+
+namespace hal {
+
+constexpr uint8_t kWheelChannels = 4U;
+
+struct ToothCapture {
+    uint32_t edge_count;          // free-running tooth-edge counter (wraps at 2^32)
+    uint32_t last_edge_time_us;   // capture-timer value latched at the latest edge (1 MHz, wraps)
+};
+
+enum class AutobrakeSelector : uint8_t { kOff = 0U, kLo = 1U, kMed = 2U, kMax = 3U, kRto = 4U };
+
+struct PilotDemand {
+    float pedal_left_01;          // pedal travel, 0 released .. 1 full
+    float pedal_right_01;
+    AutobrakeSelector autobrake;
+};
+
+struct Discretes {
+    bool weight_on_wheels;
+    bool brake_enable;            // braking requested (RTO trigger / brake-system armed)
+    float gross_weight_kg;        // from the flight-management bus; 0 when invalid
+};
+
+void init();
+// Blocks until the start of the next 7 ms tick (target); returns at once on the host lockstep build.
+void wait_for_tick();
+uint32_t tick_count();
+uint32_t timer_us();                         // capture timer, 1 MHz, same base as tooth-edge times
+uint32_t cycle_counter();                    // free-running CPU cycle counter (0 where unavailable)
+ToothCapture wheel_capture(uint8_t wheel);
+float brake_pressure_Pa(uint8_t wheel);      // pressure transducer
+PilotDemand pilot_demand();
+Discretes discretes();
+void set_valve_command(uint8_t wheel, float pressure_cmd_Pa);
+void set_crew_alert(uint32_t alerts);
+
+}  // namespace hal
+
+#endif  // HAL_BCU_HAL_HPP

@@ -1,0 +1,93 @@
+// Plant interface used by the lockstep runner. Everything here is simulator truth or sensor output; the runner
+// passes only sensor outputs (tooth edges, transducer pressure) to the host HAL, and logs the truth beside the
+// firmware's estimates.
+#ifndef SIM_PLANT_PLANT_HPP
+#define SIM_PLANT_PLANT_HPP
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sim {
+
+constexpr int kMaxBrakedWheels = 4;
+
+enum class RunwayCondition { kDry, kWet, kVeryWet, kSnow, kIce };
+
+struct RunwaySegment {
+    double start_m;             // distance from brake onset where this condition begins
+    RunwayCondition condition;
+};
+
+// Injected faults of one wheel's sensing and brake chain (issue 4 drives these at run time).
+struct WheelFaults {
+    enum class Speedometer { kOk, kOpen, kStuck, kNoise, kSpikes, kMissingTeeth } speedometer = Speedometer::kOk;
+    double speedometer_level = 0.0;  // noise: std-dev of edge-time jitter [s]; spikes: rate [1/s]; missing: fraction
+    enum class Valve { kOk, kStuck, kSlow } valve = Valve::kOk;
+    double valve_slow_factor = 1.0;  // natural frequency divided by this when kSlow
+    enum class Transducer { kOk, kFailedLow, kFailedHigh, kStuck } transducer = Transducer::kOk;
+    double brake_gain_factor = 1.0;  // multiplies the configured brake gain from the moment it is set
+};
+
+struct PlantConfig {
+    enum class Model { kSingleWheel, kAircraft } model = Model::kSingleWheel;
+    double mass_kg = 0.0;                 // single wheel: the equivalent mass m of eq. 1; aircraft: gross mass
+    double v0_mps = 70.0;                 // initial ground speed, wheels free rolling
+    std::vector<RunwaySegment> runway;    // sorted by start_m; first segment starts at or before 0
+    double brake_gain_factor = 1.0;       // carbon brake gain variation, multiplies the nominal brake gain
+    double thrust_N = 0.0;                // aircraft: residual (idle) thrust; single wheel: unused
+    uint32_t seed = 1U;                   // for noise-type faults; runs are deterministic for a given seed
+};
+
+struct WheelTruth {
+    double omega_rad_s;
+    double slip;                // eq. 4, true
+    double mu;                  // realised friction coefficient
+    double mu_peak;             // available peak friction at the current speed and surface
+    double slip_peak;           // slip at which mu_peak is reached
+    double normal_load_N;       // F_z
+    double rolling_radius_m;
+    double grip_moment_Nm;      // Psi = r F_x (eq. 6)
+    double pressure_Pa;         // brake pressure after the servo-valve
+    double torque_Nm;           // applied brake torque
+};
+
+struct ToothEdges {
+    uint32_t edge_count;        // free-running count of tooth edges since start (wraps)
+    uint32_t last_edge_time_us; // simulation time of the latest edge, microseconds (wraps)
+};
+
+class Plant {
+public:
+    virtual ~Plant() = default;
+    virtual int braked_wheels() const = 0;
+    // Pressure command to the servo-valve of braked wheel i (eq. 11 input), Pa.
+    virtual void set_valve_command(int wheel, double pressure_cmd_Pa) = 0;
+    // Integrate the plant over dt_s (one BCU tick); internal fixed sub-steps.
+    virtual void advance(double dt_s) = 0;
+    // Runway segment distances are measured from the point where this is called.
+    virtual void mark_brake_onset() = 0;
+    // Minimum-distance reference: every braked wheel held at its friction peak from now on.
+    virtual void set_peak_hold(bool on) = 0;
+    virtual void set_faults(int wheel, const WheelFaults& faults) = 0;
+
+    virtual double time_s() const = 0;
+    virtual double speed_mps() const = 0;      // ground speed, truth
+    virtual double distance_m() const = 0;     // distance travelled since start, truth
+    virtual double distance_since_onset_m() const = 0;
+    virtual WheelTruth wheel(int i) const = 0;
+    virtual ToothEdges tooth_edges(int i) const = 0;
+    virtual double pressure_transducer_Pa(int i) const = 0;
+    virtual double pitch_rad() const { return 0.0; }
+};
+
+std::unique_ptr<Plant> make_plant(const PlantConfig& config);
+
+// Name <-> condition, for scenario files ("dry", "wet", "very_wet", "snow", "ice").
+bool parse_runway_condition(const std::string& name, RunwayCondition& out);
+const char* runway_condition_name(RunwayCondition c);
+
+}  // namespace sim
+
+#endif  // SIM_PLANT_PLANT_HPP
