@@ -12,7 +12,7 @@ constexpr uint8_t kMaxWheels = 4U;
 
 enum class AutobrakeSelect : uint8_t { kOff = 0U, kLo = 1U, kMed = 2U, kMax = 3U, kRto = 4U };
 
-enum class ActiveLaw : uint8_t { kOff = 0U, kPi = 1U, kNdi = 2U, kOpenLoop = 3U };
+enum class ActiveLaw : uint8_t { kOff = 0U, kPiLaw = 1U, kNdiLaw = 2U, kOpenLoop = 3U };
 
 struct WheelInput {
     uint32_t tooth_count;         // free-running count of tooth edges (wraps)
@@ -29,6 +29,7 @@ struct BcuInput {
     bool weight_on_wheels;        // landing-gear discrete
     bool brake_enable;            // braking demanded by the scenario/crew (RTO trigger, pedals)
     Real gross_weight_kg;         // aircraft gross weight from the flight-management bus (0 = invalid)
+    uint8_t program_pins_wheels;  // installation program pins: braked wheels wired (latched at power-up)
     uint32_t last_tick_cycles;    // cycle counter measured over the previous tick (overrun monitor)
 };
 

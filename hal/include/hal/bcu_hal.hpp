@@ -27,6 +27,7 @@ struct Discretes {
     bool weight_on_wheels;
     bool brake_enable;            // braking requested (RTO trigger / brake-system armed)
     float gross_weight_kg;        // from the flight-management bus; 0 when invalid
+    uint8_t program_pins_wheels;  // installation program pins: number of braked wheels wired (1..4)
 };
 
 void init();

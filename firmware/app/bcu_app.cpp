@@ -1,0 +1,72 @@
+#include "app/bcu_app.hpp"
+
+#include "config/bcu_params.hpp"
+#include "core/bcu_core.hpp"
+#include "hal/bcu_hal.hpp"
+
+namespace bcu {
+
+namespace {
+// All firmware state lives in these two statically allocated objects.
+BcuCore g_core{};
+BcuOutput g_output{};
+uint32_t g_prev_cycles = 0U;
+
+AutobrakeSelect to_autobrake(const hal::AutobrakeSelector s) {
+    AutobrakeSelect a = AutobrakeSelect::kOff;
+    switch (s) {
+        case hal::AutobrakeSelector::kLo: a = AutobrakeSelect::kLo; break;
+        case hal::AutobrakeSelector::kMed: a = AutobrakeSelect::kMed; break;
+        case hal::AutobrakeSelector::kMax: a = AutobrakeSelect::kMax; break;
+        case hal::AutobrakeSelector::kRto: a = AutobrakeSelect::kRto; break;
+        case hal::AutobrakeSelector::kOff:
+        default: a = AutobrakeSelect::kOff; break;
+    }
+    return a;
+}
+}  // namespace
+
+void app_init() {
+    hal::init();
+    static_cast<void>(g_core.configure(default_params()));
+    g_output = BcuOutput{};
+    g_prev_cycles = hal::cycle_counter();
+}
+
+void app_step() {
+    const uint32_t cycles_now = hal::cycle_counter();
+    BcuInput in{};
+    in.time_us = hal::timer_us();
+    in.tick = hal::tick_count();
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        const hal::ToothCapture c = hal::wheel_capture(i);
+        in.wheel[i].tooth_count = c.edge_count;
+        in.wheel[i].last_edge_time_us = c.last_edge_time_us;
+        in.wheel[i].pressure_Pa = hal::brake_pressure_Pa(i);
+    }
+    const hal::PilotDemand pilot = hal::pilot_demand();
+    // Left pedal meters the left gear (wheels 0, 1), right pedal the right gear (wheels 2, 3).
+    in.pedal_01[0] = pilot.pedal_left_01;
+    in.pedal_01[1] = pilot.pedal_left_01;
+    in.pedal_01[2] = pilot.pedal_right_01;
+    in.pedal_01[3] = pilot.pedal_right_01;
+    in.autobrake = to_autobrake(pilot.autobrake);
+    const hal::Discretes d = hal::discretes();
+    in.weight_on_wheels = d.weight_on_wheels;
+    in.brake_enable = d.brake_enable;
+    in.gross_weight_kg = d.gross_weight_kg;
+    in.program_pins_wheels = d.program_pins_wheels;
+    in.last_tick_cycles = cycles_now - g_prev_cycles;
+    g_prev_cycles = cycles_now;
+
+    g_core.tick(in, g_output);
+
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        hal::set_valve_command(i, g_output.valve_cmd_Pa[i]);
+    }
+    hal::set_crew_alert(g_output.alerts);
+}
+
+const BcuOutput& app_last_output() { return g_output; }
+
+}  // namespace bcu

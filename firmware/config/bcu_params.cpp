@@ -1,0 +1,53 @@
+#include "config/bcu_params.hpp"
+
+namespace bcu {
+
+BcuParams default_params() {
+    BcuParams p{};
+    p.tick_s = 0.007f;
+    p.braked_wheels = 4U;
+    p.teeth_per_rev = 100U;
+    p.wheel_inertia_kgm2 = 40.0f;
+    p.rolling_radius_m = 0.55f;
+    p.wheel_speed_max_rad_s = 250.0f;
+    p.brake_gain_Nm_per_Pa = 3.0e-3f;
+    p.pressure_max_Pa = 20.0e6f;
+    p.servo_omega0_rad_s = 30.0f;
+    p.servo_zeta = 0.6f;
+    p.eso_l1_1_s = 40.0f;
+    p.eso_l2_over_j_1_s2 = 800.0f;
+    p.kd_window_s = 0.07f;
+    p.speed_est_min_mps = 1.0f;
+    p.gross_weight_default_kg = 64500.0f;   // A320 max landing weight class (data sheet)
+    p.gross_weight_min_kg = 10000.0f;       // single-wheel equivalent masses are ~16 t
+    p.gross_weight_max_kg = 90000.0f;       // above the A320 family maximum take-off weight
+    p.pi_alpha_1_s = 14.0f;
+    p.gamma0_Nm = 1.11e6f;
+    p.gamma1_Nm = 1.48e7f;
+    p.ndi_gamma_Nm_per_m = 300.0f;
+    p.ndi_transition_tau_s = 0.02f;
+    p.hysteresis_slip = 0.03f;
+    p.slip_setpoint = 0.07f;
+    p.setpoint_ramp_s = 0.3f;
+    p.antiskid_cutout_mps = 10.0f;
+    return p;
+}
+
+bool params_valid(const BcuParams& p) {
+    bool ok = true;
+    ok = ok && (p.tick_s > 0.0005f) && (p.tick_s < 0.05f);
+    ok = ok && (p.braked_wheels >= 1U) && (p.braked_wheels <= 4U);
+    ok = ok && (p.teeth_per_rev >= 8U) && (p.teeth_per_rev <= 1000U);
+    ok = ok && (p.wheel_inertia_kgm2 > 1.0f) && (p.wheel_inertia_kgm2 < 500.0f);
+    ok = ok && (p.rolling_radius_m > 0.1f) && (p.rolling_radius_m < 2.0f);
+    ok = ok && (p.brake_gain_Nm_per_Pa > 0.0f) && (p.pressure_max_Pa > 0.0f);
+    ok = ok && (p.eso_l1_1_s > 0.0f) && (p.eso_l2_over_j_1_s2 > 0.0f);
+    ok = ok && (p.pi_alpha_1_s > 0.0f) && (p.gamma0_Nm > 0.0f) && (p.gamma1_Nm > 0.0f);
+    ok = ok && (p.ndi_gamma_Nm_per_m > 0.0f) && (p.ndi_transition_tau_s > 0.0f);
+    ok = ok && (p.hysteresis_slip > 0.0f) && (p.slip_setpoint > 0.0f);
+    ok = ok && ((p.slip_setpoint + p.hysteresis_slip) < 0.5f);
+    ok = ok && (p.gross_weight_min_kg > 0.0f) && (p.gross_weight_min_kg < p.gross_weight_max_kg);
+    return ok;
+}
+
+}  // namespace bcu

@@ -1,0 +1,54 @@
+// The BCU parameter table: one set for every runway, mass and brake gain (a BCU is not re-tuned per runway).
+// Each entry: unit in the name, default, and where the value comes from. Ranges are enforced by params_valid().
+#ifndef BCU_CONFIG_BCU_PARAMS_HPP
+#define BCU_CONFIG_BCU_PARAMS_HPP
+
+#include <cstdint>
+
+#include "common/real.hpp"
+
+namespace bcu {
+
+struct BcuParams {
+    // --- Timing and wheel hardware ---
+    Real tick_s;                      // 0.007: fixed BCU tick (paper, eq. 12 context)
+    uint8_t braked_wheels;            // 1..4: number of braked wheels served by this unit
+    uint16_t teeth_per_rev;           // 100: speedometer resolution N (paper, eq. 12)
+    Real wheel_inertia_kgm2;          // 40: J, rotating wheel + tyre + brake (data sheet 25-45, mid value)
+    Real rolling_radius_m;            // 0.55: nominal effective rolling radius r (data sheet tyre, gamma fit radius)
+    Real wheel_speed_max_rad_s;       // 250: ~137 m/s at r; above this a speed reading is implausible
+    // --- Brake chain ---
+    Real brake_gain_Nm_per_Pa;        // 3.0e-3: nominal K_b, 60 kNm at 20 MPa (data sheet max torque 50-70 kNm)
+    Real pressure_max_Pa;             // 20.0e6: servo-valve command range upper limit (~2900 psi normal circuit)
+    Real servo_omega0_rad_s;          // 30: eq. 11 natural frequency (internal valve model)
+    Real servo_zeta;                  // 0.6: eq. 11 damping
+    // --- Extended state observer, eq. 41 ---
+    Real eso_l1_1_s;                  // 40: L1 (paper)
+    Real eso_l2_over_j_1_s2;          // 800: L2 / J (paper: L2 = 800 J)
+    // --- Aircraft speed and slip estimation, eqs. 43-46 ---
+    Real kd_window_s;                 // 0.07: eq. 46 deceleration window (paper: e.g. 10 Ts)
+    Real speed_est_min_mps;           // 1.0: floor of v_hat in eq. 45 divisions
+    Real gross_weight_default_kg;     // used when the bus weight is invalid
+    Real gross_weight_min_kg;         // plausible range of the bus weight
+    Real gross_weight_max_kg;
+    // --- Slip control: scheduled PI (eqs. 23, 27, 29) ---
+    Real pi_alpha_1_s;                // 14: alpha = sqrt(2) omega0 / 3 (eq. 29)
+    Real gamma0_Nm;                   // 1.11e6: dry-runway stable-region fit (eq. 24)
+    Real gamma1_Nm;                   // 1.48e7
+    // --- NDI release (eqs. 37, 39) ---
+    Real ndi_gamma_Nm_per_m;          // Gamma of K(v) = Gamma v [Nm / (m/s) / s]; see control/DESIGN.md
+    Real ndi_transition_tau_s;        // time constant of the eq. 39 transition operator T(u(t_k), Psi_hat)
+    // --- Switching (section 3.3) ---
+    Real hysteresis_slip;             // 0.03: h_lambda (paper)
+    // --- Setpoint ---
+    Real slip_setpoint;               // configured slip setpoint lambda_c
+    Real setpoint_ramp_s;             // setpoint ramp from 0 at brake onset (prototype finding 1)
+    Real antiskid_cutout_mps;         // 10: below this, open-loop pedal braking (paper section 5.2)
+};
+
+BcuParams default_params();
+bool params_valid(const BcuParams& p);
+
+}  // namespace bcu
+
+#endif  // BCU_CONFIG_BCU_PARAMS_HPP

@@ -1,0 +1,36 @@
+#include "control/law_switch.hpp"
+
+namespace bcu {
+
+void LawSwitch::configure(const SlipPi& pi_template, const NdiRelease& ndi_template, const Real hysteresis_slip) {
+    pi_ = pi_template;
+    ndi_ = ndi_template;
+    hysteresis_slip_ = clamp(hysteresis_slip, 0.0f, 0.5f);
+    engage(0.0f);
+}
+
+void LawSwitch::engage(const Real torque_now_Nm) {
+    law_ = ActiveLaw::kPiLaw;
+    pi_.start(torque_now_Nm);
+    u_Nm_ = pi_.output_Nm();
+}
+
+Real LawSwitch::update(const SlipControlInput& in) {
+    if ((law_ == ActiveLaw::kPiLaw) && (in.slip_hat >= (in.slip_setpoint + hysteresis_slip_))) {
+        law_ = ActiveLaw::kNdiLaw;
+        ndi_.start(u_Nm_);
+    } else if ((law_ == ActiveLaw::kNdiLaw) && (in.slip_hat <= in.slip_setpoint)) {
+        law_ = ActiveLaw::kPiLaw;
+        pi_.start(u_Nm_);
+    } else {
+        // stay in the current law
+    }
+    if (law_ == ActiveLaw::kNdiLaw) {
+        u_Nm_ = ndi_.update(in.psi_hat_Nm, in.speed_mps, in.torque_limit_Nm);
+    } else {
+        u_Nm_ = pi_.update(in.slip_setpoint, in.slip_hat, in.speed_mps, in.torque_limit_Nm);
+    }
+    return u_Nm_;
+}
+
+}  // namespace bcu

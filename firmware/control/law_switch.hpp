@@ -1,0 +1,43 @@
+// Hysteretic switch between the PI (stable region) and NDI (beyond the peak) laws, section 3.3 / Figure 7:
+// PI -> NDI when lambda_hat >= lambda_c + h_lambda, NDI -> PI when lambda_hat <= lambda_c. At each switch the
+// incoming law starts from the torque commanded at that instant, so the command is continuous.
+#ifndef BCU_CONTROL_LAW_SWITCH_HPP
+#define BCU_CONTROL_LAW_SWITCH_HPP
+
+#include "common/real.hpp"
+#include "control/ndi_release.hpp"
+#include "control/slip_pi.hpp"
+#include "core/bcu_io.hpp"
+
+namespace bcu {
+
+struct SlipControlInput {
+    Real slip_setpoint;
+    Real slip_hat;
+    Real speed_mps;     // aircraft-speed estimate, for the scheduling of eqs. 23, 27, 37
+    Real psi_hat_Nm;
+    Real torque_limit_Nm;   // demanded torque: the slip controller limits it, never exceeds it
+};
+
+class LawSwitch {
+public:
+    LawSwitch() = default;
+    void configure(const SlipPi& pi_template, const NdiRelease& ndi_template, Real hysteresis_slip);
+    // Hands the wheel to the slip controller, continuing from the torque commanded now (bumpless).
+    void engage(Real torque_now_Nm);
+    Real update(const SlipControlInput& in);
+    ActiveLaw law() const { return law_; }
+    Real output_Nm() const { return u_Nm_; }
+    const SlipPi& pi() const { return pi_; }
+
+private:
+    SlipPi pi_{};
+    NdiRelease ndi_{};
+    Real hysteresis_slip_{0.03f};
+    ActiveLaw law_{ActiveLaw::kPiLaw};
+    Real u_Nm_{0.0f};
+};
+
+}  // namespace bcu
+
+#endif  // BCU_CONTROL_LAW_SWITCH_HPP

@@ -1,0 +1,34 @@
+// NDI release law of the unstable region (eq. 37) with K(v) = Gamma v, and the transition operator of eq. 39
+// that blends from the torque commanded at the switch to Psi_hat, so the command is continuous at t_k.
+#ifndef BCU_CONTROL_NDI_RELEASE_HPP
+#define BCU_CONTROL_NDI_RELEASE_HPP
+
+#include "common/real.hpp"
+
+namespace bcu {
+
+class NdiRelease {
+public:
+    NdiRelease() = default;
+    // gamma_Nm_per_m: Gamma [Nm / (m/s) / s]; transition_tau_s: time constant of T(c, s).
+    void configure(Real gamma_Nm_per_m, Real transition_tau_s, Real torque_max_Nm, Real dt_s);
+    void start(Real torque_at_switch_Nm);
+    // u = T(u(t_k), Psi_hat) - Gamma v (t - t_k)   (eq. 39)
+    Real update(Real psi_hat_Nm, Real speed_mps, Real torque_limit_Nm);
+    Real elapsed_s() const { return elapsed_s_; }
+    Real output_Nm() const { return u_Nm_; }
+
+private:
+    Real gamma_Nm_per_m_{300.0f};
+    Real blend_decay_{0.7f};       // per-tick factor of the transition weight: exp(-dt / tau), precomputed
+    Real torque_max_Nm_{60000.0f};
+    Real dt_s_{0.007f};
+    Real u_k_Nm_{0.0f};
+    Real blend_{1.0f};             // weight of u(t_k) in T(c, s) = blend c + (1 - blend) s
+    Real elapsed_s_{0.0f};
+    Real u_Nm_{0.0f};
+};
+
+}  // namespace bcu
+
+#endif  // BCU_CONTROL_NDI_RELEASE_HPP

@@ -1,0 +1,46 @@
+#include "control/slip_pi.hpp"
+
+namespace bcu {
+
+void SlipPi::configure(const Real alpha_1_s, const Real gamma0_Nm, const Real gamma1_Nm, const Real inertia_kgm2,
+                       const Real radius_m, const Real torque_max_Nm, const Real dt_s) {
+    alpha_1_s_ = clamp(alpha_1_s, 0.1f, 1000.0f);
+    gamma0_Nm_ = clamp(gamma0_Nm, 0.0f, 1.0e9f);
+    gamma1_Nm_ = clamp(gamma1_Nm, 0.0f, 1.0e10f);
+    j_over_r_ = clamp(inertia_kgm2, 0.1f, 1.0e4f) / clamp(radius_m, 0.1f, 2.0f);
+    torque_max_Nm_ = clamp(torque_max_Nm, 0.0f, 1.0e6f);
+    dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
+    start(0.0f);
+}
+
+SlipPiGains SlipPi::gains(const Real slip, const Real speed_mps) const {
+    const Real v = clamp(speed_mps, 0.0f, 150.0f);
+    const Real lam = clamp(slip, 0.0f, 1.0f);
+    const Real jv_over_r = j_over_r_ * v;
+    const Real gamma_Nm = max_of(gamma0_Nm_ - (gamma1_Nm_ * lam), 0.0f);               // eq. 24
+    const Real kp = jv_over_r * alpha_1_s_;                                              // eq. 23
+    const Real ki = 0.5f * alpha_1_s_ * (gamma_Nm + (jv_over_r * alpha_1_s_));           // eq. 27
+    return SlipPiGains{kp, ki};
+}
+
+void SlipPi::start(const Real torque_at_switch_Nm) {
+    u_k_Nm_ = clamp(torque_at_switch_Nm, 0.0f, torque_max_Nm_);
+    integral_Nm_ = 0.0f;
+    u_Nm_ = u_k_Nm_;
+}
+
+Real SlipPi::update(const Real slip_setpoint, const Real slip, const Real speed_mps, const Real torque_limit_Nm) {
+    const Real u_max = clamp(torque_limit_Nm, 0.0f, torque_max_Nm_);
+    const Real lam = clamp(slip, 0.0f, 1.0f);
+    const Real err = clamp(slip_setpoint, 0.0f, 1.0f) - lam;
+    const SlipPiGains k = gains(lam, speed_mps);
+    const Real proportional = k.kp_Nm * err;
+    // Eq. 38: u = u(t_k) + K_p e + integral of K_i e. Anti-windup: the integral is clamped to the range that
+    // keeps the sum within [0, T_max], so it never winds beyond what the actuator can follow.
+    const Real base = u_k_Nm_ + proportional;
+    integral_Nm_ = clamp(integral_Nm_ + (k.ki_Nm_s * err * dt_s_), -base, u_max - base);
+    u_Nm_ = clamp(base + integral_Nm_, 0.0f, u_max);
+    return u_Nm_;
+}
+
+}  // namespace bcu

@@ -1,0 +1,44 @@
+// Gain-scheduled PI slip controller of the stable region: K_p(v) of eq. 23, K_i(lambda, v) of eq. 27 with the
+// eq. 24 fit of gamma, alpha from eq. 29, in the torque-continuous form of eq. 38. Integrator protected
+// against windup by clamping it so the command stays in [0, T_max].
+#ifndef BCU_CONTROL_SLIP_PI_HPP
+#define BCU_CONTROL_SLIP_PI_HPP
+
+#include "common/real.hpp"
+
+namespace bcu {
+
+struct SlipPiGains {
+    Real kp_Nm;        // per unit slip
+    Real ki_Nm_s;      // per unit slip per second
+};
+
+class SlipPi {
+public:
+    SlipPi() = default;
+    void configure(Real alpha_1_s, Real gamma0_Nm, Real gamma1_Nm, Real inertia_kgm2, Real radius_m,
+                   Real torque_max_Nm, Real dt_s);
+    // Eq. 23 and eq. 27; gamma(lambda) of eq. 24 is floored at 0, where eq. 27's premise gamma(lambda_c) ~ 0
+    // holds, so K_i never turns negative past the fit's zero crossing (prototype finding 2).
+    SlipPiGains gains(Real slip, Real speed_mps) const;
+    // Start of a PI interval at t_k (eq. 38): u(t_k) is the torque then commanded.
+    void start(Real torque_at_switch_Nm);
+    // torque_limit_Nm: the demanded torque; the slip controller only ever reduces the demand.
+    Real update(Real slip_setpoint, Real slip, Real speed_mps, Real torque_limit_Nm);
+    Real output_Nm() const { return u_Nm_; }
+
+private:
+    Real alpha_1_s_{14.0f};
+    Real gamma0_Nm_{1.11e6f};
+    Real gamma1_Nm_{1.48e7f};
+    Real j_over_r_{72.7f};
+    Real torque_max_Nm_{60000.0f};
+    Real dt_s_{0.007f};
+    Real u_k_Nm_{0.0f};
+    Real integral_Nm_{0.0f};
+    Real u_Nm_{0.0f};
+};
+
+}  // namespace bcu
+
+#endif  // BCU_CONTROL_SLIP_PI_HPP

@@ -1,0 +1,137 @@
+#include "core/bcu_core.hpp"
+
+namespace bcu {
+
+bool BcuCore::configure(const BcuParams& p) {
+    const bool ok = params_valid(p);
+    p_ = ok ? p : default_params();
+    n_wheels_ = 0U;   // latched from the program pins on the first tick
+    braking_ = false;
+    torque_max_Nm_ = p_.brake_gain_Nm_per_Pa * p_.pressure_max_Pa;
+    mass_kg_ = p_.gross_weight_default_kg;
+
+    SlipPi pi{};
+    pi.configure(p_.pi_alpha_1_s, p_.gamma0_Nm, p_.gamma1_Nm, p_.wheel_inertia_kgm2, p_.rolling_radius_m,
+                 torque_max_Nm_, p_.tick_s);
+    NdiRelease ndi{};
+    ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, torque_max_Nm_, p_.tick_s);
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        WheelChannel& w = wheel_[i];
+        w.speedometer.configure(p_.teeth_per_rev, p_.wheel_speed_max_rad_s);
+        w.observer.configure(p_.eso_l1_1_s, p_.eso_l2_over_j_1_s2, p_.wheel_inertia_kgm2, p_.tick_s);
+        w.control.configure(pi, ndi, p_.hysteresis_slip);
+        w.torque_cmd_Nm = 0.0f;
+        w.slip_hat = 0.0f;
+        w.law = ActiveLaw::kOff;
+    }
+    speed_.configure(p_.tick_s, p_.rolling_radius_m, p_.kd_window_s, p_.speed_est_min_mps);
+    setpoint_.configure(p_.slip_setpoint, p_.setpoint_ramp_s, p_.tick_s);
+    return ok;
+}
+
+Real BcuCore::fastest_wheel_speed_mps() const {
+    Real fastest_rad_s = 0.0f;
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        fastest_rad_s = max_of(fastest_rad_s, wheel_[i].speedometer.speed_rad_s());
+    }
+    return fastest_rad_s * p_.rolling_radius_m;
+}
+
+void BcuCore::start_braking() {
+    braking_ = true;
+    speed_.start_braking();
+    setpoint_.start();
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        wheel_[i].control.engage(0.0f);
+    }
+}
+
+void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
+    if (n_wheels_ == 0U) {
+        const uint8_t pins = in.program_pins_wheels;
+        n_wheels_ = ((pins >= 1U) && (pins <= kMaxWheels)) ? pins : p_.braked_wheels;
+    }
+    const bool weight_ok = is_finite(in.gross_weight_kg) && (in.gross_weight_kg >= p_.gross_weight_min_kg) &&
+                           (in.gross_weight_kg <= p_.gross_weight_max_kg);
+    mass_kg_ = weight_ok ? in.gross_weight_kg : p_.gross_weight_default_kg;
+
+    // Sensing and grip-moment observation (eq. 41), driven by the measured brake pressure times the nominal
+    // brake gain: the applied torque, not the command, which the servo-valve lags (prototype finding 3).
+    Real sum_psi_Nm = 0.0f;
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        WheelChannel& w = wheel_[i];
+        const WheelInput& wi = in.wheel[i];
+        const Real omega = w.speedometer.update(wi.tooth_count, wi.last_edge_time_us, in.time_us);
+        const Real p_Pa = clamp(finite_or(wi.pressure_Pa, 0.0f), 0.0f, p_.pressure_max_Pa * 1.25f);
+        w.observer.update(p_Pa * p_.brake_gain_Nm_per_Pa, omega);
+        sum_psi_Nm += w.observer.psi_hat_Nm();
+    }
+
+    // Aircraft speed (eqs. 43-46).
+    const bool brake_request = in.brake_enable && in.weight_on_wheels;
+    const Real fastest_mps = fastest_wheel_speed_mps();
+    if (brake_request && !braking_) {
+        start_braking();
+    } else if (!brake_request && braking_) {
+        braking_ = false;
+    } else {
+        // no transition
+    }
+    if (braking_) {
+        speed_.update_braking(sum_psi_Nm, mass_kg_, fastest_mps);
+    } else {
+        speed_.update_free_rolling(fastest_mps);
+    }
+    const Real v_hat = speed_.speed_mps();
+    const Real lambda_c = braking_ ? setpoint_.update() : 0.0f;
+
+    // Control per wheel.
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        WheelChannel& w = wheel_[i];
+        const Real wheel_mps = w.speedometer.speed_rad_s() * p_.rolling_radius_m;
+        w.slip_hat = slip_estimate(wheel_mps, v_hat, p_.speed_est_min_mps);   // eq. 45
+        const Real pedal = clamp(finite_or(in.pedal_01[i], 0.0f), 0.0f, 1.0f);
+        const Real demand_01 = in.brake_enable ? 1.0f : pedal;
+        const Real demand_Nm = demand_01 * torque_max_Nm_;
+        if (!braking_) {
+            w.torque_cmd_Nm = 0.0f;
+            w.law = ActiveLaw::kOff;
+        } else if (v_hat < p_.antiskid_cutout_mps) {
+            // Below the cut-out the slip dynamics is too fast to control (section 2.1): open-loop demand.
+            w.torque_cmd_Nm = demand_Nm;
+            w.law = ActiveLaw::kOpenLoop;
+        } else {
+            const SlipControlInput ci{lambda_c, w.slip_hat, v_hat, w.observer.psi_hat_Nm(), demand_Nm};
+            w.torque_cmd_Nm = w.control.update(ci);
+            w.law = w.control.law();
+        }
+    }
+    write_output(out);
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        out.wheel[i].slip_setpoint = (i < n_wheels_) ? lambda_c : 0.0f;
+    }
+}
+
+void BcuCore::write_output(BcuOutput& out) const {
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        const WheelChannel& w = wheel_[i];
+        const bool used = i < n_wheels_;
+        WheelDiag& d = out.wheel[i];
+        const Real torque = used ? clamp(w.torque_cmd_Nm, 0.0f, torque_max_Nm_) : 0.0f;
+        // The one place a command leaves the core: finite and within [0, p_max] whatever happened upstream.
+        out.valve_cmd_Pa[i] = clamp(torque / p_.brake_gain_Nm_per_Pa, 0.0f, p_.pressure_max_Pa);
+        d.omega_meas_rad_s = used ? w.speedometer.speed_rad_s() : 0.0f;
+        d.omega_hat_rad_s = used ? w.observer.omega_hat_rad_s() : 0.0f;
+        d.psi_hat_Nm = used ? w.observer.psi_hat_Nm() : 0.0f;
+        d.slip_hat = used ? w.slip_hat : 0.0f;
+        d.slip_setpoint = 0.0f;
+        d.torque_cmd_Nm = torque;
+        d.law = used ? w.law : ActiveLaw::kOff;
+    }
+    out.v_hat_mps = speed_.speed_mps();
+    out.drag_over_mass_1_m = speed_.drag_over_mass_1_m();
+    out.alerts = 0U;
+    out.faults = 0U;
+}
+
+}  // namespace bcu

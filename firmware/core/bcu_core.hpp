@@ -1,0 +1,53 @@
+// The BCU core: one 7 ms tick for up to four braked wheels, from a plain input record to a plain output
+// record. Per tick the data flows one way: sensing -> estimation -> setpoint -> control -> valve command.
+// It never sees the HAL; the application layer (app/) does the I/O.
+#ifndef BCU_CORE_BCU_CORE_HPP
+#define BCU_CORE_BCU_CORE_HPP
+
+#include <cstdint>
+
+#include "config/bcu_params.hpp"
+#include "control/law_switch.hpp"
+#include "core/bcu_io.hpp"
+#include "estimation/aircraft_speed_estimator.hpp"
+#include "estimation/grip_observer.hpp"
+#include "sensing/wheel_speed_estimator.hpp"
+#include "supervisor/slip_setpoint.hpp"
+
+namespace bcu {
+
+struct WheelChannel {
+    WheelSpeedEstimator speedometer;
+    GripObserver observer;
+    LawSwitch control;
+    Real torque_cmd_Nm;
+    Real slip_hat;
+    ActiveLaw law;
+};
+
+class BcuCore {
+public:
+    BcuCore() = default;
+    // Returns false (and runs with default_params()) when p fails params_valid().
+    bool configure(const BcuParams& p);
+    void tick(const BcuInput& in, BcuOutput& out);
+    const BcuParams& params() const { return p_; }
+
+private:
+    void start_braking();
+    Real fastest_wheel_speed_mps() const;
+    void write_output(BcuOutput& out) const;
+
+    BcuParams p_{};
+    WheelChannel wheel_[kMaxWheels]{};
+    AircraftSpeedEstimator speed_{};
+    SlipSetpoint setpoint_{};
+    uint8_t n_wheels_{0U};
+    bool braking_{false};
+    Real torque_max_Nm_{0.0f};
+    Real mass_kg_{0.0f};
+};
+
+}  // namespace bcu
+
+#endif  // BCU_CORE_BCU_CORE_HPP

@@ -1,0 +1,95 @@
+#include "estimation/aircraft_speed_estimator.hpp"
+
+namespace bcu {
+
+namespace {
+constexpr Real kSpeedMax_mps = 150.0f;
+// Eq. 46 result bound: k_d/m of an A320 is ~1e-4 1/m; 2e-3 would be 10 m/s^2 of drag at 70 m/s.
+constexpr Real kKdOverMMax_1_m = 2.0e-3f;
+// Sum of grip moments bound: 4 wheels x 400 kNm.
+constexpr Real kSumPsiLimit_Nm = 1.6e6f;
+}  // namespace
+
+void AircraftSpeedEstimator::configure(const Real tick_s, const Real rolling_radius_m, const Real kd_window_s,
+                                       const Real speed_min_mps) {
+    tick_s_ = clamp(tick_s, 1.0e-4f, 0.1f);
+    radius_m_ = clamp(rolling_radius_m, 0.1f, 2.0f);
+    speed_min_mps_ = clamp(speed_min_mps, 0.1f, 10.0f);
+    const Real n = clamp(kd_window_s / tick_s_, 2.0f, static_cast<Real>(kWindowMax));
+    window_len_ = static_cast<uint8_t>(n);
+    reset();
+}
+
+void AircraftSpeedEstimator::reset() {
+    window_fill_ = 0U;
+    window_head_ = 0U;
+    for (uint8_t i = 0U; i < kWindowMax; ++i) {
+        window_mps_[i] = 0.0f;
+    }
+    v_hat_mps_ = 0.0f;
+    kd_over_m_1_m_ = 0.0f;
+    braking_ = false;
+}
+
+void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_mps) {
+    const Real v = clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps);
+    window_mps_[window_head_] = v;
+    window_head_ = static_cast<uint8_t>((window_head_ + 1U) % window_len_);
+    if (window_fill_ < window_len_) {
+        ++window_fill_;
+    }
+    v_hat_mps_ = v;
+    braking_ = false;
+}
+
+Real AircraftSpeedEstimator::window_decel_mps2() const {
+    // Least-squares slope of the window samples against time (oldest first).
+    if (window_fill_ < 3U) {
+        return 0.0f;
+    }
+    const uint8_t n = window_fill_;
+    const uint8_t oldest = (window_fill_ < window_len_) ? 0U : window_head_;
+    const Real mean_k = 0.5f * static_cast<Real>(n - 1U);
+    Real mean_v = 0.0f;
+    for (uint8_t k = 0U; k < n; ++k) {
+        mean_v += window_mps_[(oldest + k) % window_len_];
+    }
+    mean_v /= static_cast<Real>(n);
+    Real sxy = 0.0f;
+    Real sxx = 0.0f;
+    for (uint8_t k = 0U; k < n; ++k) {
+        const Real dk = static_cast<Real>(k) - mean_k;
+        sxy += dk * (window_mps_[(oldest + k) % window_len_] - mean_v);
+        sxx += dk * dk;
+    }
+    const Real slope_mps_per_tick = sxy / sxx;   // sxx >= 2 for n >= 3
+    return -slope_mps_per_tick / tick_s_;
+}
+
+void AircraftSpeedEstimator::start_braking() {
+    // Eq. 46: k_d / m = (free-rolling deceleration) / v0^2; negative or implausible values are bounded.
+    const Real v0 = max_of(v_hat_mps_, speed_min_mps_);
+    kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
+    braking_ = true;
+}
+
+void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real mass_kg,
+                                            const Real fastest_wheel_speed_mps) {
+    const Real m = clamp(mass_kg, 100.0f, 1.0e6f);
+    const Real psi = clamp(sum_psi_Nm, -kSumPsiLimit_Nm, kSumPsiLimit_Nm);
+    const Real v = v_hat_mps_;
+    // Eq. 43: v_dot = -(k_d/m) v^2 - sum(Psi_i) / (r m); eq. 44 by one explicit step per tick.
+    const Real v_dot = -(kd_over_m_1_m_ * v * v) - (psi / (radius_m_ * m));
+    Real v_next = v + (v_dot * tick_s_);
+    // Slip is never negative while braking: no wheel rolls faster than the aircraft.
+    v_next = max_of(v_next, clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps));
+    v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
+}
+
+Real slip_estimate(const Real wheel_speed_mps, const Real v_hat_mps, const Real speed_min_mps) {
+    const Real v = max_of(finite_or(v_hat_mps, speed_min_mps), speed_min_mps);
+    const Real w = finite_or(wheel_speed_mps, 0.0f);
+    return clamp(1.0f - (w / v), 0.0f, 1.0f);
+}
+
+}  // namespace bcu
