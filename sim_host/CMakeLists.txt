@@ -1,0 +1,19 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(plant)
+
+add_library(sim_core STATIC
+  scenario/ini_file.cpp
+  scenario/scenario.cpp
+  runner/metrics.cpp
+  runner/lockstep_runner.cpp
+  runner/run_outputs.cpp
+)
+target_include_directories(sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(sim_core PRIVATE -Wall -Wextra -ffp-contract=off)
+target_link_libraries(sim_core PUBLIC sim_plant bcu_app bcu_hal_host)
+
+add_executable(bcu_sim bcu_sim_main.cpp)
+target_compile_definitions(bcu_sim PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(bcu_sim PRIVATE -Wall -Wextra)
+target_link_libraries(bcu_sim PRIVATE sim_core)

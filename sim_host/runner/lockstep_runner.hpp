@@ -1,0 +1,64 @@
+// Lockstep runner (ArduPilot SITL style): the simulator owns time. Each 7 ms tick the host HAL is given the
+// sensor outputs of the plant (tooth edges, transducer pressure, crew and discrete inputs), the firmware ticks,
+// its valve commands are applied and the plant advances one tick. Plant truth is logged beside the firmware's
+// estimates and never crosses the HAL.
+#ifndef SIM_RUNNER_LOCKSTEP_RUNNER_HPP
+#define SIM_RUNNER_LOCKSTEP_RUNNER_HPP
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/bcu_io.hpp"
+#include "hal/hal_frames.hpp"
+#include "runner/metrics.hpp"
+#include "scenario/scenario.hpp"
+
+namespace sim {
+
+constexpr double kTick_s = 0.007;
+
+// One firmware tick behind the HAL: in-process (host) or processor-in-the-loop. Returns false on link failure.
+using FirmwareStep = std::function<bool(const hal::SensorFrame& in, bcu::BcuOutput& out, std::string& error)>;
+
+struct TraceWheel {
+    float omega_true_rad_s, omega_meas_rad_s, slip_true, slip_hat, setpoint, torque_cmd_Nm, torque_applied_Nm;
+    float psi_true_Nm, psi_hat_Nm, mu, mu_peak, normal_load_N;
+    uint8_t law;
+};
+
+struct TraceRow {
+    double time_s;
+    double v_true_mps, v_hat_mps, distance_m;
+    TraceWheel wheel[kMaxBrakedWheels];
+};
+
+struct RunResult {
+    bool ok = false;
+    std::string error;
+    bool reached_v_end = false;
+    double stopping_distance_m = 0.0;   // from brake onset until v <= v_end
+    double min_distance_m = 0.0;        // same plant, every braked wheel held at its friction peak
+    double efficiency_pct = 0.0;        // eq. 47 over all braked wheels
+    double max_lock_s = 0.0;
+    double final_speed_mps = 0.0;
+    double sim_time_s = 0.0;
+    double braking_time_s = 0.0;
+    double max_speed_error_pct = 0.0;   // |v_hat - v| / v over the braking process, max
+    uint64_t ticks = 0;
+    int wheels = 0;
+    std::vector<WheelMetrics> wheel;
+    std::vector<TraceRow> trace;
+};
+
+// Host firmware in this process, through the host HAL backend.
+FirmwareStep make_host_firmware_step();
+
+RunResult run_closed_loop(const Scenario& sc, const FirmwareStep& firmware, bool keep_trace);
+// Minimum attainable distance: same plant and runway, wheels held at the friction peak from brake onset.
+double run_min_distance(const Scenario& sc);
+
+}  // namespace sim
+
+#endif  // SIM_RUNNER_LOCKSTEP_RUNNER_HPP

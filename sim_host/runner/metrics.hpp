@@ -1,0 +1,36 @@
+// Run metrics: stopping distance, braking efficiency (eq. 47), lock time, per braked wheel and overall.
+#ifndef SIM_RUNNER_METRICS_HPP
+#define SIM_RUNNER_METRICS_HPP
+
+#include <vector>
+
+namespace sim {
+
+struct WheelMetrics {
+    double efficiency_pct = 0.0;   // eq. 47: 100 * int mu dt / int mu_max dt over the braking process
+    double max_lock_s = 0.0;       // longest continuous time at slip >= 0.9 above v_end
+    double max_slip = 0.0;
+    double ndi_share = 0.0;        // share of braking ticks with the NDI law active
+};
+
+class MetricsAccumulator {
+public:
+    static constexpr double kLockSlip = 0.9;
+    explicit MetricsAccumulator(int wheels);
+    // One braking sample of duration dt_s for wheel i.
+    void add(int wheel, double dt_s, double mu, double mu_max, double slip, bool ndi_active);
+    WheelMetrics wheel(int i) const;
+    double overall_efficiency_pct() const;
+    double overall_max_lock_s() const;
+
+private:
+    struct Acc {
+        double mu_int = 0.0, mu_max_int = 0.0, lock_run = 0.0, lock_max = 0.0, max_slip = 0.0;
+        double time = 0.0, ndi_time = 0.0;
+    };
+    std::vector<Acc> acc_;
+};
+
+}  // namespace sim
+
+#endif  // SIM_RUNNER_METRICS_HPP

@@ -1,0 +1,35 @@
+// Minimal INI reader: "[section]", "key = value", ';' or '#' comments. Keeps the line of every entry so that
+// schema errors can name file and line. Repeated keys are kept in order (e.g. runway segments).
+#ifndef SIM_SCENARIO_INI_FILE_HPP
+#define SIM_SCENARIO_INI_FILE_HPP
+
+#include <string>
+#include <vector>
+
+namespace sim {
+
+struct IniEntry {
+    std::string section;
+    std::string key;
+    std::string value;
+    int line;
+};
+
+struct IniSection {
+    std::string name;
+    int line;
+};
+
+struct IniFile {
+    std::string path;
+    std::vector<IniSection> sections;
+    std::vector<IniEntry> entries;
+};
+
+// Parses text; on a syntax error returns false with error = "<path>:<line>: <what was expected>".
+bool parse_ini(const std::string& path, const std::string& text, IniFile& out, std::string& error);
+bool read_ini_file(const std::string& path, IniFile& out, std::string& error);
+
+}  // namespace sim
+
+#endif  // SIM_SCENARIO_INI_FILE_HPP

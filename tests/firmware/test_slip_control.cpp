@@ -1,0 +1,177 @@
+// Scheduled PI (eqs. 23, 27, 29), NDI release (eqs. 34, 37, 39) and hysteretic switch (section 3.3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "control/law_switch.hpp"
+#include "control/ndi_release.hpp"
+#include "control/slip_pi.hpp"
+
+namespace {
+
+constexpr float kJ = 40.0f;
+constexpr float kR = 0.55f;
+constexpr float kAlpha = 14.0f;
+constexpr float kGamma0 = 1.11e6f;
+constexpr float kGamma1 = 1.48e7f;
+constexpr float kTmax = 60000.0f;
+constexpr float kDt = 0.007f;
+
+bcu::SlipPi make_pi() {
+    bcu::SlipPi pi;
+    pi.configure(kAlpha, kGamma0, kGamma1, kJ, kR, kTmax, kDt);
+    return pi;
+}
+
+// Roots of the linearised closed loop, eq. 19 with the eq. 20 choice (delta_lambda = 0).
+std::pair<std::complex<double>, std::complex<double>> closed_loop_poles(double gamma, double kp, double ki, double v) {
+    const double b = kR / (kJ * v);
+    const double a1 = b * (kp + gamma), a0 = b * ki;
+    const std::complex<double> disc = std::sqrt(std::complex<double>(a1 * a1 - 4.0 * a0));
+    return {(-a1 + disc) / 2.0, (-a1 - disc) / 2.0};
+}
+
+TEST(SlipPi, GainsFollowEquations23And27) {
+    const bcu::SlipPi pi = make_pi();
+    const float v = 50.0f, lam = 0.03f;
+    const bcu::SlipPiGains g = pi.gains(lam, v);
+    const double jv_r = kJ * v / kR;
+    EXPECT_NEAR(g.kp_Nm, jv_r * kAlpha, 1.0);
+    EXPECT_NEAR(g.ki_Nm_s, 0.5 * kAlpha * ((kGamma0 - kGamma1 * lam) + jv_r * kAlpha), 10.0);
+}
+
+TEST(SlipPi, PolesNearThePeakMatchEquation21) {
+    const bcu::SlipPi pi = make_pi();
+    for (float v : {15.0f, 40.0f, 70.0f}) {
+        const float lam_peak = kGamma0 / kGamma1;   // gamma(lambda) = 0 on the eq. 24 fit
+        const bcu::SlipPiGains g = pi.gains(lam_peak, v);
+        const auto p = closed_loop_poles(0.0, g.kp_Nm, g.ki_Nm_s, v);
+        EXPECT_NEAR(p.first.real(), -kAlpha / 2.0, 0.05) << v;
+        EXPECT_NEAR(std::fabs(p.first.imag()), kAlpha / 2.0, 0.05) << v;
+    }
+}
+
+TEST(SlipPi, FarFromThePeakOnePoleIsTheOpenLoopPoleAndTheOtherHalfAlpha) {
+    // Eq. 22 (p1 ~ -r gamma / (J v), p2 ~ -alpha) holds for the eq. 26 gain. Eq. 27 drops gamma(lambda_c),
+    // so far from the peak the Jacobian entry is K_i(lambda_c) = alpha/2 (gamma + J v alpha / r) and the slow
+    // pole is -alpha/2: still stable, half as fast. Near the peak (gamma ~ 0) both forms agree (eq. 21).
+    const bcu::SlipPi pi = make_pi();
+    const float v = 40.0f, lam = 0.005f;
+    const double gamma = kGamma0 - kGamma1 * lam;
+    const bcu::SlipPiGains g = pi.gains(lam, v);
+    const auto p = closed_loop_poles(gamma, g.kp_Nm, g.ki_Nm_s, v);
+    EXPECT_NEAR(p.second.real(), -kR * gamma / (kJ * v), 0.05 * kR * gamma / (kJ * v));
+    EXPECT_NEAR(p.first.real(), -kAlpha / 2.0, 0.3);
+}
+
+TEST(SlipPi, IntegralGainNeverTurnsNegativePastTheFitZero) {
+    const bcu::SlipPi pi = make_pi();
+    for (float lam = 0.0f; lam <= 1.0f; lam += 0.01f) {
+        EXPECT_GT(pi.gains(lam, 10.0f).ki_Nm_s, 0.0f) << lam;
+    }
+}
+
+TEST(SlipPi, AntiWindupKeepsTheCommandInRangeAndRecoversAtOnce) {
+    bcu::SlipPi pi = make_pi();
+    pi.start(0.0f);
+    for (int k = 0; k < 500; ++k) {   // slip stuck at 0: error +0.07 for 3.5 s
+        const float u = pi.update(0.07f, 0.0f, 50.0f, kTmax);
+        EXPECT_LE(u, kTmax);
+        EXPECT_GE(u, 0.0f);
+    }
+    EXPECT_FLOAT_EQ(pi.output_Nm(), kTmax);
+    // Once the slip exceeds the setpoint the command leaves saturation on the next tick (no wound-up integral).
+    const float u = pi.update(0.07f, 0.2f, 50.0f, kTmax);
+    EXPECT_LT(u, kTmax);
+}
+
+TEST(SlipPi, DemandLimitIsNeverExceeded) {
+    bcu::SlipPi pi = make_pi();
+    pi.start(0.0f);
+    for (int k = 0; k < 200; ++k) {
+        EXPECT_LE(pi.update(0.07f, 0.0f, 50.0f, 12000.0f), 12000.0f);
+    }
+}
+
+TEST(NdiRelease, ReachesTheSetpointInTheTimeOfEquation34) {
+    // Eq. 7 with a perfect grip estimate: lambda' = r/(J v) (T - Psi), T = Psi - Gamma v (t - t_k).
+    const float gamma_release = 300.0f;
+    bcu::NdiRelease ndi;
+    ndi.configure(gamma_release, 1e-4f, kTmax, kDt);   // tau -> 0: the transition operator is immediate
+    for (double v : {20.0, 45.0, 70.0}) {
+        const double psi = 30000.0, lam_c = 0.07, h = 0.03;
+        double lam = lam_c + h;
+        ndi.start(static_cast<float>(psi));
+        int k = 0;
+        for (; k < 1000 && lam > lam_c; ++k) {
+            const double u = ndi.update(static_cast<float>(psi), static_cast<float>(v), kTmax);
+            lam += kR / (kJ * v) * (u - psi) * kDt;
+        }
+        const double t_nom = std::sqrt(2.0 * kJ * v / (gamma_release * v * kR) * h);   // eq. 34, K = Gamma v
+        EXPECT_NEAR(k * kDt, t_nom, 2.0 * kDt) << v;
+    }
+}
+
+TEST(NdiRelease, TransitionStartsFromTheSwitchTorque) {
+    bcu::NdiRelease ndi;
+    ndi.configure(300.0f, 0.02f, kTmax, kDt);
+    ndi.start(40000.0f);
+    const float u1 = ndi.update(20000.0f, 50.0f, kTmax);
+    // First tick: blend e^{-dt/tau} ~ 0.70 of u(t_k) + 0.30 of Psi_hat, minus the ramp Gamma v dt.
+    EXPECT_NEAR(u1, 0.7047f * 40000.0f + 0.2953f * 20000.0f - 300.0f * 50.0f * kDt, 60.0f);
+    for (int k = 0; k < 20; ++k) {
+        ndi.update(20000.0f, 50.0f, kTmax);
+    }
+    EXPECT_NEAR(ndi.output_Nm(), 20000.0f - 300.0f * 50.0f * 21 * kDt, 200.0f);
+}
+
+bcu::LawSwitch make_switch() {
+    bcu::NdiRelease ndi;
+    ndi.configure(300.0f, 0.02f, kTmax, kDt);
+    bcu::LawSwitch s;
+    s.configure(make_pi(), ndi, 0.03f);
+    return s;
+}
+
+TEST(LawSwitch, HysteresisSwitchesToNdiAtSetpointPlusHAndBackAtSetpoint) {
+    bcu::LawSwitch s = make_switch();
+    s.engage(20000.0f);
+    const float lc = 0.07f;
+    auto step = [&](float lam) { return s.update(bcu::SlipControlInput{lc, lam, 50.0f, 25000.0f, kTmax}); };
+    step(0.09f);
+    EXPECT_EQ(s.law(), bcu::ActiveLaw::kPiLaw);
+    step(0.0999f);
+    EXPECT_EQ(s.law(), bcu::ActiveLaw::kPiLaw);
+    step(0.10f);
+    EXPECT_EQ(s.law(), bcu::ActiveLaw::kNdiLaw);
+    step(0.08f);
+    EXPECT_EQ(s.law(), bcu::ActiveLaw::kNdiLaw);   // inside the hysteresis band: stays
+    step(0.0701f);
+    EXPECT_EQ(s.law(), bcu::ActiveLaw::kNdiLaw);
+    step(0.07f);
+    EXPECT_EQ(s.law(), bcu::ActiveLaw::kPiLaw);
+}
+
+TEST(LawSwitch, CommandedTorqueIsContinuousAtEachSwitch) {
+    bcu::LawSwitch s = make_switch();
+    s.engage(30000.0f);
+    const float lc = 0.07f, v = 50.0f, psi = 28000.0f;
+    float prev = s.output_Nm();
+    // Ramp the slip through the band and back; at a switch the jump is bounded by one tick of the incoming law.
+    const float seq[] = {0.06f, 0.08f, 0.095f, 0.10f, 0.105f, 0.09f, 0.075f, 0.07f, 0.065f};
+    bcu::ActiveLaw prev_law = s.law();
+    for (float lam : seq) {
+        const float u = s.update(bcu::SlipControlInput{lc, lam, v, psi, kTmax});
+        if (s.law() != prev_law) {
+            const float pi_tick_bound = 0.5f * kAlpha * (kGamma0 + kJ * v / kR * kAlpha) * 0.05f * kDt +
+                                        kJ * v / kR * kAlpha * 0.05f;
+            const float ndi_tick_bound = 0.3f * std::fabs(psi - prev) + 300.0f * v * kDt;
+            EXPECT_LE(std::fabs(u - prev), std::max(pi_tick_bound, ndi_tick_bound) + 1.0f) << lam;
+        }
+        prev_law = s.law();
+        prev = u;
+    }
+}
+
+}  // namespace
