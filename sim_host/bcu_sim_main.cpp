@@ -2,6 +2,7 @@
 // Runs one scenario with the BCU firmware in the loop and writes summary.json, trace.csv and plots.
 // Exit status: 0 run completed, 1 run failed (link broke, v_end not reached), 2 bad command line or scenario.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -117,7 +118,10 @@ int main(int argc, char** argv) {
     }
     std::cout << "  outputs in " << out_dir << "/\n";
     if (plots) {
-        const std::string cmd = std::string("python3 \"") + BCU_SOURCE_DIR + "/tools/plot_run.py\" \"" + out_dir + "\"";
+        // Debian's interpreter carries python3-matplotlib; a user's own python3 on PATH may not.
+        const char* py = (::access("/usr/bin/python3", X_OK) == 0) ? "/usr/bin/python3" : "python3";
+        const std::string cmd = std::string(py) + " \"" + BCU_SOURCE_DIR + "/tools/plot_run.py\" \"" + out_dir + "\"";
+        std::cout << std::flush;
         if (std::system(cmd.c_str()) != 0) {
             std::cerr << "bcu_sim: plots not written (needs python3-matplotlib; use --no-plots to skip)\n";
         }

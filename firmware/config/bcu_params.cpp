@@ -28,7 +28,7 @@ BcuParams default_params() {
     p.ndi_transition_tau_s = 0.02f;
     p.hysteresis_slip = 0.03f;
     p.slip_setpoint = 0.07f;
-    p.setpoint_ramp_s = 0.3f;
+    p.setpoint_tau_s = 0.3f;
     p.antiskid_cutout_mps = 10.0f;
     return p;
 }

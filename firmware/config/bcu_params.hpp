@@ -42,7 +42,7 @@ struct BcuParams {
     Real hysteresis_slip;             // 0.03: h_lambda (paper)
     // --- Setpoint ---
     Real slip_setpoint;               // configured slip setpoint lambda_c
-    Real setpoint_ramp_s;             // setpoint ramp from 0 at brake onset (prototype finding 1)
+    Real setpoint_tau_s;              // time constant of the setpoint approach at brake onset (finding 1)
     Real antiskid_cutout_mps;         // 10: below this, open-loop pedal braking (paper section 5.2)
 };
 

@@ -21,11 +21,12 @@ bool BcuCore::configure(const BcuParams& p) {
         w.observer.configure(p_.eso_l1_1_s, p_.eso_l2_over_j_1_s2, p_.wheel_inertia_kgm2, p_.tick_s);
         w.control.configure(pi, ndi, p_.hysteresis_slip);
         w.torque_cmd_Nm = 0.0f;
+        w.torque_applied_Nm = 0.0f;
         w.slip_hat = 0.0f;
         w.law = ActiveLaw::kOff;
     }
     speed_.configure(p_.tick_s, p_.rolling_radius_m, p_.kd_window_s, p_.speed_est_min_mps);
-    setpoint_.configure(p_.slip_setpoint, p_.setpoint_ramp_s, p_.tick_s);
+    setpoint_.configure(p_.slip_setpoint, p_.setpoint_tau_s, p_.tick_s);
     return ok;
 }
 
@@ -37,9 +38,9 @@ Real BcuCore::fastest_wheel_speed_mps() const {
     return fastest_rad_s * p_.rolling_radius_m;
 }
 
-void BcuCore::start_braking() {
+void BcuCore::start_braking(const Real sum_omega_rad_s) {
     braking_ = true;
-    speed_.start_braking();
+    speed_.start_braking(sum_omega_rad_s);
     setpoint_.start();
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         wheel_[i].control.engage(0.0f);
@@ -58,27 +59,33 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     // Sensing and grip-moment observation (eq. 41), driven by the measured brake pressure times the nominal
     // brake gain: the applied torque, not the command, which the servo-valve lags (prototype finding 3).
     Real sum_psi_Nm = 0.0f;
+    Real sum_torque_Nm = 0.0f;
+    Real sum_omega_rad_s = 0.0f;
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         const WheelInput& wi = in.wheel[i];
         const Real omega = w.speedometer.update(wi.tooth_count, wi.last_edge_time_us, in.time_us);
         const Real p_Pa = clamp(finite_or(wi.pressure_Pa, 0.0f), 0.0f, p_.pressure_max_Pa * 1.25f);
-        w.observer.update(p_Pa * p_.brake_gain_Nm_per_Pa, omega);
+        const Real torque_Nm = p_Pa * p_.brake_gain_Nm_per_Pa;
+        w.torque_applied_Nm = torque_Nm;
+        w.observer.update(torque_Nm, omega);
         sum_psi_Nm += w.observer.psi_hat_Nm();
+        sum_torque_Nm += torque_Nm;
+        sum_omega_rad_s += omega;
     }
 
     // Aircraft speed (eqs. 43-46).
     const bool brake_request = in.brake_enable && in.weight_on_wheels;
     const Real fastest_mps = fastest_wheel_speed_mps();
     if (brake_request && !braking_) {
-        start_braking();
+        start_braking(sum_omega_rad_s);
     } else if (!brake_request && braking_) {
         braking_ = false;
     } else {
         // no transition
     }
     if (braking_) {
-        speed_.update_braking(sum_psi_Nm, mass_kg_, fastest_mps);
+        speed_.update_braking(sum_torque_Nm, sum_omega_rad_s, p_.wheel_inertia_kgm2, mass_kg_, fastest_mps);
     } else {
         speed_.update_free_rolling(fastest_mps);
     }

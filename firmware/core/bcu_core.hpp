@@ -21,6 +21,7 @@ struct WheelChannel {
     GripObserver observer;
     LawSwitch control;
     Real torque_cmd_Nm;
+    Real torque_applied_Nm;   // measured pressure x nominal brake gain
     Real slip_hat;
     ActiveLaw law;
 };
@@ -34,7 +35,7 @@ public:
     const BcuParams& params() const { return p_; }
 
 private:
-    void start_braking();
+    void start_braking(Real sum_omega_rad_s);
     Real fastest_wheel_speed_mps() const;
     void write_output(BcuOutput& out) const;
 

@@ -1,6 +1,7 @@
-// Slip setpoint lambda_c. At brake onset it ramps from 0 to the configured value so that the PI meets the
-// slip dynamics in the fast, stable region rather than driving a cold integrator through the peak
-// (prototype finding 1: a step setpoint from u = 0 falls into a relaxation cycle).
+// Slip setpoint lambda_c. At brake onset it approaches the configured value as a first-order response
+// lambda_c (1 - e^{-t/tau}): fast where the friction curve is steep and the slip dynamics stable and fast, slow
+// near the peak where the loop is slowest (eq. 10) and an overshoot would cross into the unstable region.
+// A step from u = 0 falls into a relaxation cycle (prototype finding 1).
 #ifndef BCU_SUPERVISOR_SLIP_SETPOINT_HPP
 #define BCU_SUPERVISOR_SLIP_SETPOINT_HPP
 
@@ -11,14 +12,14 @@ namespace bcu {
 class SlipSetpoint {
 public:
     SlipSetpoint() = default;
-    void configure(Real setpoint, Real ramp_s, Real dt_s);
+    void configure(Real setpoint, Real tau_s, Real dt_s);
     void start();
     Real update();
     Real value() const { return value_; }
 
 private:
     Real target_{0.07f};
-    Real step_per_tick_{0.0016f};
+    Real approach_per_tick_{0.05f};   // dt / tau
     Real value_{0.0f};
 };
 

@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""Plots of one bcu_sim run in the style of the paper's Figures 9 and 10.
+
+usage: plot_run.py RUN_DIR [--wheel N]
+Reads RUN_DIR/trace.csv, writes RUN_DIR/speeds.png (aircraft and wheel speeds), slip.png (setpoint, true and
+estimated slip, active law), aircraft_speed.png (true and estimated aircraft speed) and grip_moment.png
+(true and estimated grip moment).
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def load(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    head, data = rows[0], rows[1:]
+    cols = {h: [] for h in head}
+    for r in data:
+        for h, v in zip(head, r):
+            cols[h].append(float(v))
+    return cols
+
+
+def main(argv):
+    if len(argv) < 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    run = argv[1]
+    wheel = int(argv[argv.index("--wheel") + 1]) if "--wheel" in argv else 0
+    c = load(os.path.join(run, "trace.csv"))
+    w = "w%d_" % wheel
+    if w + "slip_true" not in c:
+        print("plot_run.py: no wheel %d in trace" % wheel, file=sys.stderr)
+        return 2
+    t = c["time_s"]
+    name = os.path.basename(os.path.normpath(run))
+    r = 0.55
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(t, c["v_true_mps"], label="aircraft speed v (true)")
+    ax.plot(t, [x * r for x in c[w + "omega_true_rad_s"]], label="wheel speed r·ω (true, wheel %d)" % wheel)
+    ax.plot(t, [x * r for x in c[w + "omega_meas_rad_s"]], "--", lw=0.8, label="r·ω_m (speedometer)")
+    ax.set_xlabel("time [s]"); ax.set_ylabel("speed [m/s]"); ax.grid(True); ax.legend()
+    ax.set_title("%s: aircraft and wheel speeds (cf. Fig. 9a)" % name)
+    fig.tight_layout(); fig.savefig(os.path.join(run, "speeds.png"), dpi=110); plt.close(fig)
+
+    fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 5), sharex=True, gridspec_kw={"height_ratios": [4, 1]})
+    ax.plot(t, c[w + "slip_setpoint"], "k--", label="setpoint λc")
+    ax.plot(t, c[w + "slip_true"], label="realised slip λ")
+    ax.plot(t, c[w + "slip_hat"], lw=0.8, label="estimated slip λ̂ (eq. 45)")
+    ax.set_ylim(0, max(0.3, min(1.0, max(c[w + "slip_true"]) * 1.1)))
+    ax.set_ylabel("slip [-]"); ax.grid(True); ax.legend(loc="upper right")
+    ax.set_title("%s: slip control and estimation (cf. Fig. 9b)" % name)
+    ax2.step(t, [1 if x == 2 else 0 for x in c[w + "law"]], where="post", color="tab:red")
+    ax2.set_ylabel("NDI"); ax2.set_xlabel("time [s]"); ax2.set_yticks([0, 1]); ax2.grid(True)
+    fig.tight_layout(); fig.savefig(os.path.join(run, "slip.png"), dpi=110); plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(t, c["v_true_mps"], label="v (true)")
+    ax.plot(t, c["v_hat_mps"], "--", label="v̂ (eq. 44)")
+    ax.set_xlabel("time [s]"); ax.set_ylabel("aircraft speed [m/s]"); ax.grid(True); ax.legend()
+    ax.set_title("%s: aircraft speed estimate (cf. Fig. 10c)" % name)
+    fig.tight_layout(); fig.savefig(os.path.join(run, "aircraft_speed.png"), dpi=110); plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(t, [x / 1000 for x in c[w + "psi_true_Nm"]], label="Ψ (true)")
+    ax.plot(t, [x / 1000 for x in c[w + "psi_hat_Nm"]], lw=0.8, label="Ψ̂ (ESO, eq. 41)")
+    ax.plot(t, [x / 1000 for x in c[w + "torque_applied_Nm"]], lw=0.8, label="brake torque applied")
+    ax.set_xlabel("time [s]"); ax.set_ylabel("moment [kNm]"); ax.grid(True); ax.legend()
+    ax.set_title("%s: grip moment (cf. Fig. 10d)" % name)
+    fig.tight_layout(); fig.savefig(os.path.join(run, "grip_moment.png"), dpi=110); plt.close(fig)
+    print("  plots: speeds.png slip.png aircraft_speed.png grip_moment.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
