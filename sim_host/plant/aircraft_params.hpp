@@ -1,0 +1,111 @@
+// Every physical parameter of the plant simulator, in one place, each with its unit, value and reason.
+// Sources: [paper] aircraft_braking_control_laws.md, [ds] data_sheet.md (section number given), [est] our estimate,
+// [cal] calibrated here so that the peak-hold stopping distances match the paper's Table 1 (see friction).
+#ifndef SIM_PLANT_AIRCRAFT_PARAMS_HPP
+#define SIM_PLANT_AIRCRAFT_PARAMS_HPP
+
+namespace sim {
+namespace params {
+
+constexpr double kGravity_mps2 = 9.80665;  // standard gravity
+constexpr double kPi = 3.14159265358979323846;
+
+// ---------------------------------------------------------------- integration (see single_wheel_model.cpp)
+constexpr double kTick_s = 0.007;          // [paper] BCU sample time Ts (eq. 12 context)
+constexpr int kWheelSubsteps = 28;         // wheel sub-step 7 ms / 28 = 0.25 ms; fastest used pole at 10 m/s is
+                                           // r*gamma0/(J v) ~ 1.5e3 1/s (h*p ~ 0.4); L-stable ROS2 covers the rest
+constexpr int kAirframeSubsteps = 2;       // airframe RK4 step 3.5 ms; fastest airframe pole ~ 30 1/s (h*p ~ 0.1)
+constexpr double kSlipSpeedFloor_mps = 0.1;  // eq. 4 denominator regularisation: lambda = (v - r w) / max(v, 0.1)
+
+// ---------------------------------------------------------------- wheel, tyre and brake (one braked wheel)
+constexpr double kWheelInertia_kgm2 = 40.0;     // [ds 2] J = 25-45 kg m^2 per main wheel (wheel + tyre + brake)
+constexpr double kRollingRadius_m = 0.55;       // [ds 1] r of the paper's gamma fit; effective radius at static load
+constexpr double kBrakeGain_NmPerPa = 3.0e-3;   // K_b: 60 kNm at 20 MPa, [ds 2] max brake torque 50-70 kNm
+constexpr double kTeethPerRev = 100.0;          // [paper] N = 100 (eq. 12)
+
+// ---------------------------------------------------------------- servo-valve (eq. 11) and pressure limits
+constexpr double kValveOmega0_rad_s = 30.0;     // [paper] eq. 11 natural frequency
+constexpr double kValveDamping = 0.6;           // [paper] eq. 11 damping ratio
+constexpr double kPressureMin_Pa = 0.0;         // return pressure; a brake cannot pull
+constexpr double kPressureMax_Pa = 20.0e6;      // [ds 2] ~2900 psi normal circuit: 20 MPa
+constexpr double kTransducerFullScale_Pa = 25.0e6;  // 12-bit transducer range 0..25 MPa (headroom over 20 MPa)
+constexpr int kTransducerBits = 12;             // 4096 codes, LSB = 25 MPa / 4095 = 6.1 kPa
+
+// ---------------------------------------------------------------- single wheel (quarter-aircraft) model
+constexpr double kSingleWheelDrag_Ns2pm2 = 1.75;  // k_d: a quarter of the aircraft's ~7 N s^2/m^2 [ds 2]
+
+// ---------------------------------------------------------------- friction (Burckhardt, see friction.cpp)
+constexpr double kFrictionRefSpeed_mps = 70.0;  // speed at which the dry curve is the nominal (gamma-fit) curve: the
+                                                // paper's brake-onset speed v1 = 70 m/s
+constexpr double kFrictionSpeedFloor_mps = 10.0;  // speed dependence frozen below 10 m/s (antiskid cut-out range)
+// Dry: c1, c2, c3 from [ds 1]; gives lambda_opt ~ 0.10, mu_max ~ 0.41, gamma0 ~ 1.11e6, gamma1 ~ 1.49e7 Nm at
+// r = 0.55 m, Fz = 160 kN (eq. 24). Speed dependence exp(c4 (v_ref - v)) (Burckhardt's e^(-c4 v), [ds 3]).
+constexpr double kDryC1 = 0.42;
+constexpr double kDryC2 = 62.0;
+constexpr double kDryC3 = 0.05;
+constexpr double kDryC4_s_per_m = 0.0141;   // [cal] 535 m peak-hold dry stop 70->10 m/s; mu_max 0.41 @70, 0.96 @10
+// Car curves [ds 3] scaled to an aircraft tyre at ~200 psi: slip axis by the dry peak-slip ratio
+// 0.10 / 0.17 (car dry asphalt 1.2801/23.99/0.52 peaks at lambda = 0.17).
+constexpr double kCarToAircraftSlipScale = 0.10 / 0.17;
+// Wet shape: car wet asphalt 0.857 / 33.82 / 0.347 [ds 3], slip-scaled, normalised to peak 1 and multiplied by the
+// CS 25.109(c)(1) mu_max(V) polynomial (200 psi) [ds 3].
+constexpr double kWetC1 = 0.857;
+constexpr double kWetC2 = 33.82;
+constexpr double kWetC3 = 0.347;
+constexpr double kVeryWetFactor = 0.70;    // [cal] very wet = 0.70 x certification wet mu_max: the 1000 m dry(220 m)
+                                           // ->very-wet stop; ~ 40 % longer stops than wet, as [ds 3] SAFO 15009
+// Snow: car snow 0.1946 / 94.13 / 0.0646 [ds 3] slip-scaled, peak scaled to 0.15 (airplane braking coefficient
+// "medium", compacted snow [est]); no speed dependence (no hydrodynamic film).
+constexpr double kSnowC1 = 0.1946;
+constexpr double kSnowC2 = 94.13;
+constexpr double kSnowC3 = 0.0646;
+constexpr double kSnowPeakMu = 0.15;
+// Ice: car ice 0.05 / 306.4 / 0 [ds 3] slip-scaled; c3 = 0.01 [est] added so that a locked wheel loses grip and
+// the curve has a peak (lambda_opt ~ 0.019, mu_max ~ 0.049, "poor").
+constexpr double kIceC1 = 0.05;
+constexpr double kIceC2 = 306.4;
+constexpr double kIceC3 = 0.01;
+
+// ---------------------------------------------------------------- A320-class airframe
+constexpr double kDesignMass_kg = 64500.0;  // [ds 2] max landing mass class; gear springs are sized at this mass
+constexpr double kIxx_kgm2 = 0.96e6;        // [ds 2] roll inertia (JSBSim A320)
+constexpr double kIyy_kgm2 = 2.5e6;         // [ds 2] pitch inertia (JSBSim A320)
+constexpr double kIzz_kgm2 = 1.9e6;         // [ds 2] yaw inertia (JSBSim A320)
+constexpr double kCgHeight_m = 3.2;         // [ds 2] CG height 3.0-3.4 m at static load, design mass
+constexpr double kDrag_Ns2pm2 = 7.0;        // [ds 2] ground-roll k_d 6-8 N s^2/m^2: 34 kN at 70 m/s
+constexpr double kLift_Ns2pm2 = 5.0;        // [est] spoilers out: C_L ~ 0.07 on S = 122.6 m^2 -> 24.5 kN at 70 m/s
+constexpr double kNoseRollingResistance = 0.015;  // [est] unbraked radial aircraft tyre rolling resistance
+
+// Gear geometry (body axes: x forward of CG, y to the right).
+constexpr double kNoseGearX_m = 11.2;       // [ds 2] nose gear ahead of CG (JSBSim A320)
+constexpr double kMainGearX_m = -1.3;       // [ds 2] mains aft of CG -> 1.3 / 12.5 = 10.4 % static nose load
+constexpr double kMainGearY_m = 7.59 / 2.0; // [ds 2] main track 7.59 m
+constexpr double kMainAxleHalfSpacing_m = 0.46;  // [est] twin wheels ~0.92 m apart on each main axle
+
+// Tyres (linear vertical springs, no tension).
+constexpr double kMainTyreStiffness_Npm = 2.0e6;  // [ds 2] 1.5-2.5 MN/m per main tyre (46x17R20)
+constexpr double kNoseTyreStiffness_Npm = 1.2e6;  // [est] per nose tyre (30x8.8R15, smaller than the main tyre)
+constexpr int kMainTyresPerGear = 2;
+constexpr int kNoseTyres = 2;                     // lumped as one unbraked wheel
+constexpr double kRadiusPerDeflection = 1.0 / 3.0;  // [est] radial tyre: effective radius drops ~1/3 of deflection
+
+// Shock absorbers: polytropic air spring F = F_pre (L / (L - s))^n sized so that at the design mass the static stroke
+// is s_st and the local stiffness n F / (L - s) equals the data-sheet linear stiffness; linear damping.
+constexpr double kPolytropicExponent = 1.25;  // [est] dynamic polytropic range 1.1-1.4; 1.25 = x * sqrt(sqrt(x))
+constexpr double kMainStrutStiffness_Npm = 0.94e6;  // [ds 2] JSBSim A320 main strut k (per gear)
+constexpr double kMainStrutDamping_Nspm = 0.24e6;   // [ds 2] JSBSim A320 main strut c
+constexpr double kMainStaticStroke_m = 0.25;        // [est] about half of a ~0.47 m main stroke
+constexpr double kMainMaxStroke_m = 0.47;           // [est] bottoming stroke
+constexpr double kNoseStrutStiffness_Npm = 0.49e6;  // [ds 2] JSBSim A320 nose strut k
+constexpr double kNoseStrutDamping_Nspm = 0.15e6;   // [ds 2] JSBSim A320 nose strut c
+constexpr double kNoseStaticStroke_m = 0.20;        // [est] about half of a ~0.4 m nose stroke
+constexpr double kNoseMaxStroke_m = 0.40;           // [est]
+
+// Lateral tyre force: F_y = -C * alpha * F_z, limited with F_x by the friction circle.
+constexpr double kCorneringPerLoad_per_rad = 6.0;  // [est] cornering stiffness ~6 F_z per rad for aircraft tyres
+constexpr double kLateralSpeedFloor_mps = 1.0;     // slip-angle regularisation alpha = v_y / max(|v_x|, 1)
+
+}  // namespace params
+}  // namespace sim
+
+#endif  // SIM_PLANT_AIRCRAFT_PARAMS_HPP

@@ -1,0 +1,196 @@
+#include "plant/braked_wheel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "plant/aircraft_params.hpp"
+
+namespace sim {
+
+namespace {
+// ROS2 (Verwer et al. 1999), 2nd order, L-stable: the stiff tyre pole r gamma / (J v) of eq. 10 grows without
+// bound as v -> 0, so the wheel integrator must stay stable for h * p >> 1 (RK4 fails for h * p > 2.8).
+const double kRosGamma = 1.0 + 1.0 / std::sqrt(2.0);
+constexpr double kTeethPerRad = params::kTeethPerRev / (2.0 * params::kPi);
+
+ServoValve::Mode valve_mode(WheelFaults::Valve v) {
+    switch (v) {
+        case WheelFaults::Valve::kStuck:
+            return ServoValve::Mode::kStuck;
+        case WheelFaults::Valve::kSlow:
+            return ServoValve::Mode::kSlow;
+        case WheelFaults::Valve::kOk:
+        default:
+            return ServoValve::Mode::kOk;
+    }
+}
+
+PressureTransducer::Mode transducer_mode(WheelFaults::Transducer t) {
+    switch (t) {
+        case WheelFaults::Transducer::kFailedLow:
+            return PressureTransducer::Mode::kFailedLow;
+        case WheelFaults::Transducer::kFailedHigh:
+            return PressureTransducer::Mode::kFailedHigh;
+        case WheelFaults::Transducer::kStuck:
+            return PressureTransducer::Mode::kStuck;
+        case WheelFaults::Transducer::kOk:
+        default:
+            return PressureTransducer::Mode::kOk;
+    }
+}
+}  // namespace
+
+BrakedWheel::BrakedWheel(uint32_t seed) : speedometer_(seed) {}
+
+void BrakedWheel::reset(double v_mps, double r_m, double fz_N, const Runway& runway, double x_m) {
+    runway_ = &runway;
+    v_ = v_mps;
+    omega_ = v_mps / r_m;  // free rolling, eq. 4 with lambda = 0
+    x_ = x_m;
+    condition_ = runway.condition_at(x_m);
+    curve_ = &friction_curve(condition_);
+    const FrictionPeak pk = curve_->peak(v_mps);
+    truth_ = WheelTruth{omega_, 0.0, 0.0, pk.mu, pk.slip, fz_N, r_m, 0.0, 0.0, 0.0};
+}
+
+void BrakedWheel::set_faults(const WheelFaults& faults, double config_gain_factor, double now_ns) {
+    valve_.set_fault(valve_mode(faults.valve), faults.valve_slow_factor);
+    brake_.set_gain_factors(config_gain_factor, faults.brake_gain_factor);
+    transducer_.set_fault(transducer_mode(faults.transducer));
+    speedometer_.set_fault(faults.speedometer, faults.speedometer_level, now_ns);
+}
+
+void BrakedWheel::update_surface(double x_m) {
+    const RunwayCondition c = runway_->condition_at(x_m);
+    if (c == condition_ && curve_ != nullptr) {
+        return;
+    }
+    condition_ = c;
+    curve_ = &friction_curve(c);
+    // Speed factor linear over the outer step, from the start speed and the predicted end speed.
+    const double s0 = curve_->speed_factor(in_.v0_mps);
+    const double s1 = curve_->speed_factor(std::max(in_.v0_mps + in_.dv_mps2 * step_s_, 0.0));
+    ds_ = (s1 - s0) / step_s_;
+    s0_ = s0;
+}
+
+void BrakedWheel::begin_step(const WheelStepInputs& in, const Runway& runway, int n, double h_s, double t0_ns) {
+    runway_ = &runway;
+    in_ = in;
+    h_ = h_s;
+    t0_ns_ = t0_ns;
+    step_s_ = h_s * n;
+    valve_.set_step(h_s);
+    if (in.mass_kg <= 0.0) {
+        v_ = std::max(in.v0_mps, 0.0);
+    }
+    x_ = in.x0_m;
+    curve_ = nullptr;  // force the speed-factor ramp to be rebuilt
+    update_surface(x_);
+    fx_sum_ = 0.0;
+}
+
+BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, double torque_Nm) const {
+    const double r = in_.r0_m + in_.dr_mps * t;
+    const double fz = std::max(in_.fz0_N + in_.dfz_Nps * t, 0.0);
+    const double s = speed_factor_at(t);
+    const bool coupled = in_.mass_kg > 0.0;
+    Eval e{};
+    if (peak_hold_) {
+        // Minimum-distance reference: slip held at lambda_opt, F_x = F_z mu_max(v) (the wheel row is kinematic).
+        e.slip = curve_->peak(0.0).slip;
+        e.mu = s * curve_->shape_peak();
+        e.fx_N = fz * e.mu;
+    } else {
+        const double vm = std::max(v, params::kSlipSpeedFloor_mps);
+        e.slip = (v - r * omega) / vm;  // eq. 4, regularised
+        const MuSlope ms = curve_->eval(e.slip, s);
+        e.mu = ms.mu;
+        e.fx_N = fz * ms.mu;  // eq. 3
+        const double dslip_dw = -r / vm;
+        const double dslip_dv = v > params::kSlipSpeedFloor_mps ? r * omega / (v * v) : 1.0 / vm;
+        const double dfx = fz * ms.dmu_dslip;
+        const bool held = omega <= 0.0 && r * e.fx_N <= torque_Nm;  // static brake friction holds a locked wheel
+        if (!held) {
+            e.f_w = (r * e.fx_N - torque_Nm) / params::kWheelInertia_kgm2;  // eq. 2
+            e.j_ww = r * dfx * dslip_dw / params::kWheelInertia_kgm2;
+            e.j_wv = r * dfx * dslip_dv / params::kWheelInertia_kgm2;
+        }
+        if (coupled) {
+            e.j_vw = -dfx * dslip_dw / in_.mass_kg;
+            e.j_vv = -dfx * dslip_dv / in_.mass_kg;
+        }
+    }
+    if (coupled) {
+        e.f_v = (-e.fx_N - in_.drag_Ns2pm2 * v * v) / in_.mass_kg;  // eq. 1 plus drag
+        e.j_vv -= 2.0 * in_.drag_Ns2pm2 * v / in_.mass_kg;
+    } else {
+        e.f_v = in_.dv_mps2;
+    }
+    return e;
+}
+
+void BrakedWheel::substep(int k) {
+    const double t = h_ * k;
+    const double t1 = t + h_;
+    update_surface(x_);  // a mu step happens where this wheel's contact point crosses it
+    const double torque0 = brake_.torque_Nm(valve_.pressure_Pa());
+    valve_.step();
+    const double torque1 = brake_.torque_Nm(valve_.pressure_Pa());
+
+    const Eval e0 = eval(t, omega_, v_, torque0);
+    if (k == 0) {
+        fx_first_ = e0.fx_N;
+    }
+    fx_sum_ += e0.fx_N;
+
+    // ROS2: (I - g h J) k1 = F(t, y); (I - g h J) k2 = F(t + h, y + h k1) - 2 k1; y+ = y + h (3/2 k1 + 1/2 k2).
+    const double gh = kRosGamma * h_;
+    const double a = 1.0 - gh * e0.j_ww;
+    const double b = -gh * e0.j_wv;
+    const double c = -gh * e0.j_vw;
+    const double d = 1.0 - gh * e0.j_vv;
+    const double inv_det = 1.0 / (a * d - b * c);
+    const double k1w = (d * e0.f_w - b * e0.f_v) * inv_det;
+    const double k1v = (a * e0.f_v - c * e0.f_w) * inv_det;
+    const Eval e1 = eval(t1, std::max(omega_ + h_ * k1w, 0.0), v_ + h_ * k1v, torque1);
+    const double rw = e1.f_w - 2.0 * k1w;
+    const double rv = e1.f_v - 2.0 * k1v;
+    const double k2w = (d * rw - b * rv) * inv_det;
+    const double k2v = (a * rv - c * rw) * inv_det;
+
+    double v1 = in_.mass_kg > 0.0 ? v_ + h_ * (1.5 * k1v + 0.5 * k2v) : in_.v0_mps + in_.dv_mps2 * t1;
+    v1 = std::max(v1, 0.0);  // ground friction cannot push the mass backwards
+    double w1 = omega_ + h_ * (1.5 * k1w + 0.5 * k2w);
+    if (peak_hold_) {
+        w1 = v1 * (1.0 - e0.slip) / (in_.r0_m + in_.dr_mps * t1);
+    }
+    w1 = std::max(w1, 0.0);  // a friction brake stops the wheel, it never drives it backwards
+
+    speedometer_.advance(0.5 * h_ * (omega_ + w1) * kTeethPerRad, t0_ns_ + t * 1e9, h_ * 1e9);
+    x_ += 0.5 * h_ * (v_ + v1);
+    omega_ = w1;
+    v_ = v1;
+}
+
+double BrakedWheel::end_step() {
+    const double torque = brake_.torque_Nm(valve_.pressure_Pa());
+    const Eval e = eval(step_s_, omega_, v_, torque);
+    const int n = static_cast<int>(std::lround(step_s_ / h_));
+    const double mean_fx = (fx_sum_ + 0.5 * (e.fx_N - fx_first_)) / n;  // trapezoid rule over the sub-steps
+    const double r = in_.r0_m + in_.dr_mps * step_s_;
+    const FrictionPeak pk = curve_->peak(v_);
+    truth_.omega_rad_s = omega_;
+    truth_.slip = e.slip;
+    truth_.mu = e.mu;
+    truth_.mu_peak = speed_factor_at(step_s_) * curve_->shape_peak();
+    truth_.slip_peak = pk.slip;
+    truth_.normal_load_N = std::max(in_.fz0_N + in_.dfz_Nps * step_s_, 0.0);
+    truth_.rolling_radius_m = r;
+    truth_.grip_moment_Nm = r * e.fx_N;  // eq. 6
+    truth_.pressure_Pa = valve_.pressure_Pa();
+    truth_.torque_Nm = torque;
+    return mean_fx;
+}
+
+}  // namespace sim

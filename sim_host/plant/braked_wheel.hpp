@@ -1,0 +1,97 @@
+// One braked wheel and its chain: rotation (eq. 2) with the slip of eq. 4 and the friction of eq. 3, servo-valve
+// (eq. 11), brake, pressure transducer, tooth-wheel speedometer (eq. 12) and the injected faults. Used by the single
+// wheel model (which lets the wheel integrate the mass of eq. 1 with it) and by the aircraft model (which prescribes
+// the axle speed, load and radius over one airframe step).
+#ifndef SIM_PLANT_BRAKED_WHEEL_HPP
+#define SIM_PLANT_BRAKED_WHEEL_HPP
+
+#include <cstdint>
+
+#include "plant/brake.hpp"
+#include "plant/friction.hpp"
+#include "plant/plant.hpp"
+#include "plant/pressure_transducer.hpp"
+#include "plant/runway.hpp"
+#include "plant/servo_valve.hpp"
+#include "plant/speedometer.hpp"
+
+namespace sim {
+
+// What the owner gives the wheel for one outer step of length H = n h: values at the step start and their rates.
+struct WheelStepInputs {
+    double v0_mps;        // axle longitudinal ground speed (the v of eq. 4)
+    double dv_mps2;       // its rate: prescribed ramp when mass_kg == 0, predictor only otherwise
+    double fz0_N;         // normal load F_z
+    double dfz_Nps;
+    double r0_m;          // rolling radius r
+    double dr_mps;
+    double x0_m;          // contact point along track, from the brake-onset reference point
+    double mass_kg;       // > 0: v is integrated with the wheel, m dv/dt = -F_x - k_d v^2 (eq. 1)
+    double drag_Ns2pm2;   // k_d, used only when mass_kg > 0
+};
+
+class BrakedWheel {
+public:
+    explicit BrakedWheel(uint32_t seed);
+
+    // Free rolling at ground speed v (lambda = 0).
+    void reset(double v_mps, double r_m, double fz_N, const Runway& runway, double x_m);
+    void set_command(double p_cmd_Pa) { valve_.set_command(p_cmd_Pa); }
+    void set_faults(const WheelFaults& faults, double config_gain_factor, double now_ns);
+    void set_peak_hold(bool on) { peak_hold_ = on; }
+
+    // Outer step: begin, n sub-steps of length h (wheels of one aircraft are interleaved by the caller), end.
+    void begin_step(const WheelStepInputs& in, const Runway& runway, int n, double h_s, double t0_ns);
+    void substep(int k);
+    double end_step();  // returns the mean longitudinal tyre force over the step [N] (positive = retarding)
+    void sample_transducer() { transducer_.sample(valve_.pressure_Pa()); }
+
+    double v_mps() const { return v_; }  // axle speed (the integrated v when mass_kg > 0)
+    double omega_rad_s() const { return omega_; }
+    const WheelTruth& truth() const { return truth_; }
+    ToothEdges tooth_edges() const { return speedometer_.edges(); }
+    double transducer_Pa() const { return transducer_.reading_Pa(); }
+    const ServoValve& valve() const { return valve_; }
+
+private:
+    struct Eval {
+        double f_w;      // d omega / dt
+        double f_v;      // dv / dt
+        double j_ww;     // Jacobian entries
+        double j_wv;
+        double j_vw;
+        double j_vv;
+        double fx_N;
+        double mu;
+        double slip;
+    };
+    Eval eval(double t, double omega, double v, double torque_Nm) const;
+    double speed_factor_at(double t) const { return s0_ + ds_ * t; }
+    void update_surface(double x_m);
+
+    const Runway* runway_ = nullptr;
+    const FrictionCurve* curve_ = nullptr;
+    RunwayCondition condition_ = RunwayCondition::kDry;
+    ServoValve valve_;
+    Brake brake_;
+    PressureTransducer transducer_;
+    Speedometer speedometer_;
+    bool peak_hold_ = false;
+
+    double omega_ = 0.0;
+    double v_ = 0.0;
+    double x_ = 0.0;  // contact position along track
+    WheelStepInputs in_{};
+    double h_ = 0.0;
+    double t0_ns_ = 0.0;
+    double step_s_ = 0.0;  // H
+    double s0_ = 1.0;      // speed factor at the step start and its rate (linear over the step)
+    double ds_ = 0.0;
+    double fx_sum_ = 0.0;  // trapezoid sum of F_x over the sub-steps
+    double fx_first_ = 0.0;
+    WheelTruth truth_{};
+};
+
+}  // namespace sim
+
+#endif  // SIM_PLANT_BRAKED_WHEEL_HPP

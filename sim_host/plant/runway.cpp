@@ -1,0 +1,30 @@
+#include "plant/runway.hpp"
+
+namespace sim {
+
+Runway::Runway(const std::vector<RunwaySegment>& segments) {
+    for (const RunwaySegment& s : segments) {
+        if (count_ == kMaxSegments) {
+            break;
+        }
+        segments_[static_cast<size_t>(count_++)] = s;
+    }
+    if (count_ == 0) {
+        segments_[0] = RunwaySegment{0.0, RunwayCondition::kDry};
+        count_ = 1;
+    }
+}
+
+RunwayCondition Runway::condition_at(double x_m) const {
+    RunwayCondition c = segments_[0].condition;
+    for (int i = 1; i < count_; ++i) {  // few segments: a linear scan is cheapest
+        const RunwaySegment& s = segments_[static_cast<size_t>(i)];
+        if (x_m < s.start_m) {
+            break;
+        }
+        c = s.condition;
+    }
+    return c;
+}
+
+}  // namespace sim

@@ -1,0 +1,39 @@
+// Brake servo-valve: eq. 11 second-order lag from pressure command to brake pressure, exact zero-order-hold
+// discretisation per sub-step, pressure clamped to the hydraulic limits, with the stuck and slow faults.
+#ifndef SIM_PLANT_SERVO_VALVE_HPP
+#define SIM_PLANT_SERVO_VALVE_HPP
+
+namespace sim {
+
+class ServoValve {
+public:
+    enum class Mode { kOk, kStuck, kSlow };
+
+    ServoValve();
+    // Sub-step length; recomputes the transition matrix only when it or the fault changes.
+    void set_step(double h_s);
+    void set_fault(Mode mode, double slow_factor);
+    void set_command(double p_cmd_Pa) { cmd_Pa_ = p_cmd_Pa; }
+    // One sub-step of length h (exact for a command held over the sub-step).
+    void step();
+
+    double pressure_Pa() const { return p_Pa_; }
+    double rate_Pa_s() const { return dp_Pa_s_; }
+    double command_Pa() const { return cmd_Pa_; }
+    double omega0_rad_s() const { return omega0_; }
+
+private:
+    void update_matrix();
+
+    Mode mode_ = Mode::kOk;
+    double omega0_;   // current natural frequency (nominal / slow factor when slow)
+    double h_s_ = 0.0;
+    double phi_[2][2] = {{1.0, 0.0}, {0.0, 1.0}};  // e^(A h)
+    double cmd_Pa_ = 0.0;
+    double p_Pa_ = 0.0;
+    double dp_Pa_s_ = 0.0;
+};
+
+}  // namespace sim
+
+#endif  // SIM_PLANT_SERVO_VALVE_HPP
