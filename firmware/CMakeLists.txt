@@ -15,6 +15,7 @@ add_library(bcu_firmware STATIC
   config/bcu_params.cpp
   sensing/wheel_speed_estimator.cpp
   estimation/grip_observer.cpp
+  estimation/grip_momentum.cpp
   estimation/aircraft_speed_estimator.cpp
   control/slip_pi.cpp
   control/ndi_release.cpp

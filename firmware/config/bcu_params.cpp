@@ -16,18 +16,26 @@ BcuParams default_params() {
     p.servo_zeta = 0.6f;
     p.eso_l1_1_s = 40.0f;
     p.eso_l2_over_j_1_s2 = 800.0f;
-    p.kd_window_s = 0.07f;
+    p.kd_window_s = 0.2f;
     p.speed_est_min_mps = 1.0f;
     p.gross_weight_default_kg = 64500.0f;   // A320 max landing weight class (data sheet)
     p.gross_weight_min_kg = 10000.0f;       // single-wheel equivalent masses are ~16 t
     p.gross_weight_max_kg = 90000.0f;       // above the A320 family maximum take-off weight
-    p.pi_alpha_1_s = 14.0f;
+    p.pi_alpha_1_s = 10.0f;
     p.gamma0_Nm = 1.11e6f;
     p.gamma1_Nm = 1.48e7f;
     p.ndi_gamma_Nm_per_m = 300.0f;
     p.ndi_transition_tau_s = 0.02f;
+    p.ndi_dump_slip = 0.4f;
     p.hysteresis_slip = 0.03f;
+    p.hysteresis_ratio = 0.4f;
     p.slip_setpoint = 0.07f;
+    p.setpoint_creep_per_s = 0.01f;
+    p.setpoint_backoff = 0.7f;
+    p.setpoint_min = 0.005f;
+    p.setpoint_max = 0.12f;
+    p.setpoint_ceiling_ratio = 0.95f;
+    p.setpoint_ceiling_relax_per_s = 0.005f;
     p.setpoint_tau_s = 0.3f;
     p.antiskid_cutout_mps = 10.0f;
     return p;
@@ -46,6 +54,9 @@ bool params_valid(const BcuParams& p) {
     ok = ok && (p.ndi_gamma_Nm_per_m > 0.0f) && (p.ndi_transition_tau_s > 0.0f);
     ok = ok && (p.hysteresis_slip > 0.0f) && (p.slip_setpoint > 0.0f);
     ok = ok && ((p.slip_setpoint + p.hysteresis_slip) < 0.5f);
+    ok = ok && (p.setpoint_min > 0.0f) && (p.setpoint_min <= p.slip_setpoint) && (p.slip_setpoint <= p.setpoint_max);
+    ok = ok && (p.setpoint_max < 0.5f) && (p.setpoint_backoff > 0.0f) && (p.setpoint_backoff <= 1.0f);
+    ok = ok && (p.setpoint_creep_per_s >= 0.0f) && (p.hysteresis_ratio > 0.0f) && (p.setpoint_tau_s > 0.0f);
     ok = ok && (p.gross_weight_min_kg > 0.0f) && (p.gross_weight_min_kg < p.gross_weight_max_kg);
     return ok;
 }

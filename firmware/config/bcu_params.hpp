@@ -38,11 +38,19 @@ struct BcuParams {
     // --- NDI release (eqs. 37, 39) ---
     Real ndi_gamma_Nm_per_m;          // Gamma of K(v) = Gamma v [Nm / (m/s) / s]; see control/DESIGN.md
     Real ndi_transition_tau_s;        // time constant of the eq. 39 transition operator T(u(t_k), Psi_hat)
+    Real ndi_dump_slip;               // past this slip the NDI dumps the brake (control/ndi_release.hpp)
     // --- Switching (section 3.3) ---
-    Real hysteresis_slip;             // 0.03: h_lambda (paper)
-    // --- Setpoint ---
-    Real slip_setpoint;               // configured slip setpoint lambda_c
+    Real hysteresis_slip;             // 0.03: h_lambda (paper), the value at large setpoints
+    Real hysteresis_ratio;            // h_lambda = min(hysteresis_slip, ratio * lambda_c)
+    // --- Setpoint (supervisor/slip_setpoint.hpp: creep and back off) ---
+    Real slip_setpoint;               // initial slip setpoint lambda_c0
     Real setpoint_tau_s;              // time constant of the setpoint approach at brake onset (finding 1)
+    Real setpoint_creep_per_s;        // creep rate towards the peak while the PI holds the wheel
+    Real setpoint_backoff;            // lambda_c multiplied by this at each skid
+    Real setpoint_min;                // floor (ice peak ~0.015)
+    Real setpoint_max;                // ceiling (dry peak ~0.10 plus margin)
+    Real setpoint_ceiling_ratio;      // after a skid at lambda_s the creep stops at ratio * lambda_s ...
+    Real setpoint_ceiling_relax_per_s;// ... and that ceiling relaxes upward at this rate
     Real antiskid_cutout_mps;         // 10: below this, open-loop pedal braking (paper section 5.2)
 };
 

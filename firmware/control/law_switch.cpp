@@ -2,10 +2,9 @@
 
 namespace bcu {
 
-void LawSwitch::configure(const SlipPi& pi_template, const NdiRelease& ndi_template, const Real hysteresis_slip) {
+void LawSwitch::configure(const SlipPi& pi_template, const NdiRelease& ndi_template) {
     pi_ = pi_template;
     ndi_ = ndi_template;
-    hysteresis_slip_ = clamp(hysteresis_slip, 0.0f, 0.5f);
     engage(0.0f);
 }
 
@@ -16,7 +15,8 @@ void LawSwitch::engage(const Real torque_now_Nm) {
 }
 
 Real LawSwitch::update(const SlipControlInput& in) {
-    if ((law_ == ActiveLaw::kPiLaw) && (in.slip_hat >= (in.slip_setpoint + hysteresis_slip_))) {
+    const Real h = clamp(in.hysteresis_slip, 0.0f, 0.5f);
+    if ((law_ == ActiveLaw::kPiLaw) && (in.slip_hat >= (in.slip_setpoint + h))) {
         law_ = ActiveLaw::kNdiLaw;
         ndi_.start(u_Nm_);
     } else if ((law_ == ActiveLaw::kNdiLaw) && (in.slip_hat <= in.slip_setpoint)) {
@@ -26,7 +26,7 @@ Real LawSwitch::update(const SlipControlInput& in) {
         // stay in the current law
     }
     if (law_ == ActiveLaw::kNdiLaw) {
-        u_Nm_ = ndi_.update(in.psi_hat_Nm, in.speed_mps, in.torque_limit_Nm);
+        u_Nm_ = ndi_.update(in.psi_hat_Nm, in.speed_mps, in.torque_limit_Nm, in.slip_hat);
     } else {
         u_Nm_ = pi_.update(in.slip_setpoint, in.slip_hat, in.speed_mps, in.torque_limit_Nm);
     }

@@ -17,12 +17,13 @@ struct SlipControlInput {
     Real speed_mps;     // aircraft-speed estimate, for the scheduling of eqs. 23, 27, 37
     Real psi_hat_Nm;
     Real torque_limit_Nm;   // demanded torque: the slip controller limits it, never exceeds it
+    Real hysteresis_slip;   // h_lambda of section 3.3 (the setpoint supervisor scales it with lambda_c)
 };
 
 class LawSwitch {
 public:
     LawSwitch() = default;
-    void configure(const SlipPi& pi_template, const NdiRelease& ndi_template, Real hysteresis_slip);
+    void configure(const SlipPi& pi_template, const NdiRelease& ndi_template);
     // Hands the wheel to the slip controller, continuing from the torque commanded now (bumpless).
     void engage(Real torque_now_Nm);
     Real update(const SlipControlInput& in);
@@ -33,7 +34,6 @@ public:
 private:
     SlipPi pi_{};
     NdiRelease ndi_{};
-    Real hysteresis_slip_{0.03f};
     ActiveLaw law_{ActiveLaw::kPiLaw};
     Real u_Nm_{0.0f};
 };

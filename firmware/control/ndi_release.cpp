@@ -6,8 +6,9 @@ namespace {
 constexpr Real kElapsedMax_s = 10.0f;   // the ramp term saturates the command long before this
 }
 
-void NdiRelease::configure(const Real gamma_Nm_per_m, const Real transition_tau_s, const Real torque_max_Nm,
-                           const Real dt_s) {
+void NdiRelease::configure(const Real gamma_Nm_per_m, const Real transition_tau_s, const Real dump_slip,
+                           const Real torque_max_Nm, const Real dt_s) {
+    dump_slip_ = clamp(dump_slip, 0.05f, 1.0f);
     gamma_Nm_per_m_ = clamp(gamma_Nm_per_m, 0.0f, 1.0e6f);
     dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
     torque_max_Nm_ = clamp(torque_max_Nm, 0.0f, 1.0e6f);
@@ -24,16 +25,19 @@ void NdiRelease::start(const Real torque_at_switch_Nm) {
     blend_ = 1.0f;
     elapsed_s_ = 0.0f;
     u_Nm_ = u_k_Nm_;
+    dumped_ = false;
 }
 
-Real NdiRelease::update(const Real psi_hat_Nm, const Real speed_mps, const Real torque_limit_Nm) {
+Real NdiRelease::update(const Real psi_hat_Nm, const Real speed_mps, const Real torque_limit_Nm,
+                        const Real slip_hat) {
+    dumped_ = dumped_ || !(slip_hat < dump_slip_);
     const Real u_max = clamp(torque_limit_Nm, 0.0f, torque_max_Nm_);
     elapsed_s_ = min_of(elapsed_s_ + dt_s_, kElapsedMax_s);
     blend_ *= blend_decay_;
     const Real psi = clamp(psi_hat_Nm, -torque_max_Nm_, torque_max_Nm_);
     const Real transition_Nm = (blend_ * u_k_Nm_) + ((1.0f - blend_) * psi);
     const Real k_Nm_per_s = gamma_Nm_per_m_ * clamp(speed_mps, 0.0f, 150.0f);   // K(v) = Gamma v (eq. 37)
-    u_Nm_ = clamp(transition_Nm - (k_Nm_per_s * elapsed_s_), 0.0f, u_max);
+    u_Nm_ = dumped_ ? 0.0f : clamp(transition_Nm - (k_Nm_per_s * elapsed_s_), 0.0f, u_max);
     return u_Nm_;
 }
 

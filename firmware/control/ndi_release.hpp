@@ -10,11 +10,16 @@ namespace bcu {
 class NdiRelease {
 public:
     NdiRelease() = default;
-    // gamma_Nm_per_m: Gamma [Nm / (m/s) / s]; transition_tau_s: time constant of T(c, s).
-    void configure(Real gamma_Nm_per_m, Real transition_tau_s, Real torque_max_Nm, Real dt_s);
+    // gamma_Nm_per_m: Gamma [Nm / (m/s) / s]; transition_tau_s: time constant of T(c, s); dump_slip: see update.
+    void configure(Real gamma_Nm_per_m, Real transition_tau_s, Real dump_slip, Real torque_max_Nm, Real dt_s);
     void start(Real torque_at_switch_Nm);
     // u = T(u(t_k), Psi_hat) - Gamma v (t - t_k)   (eq. 39)
-    Real update(Real psi_hat_Nm, Real speed_mps, Real torque_limit_Nm);
+    // Eq. 39 rests on |Psi_hat - Psi| staying bounded (eq. 30). A wheel spinning down towards lock breaks that
+    // premise: no tooth edges arrive and the brake holds it still, so the ESO's Psi_hat converges to the brake
+    // torque itself (prototype finding 4) and the law would hold the lock. Past dump_slip the command is dumped
+    // to 0 and stays there for the rest of this NDI interval (the PI takes over from 0 at lambda_c: continuous).
+    Real update(Real psi_hat_Nm, Real speed_mps, Real torque_limit_Nm, Real slip_hat);
+    bool dumped() const { return dumped_; }
     Real elapsed_s() const { return elapsed_s_; }
     Real output_Nm() const { return u_Nm_; }
 
@@ -27,6 +32,8 @@ private:
     Real blend_{1.0f};             // weight of u(t_k) in T(c, s) = blend c + (1 - blend) s
     Real elapsed_s_{0.0f};
     Real u_Nm_{0.0f};
+    Real dump_slip_{0.4f};
+    bool dumped_{false};
 };
 
 }  // namespace bcu

@@ -2,6 +2,13 @@
 
 namespace bcu {
 
+namespace {
+// Grip moments are trusted for the speed estimate only below this slip (a wheel past it is skidding toward lock),
+// and the trusted value is filtered over 50 ms (a few tooth-quantisation periods of J d omega / dt).
+constexpr Real kSkidSlip = 0.3f;
+constexpr Real kGripTrustTau_s = 0.05f;
+}  // namespace
+
 bool BcuCore::configure(const BcuParams& p) {
     const bool ok = params_valid(p);
     p_ = ok ? p : default_params();
@@ -14,19 +21,25 @@ bool BcuCore::configure(const BcuParams& p) {
     pi.configure(p_.pi_alpha_1_s, p_.gamma0_Nm, p_.gamma1_Nm, p_.wheel_inertia_kgm2, p_.rolling_radius_m,
                  torque_max_Nm_, p_.tick_s);
     NdiRelease ndi{};
-    ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, torque_max_Nm_, p_.tick_s);
+    ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, p_.ndi_dump_slip, torque_max_Nm_, p_.tick_s);
+    const SlipSetpointConfig sp{p_.slip_setpoint,      p_.setpoint_tau_s,         p_.setpoint_creep_per_s,
+                                p_.setpoint_backoff,   p_.setpoint_min,           p_.setpoint_max,
+                                p_.hysteresis_slip,    p_.hysteresis_ratio,       p_.setpoint_ceiling_ratio,
+                                p_.setpoint_ceiling_relax_per_s};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         WheelChannel& w = wheel_[i];
         w.speedometer.configure(p_.teeth_per_rev, p_.wheel_speed_max_rad_s);
         w.observer.configure(p_.eso_l1_1_s, p_.eso_l2_over_j_1_s2, p_.wheel_inertia_kgm2, p_.tick_s);
-        w.control.configure(pi, ndi, p_.hysteresis_slip);
+        w.momentum.configure(p_.wheel_inertia_kgm2, p_.tick_s, 2.0f * torque_max_Nm_, kGripTrustTau_s);
+        w.control.configure(pi, ndi);
+        w.setpoint.configure(sp, p_.tick_s);
+        w.skid_pending = false;
         w.torque_cmd_Nm = 0.0f;
         w.torque_applied_Nm = 0.0f;
         w.slip_hat = 0.0f;
         w.law = ActiveLaw::kOff;
     }
     speed_.configure(p_.tick_s, p_.rolling_radius_m, p_.kd_window_s, p_.speed_est_min_mps);
-    setpoint_.configure(p_.slip_setpoint, p_.setpoint_tau_s, p_.tick_s);
     return ok;
 }
 
@@ -38,12 +51,14 @@ Real BcuCore::fastest_wheel_speed_mps() const {
     return fastest_rad_s * p_.rolling_radius_m;
 }
 
-void BcuCore::start_braking(const Real sum_omega_rad_s) {
+void BcuCore::start_braking() {
     braking_ = true;
-    speed_.start_braking(sum_omega_rad_s);
-    setpoint_.start();
+    speed_.start_braking();
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         wheel_[i].control.engage(0.0f);
+        wheel_[i].setpoint.start();
+        wheel_[i].skid_pending = false;
+        wheel_[i].momentum.start(wheel_[i].speedometer.speed_rad_s());
     }
 }
 
@@ -59,8 +74,6 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     // Sensing and grip-moment observation (eq. 41), driven by the measured brake pressure times the nominal
     // brake gain: the applied torque, not the command, which the servo-valve lags (prototype finding 3).
     Real sum_psi_Nm = 0.0f;
-    Real sum_torque_Nm = 0.0f;
-    Real sum_omega_rad_s = 0.0f;
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         const WheelInput& wi = in.wheel[i];
@@ -69,28 +82,25 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         const Real torque_Nm = p_Pa * p_.brake_gain_Nm_per_Pa;
         w.torque_applied_Nm = torque_Nm;
         w.observer.update(torque_Nm, omega);
-        sum_psi_Nm += w.observer.psi_hat_Nm();
-        sum_torque_Nm += torque_Nm;
-        sum_omega_rad_s += omega;
+        sum_psi_Nm += w.momentum.update(torque_Nm, omega, w.slip_hat >= kSkidSlip);
     }
 
     // Aircraft speed (eqs. 43-46).
     const bool brake_request = in.brake_enable && in.weight_on_wheels;
     const Real fastest_mps = fastest_wheel_speed_mps();
     if (brake_request && !braking_) {
-        start_braking(sum_omega_rad_s);
+        start_braking();
     } else if (!brake_request && braking_) {
         braking_ = false;
     } else {
         // no transition
     }
     if (braking_) {
-        speed_.update_braking(sum_torque_Nm, sum_omega_rad_s, p_.wheel_inertia_kgm2, mass_kg_, fastest_mps);
+        speed_.update_braking(sum_psi_Nm, mass_kg_, fastest_mps);
     } else {
         speed_.update_free_rolling(fastest_mps);
     }
     const Real v_hat = speed_.speed_mps();
-    const Real lambda_c = braking_ ? setpoint_.update() : 0.0f;
 
     // Control per wheel.
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
@@ -100,6 +110,7 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         const Real pedal = clamp(finite_or(in.pedal_01[i], 0.0f), 0.0f, 1.0f);
         const Real demand_01 = in.brake_enable ? 1.0f : pedal;
         const Real demand_Nm = demand_01 * torque_max_Nm_;
+        w.lambda_c = 0.0f;
         if (!braking_) {
             w.torque_cmd_Nm = 0.0f;
             w.law = ActiveLaw::kOff;
@@ -108,15 +119,16 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
             w.torque_cmd_Nm = demand_Nm;
             w.law = ActiveLaw::kOpenLoop;
         } else {
-            const SlipControlInput ci{lambda_c, w.slip_hat, v_hat, w.observer.psi_hat_Nm(), demand_Nm};
+            w.lambda_c = w.setpoint.update(w.skid_pending);
+            const SlipControlInput ci{w.lambda_c, w.slip_hat, v_hat, w.observer.psi_hat_Nm(), demand_Nm,
+                                      w.setpoint.hysteresis()};
+            const ActiveLaw before = w.control.law();
             w.torque_cmd_Nm = w.control.update(ci);
             w.law = w.control.law();
+            w.skid_pending = (before == ActiveLaw::kPiLaw) && (w.law == ActiveLaw::kNdiLaw);
         }
     }
     write_output(out);
-    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        out.wheel[i].slip_setpoint = (i < n_wheels_) ? lambda_c : 0.0f;
-    }
 }
 
 void BcuCore::write_output(BcuOutput& out) const {
@@ -131,7 +143,7 @@ void BcuCore::write_output(BcuOutput& out) const {
         d.omega_hat_rad_s = used ? w.observer.omega_hat_rad_s() : 0.0f;
         d.psi_hat_Nm = used ? w.observer.psi_hat_Nm() : 0.0f;
         d.slip_hat = used ? w.slip_hat : 0.0f;
-        d.slip_setpoint = 0.0f;
+        d.slip_setpoint = used ? w.lambda_c : 0.0f;
         d.torque_cmd_Nm = torque;
         d.law = used ? w.law : ActiveLaw::kOff;
     }

@@ -10,6 +10,7 @@
 #include "control/law_switch.hpp"
 #include "core/bcu_io.hpp"
 #include "estimation/aircraft_speed_estimator.hpp"
+#include "estimation/grip_momentum.hpp"
 #include "estimation/grip_observer.hpp"
 #include "sensing/wheel_speed_estimator.hpp"
 #include "supervisor/slip_setpoint.hpp"
@@ -19,10 +20,14 @@ namespace bcu {
 struct WheelChannel {
     WheelSpeedEstimator speedometer;
     GripObserver observer;
+    GripMomentum momentum;
     LawSwitch control;
+    SlipSetpoint setpoint;
+    bool skid_pending;        // the switch entered NDI on the previous tick
     Real torque_cmd_Nm;
     Real torque_applied_Nm;   // measured pressure x nominal brake gain
     Real slip_hat;
+    Real lambda_c;
     ActiveLaw law;
 };
 
@@ -35,14 +40,13 @@ public:
     const BcuParams& params() const { return p_; }
 
 private:
-    void start_braking(Real sum_omega_rad_s);
+    void start_braking();
     Real fastest_wheel_speed_mps() const;
     void write_output(BcuOutput& out) const;
 
     BcuParams p_{};
     WheelChannel wheel_[kMaxWheels]{};
     AircraftSpeedEstimator speed_{};
-    SlipSetpoint setpoint_{};
     uint8_t n_wheels_{0U};
     bool braking_{false};
     Real torque_max_Nm_{0.0f};

@@ -6,9 +6,10 @@ namespace {
 constexpr Real kSpeedMax_mps = 150.0f;
 // Eq. 46 result bound: k_d/m of an A320 is ~1e-4 1/m; 2e-3 would be 10 m/s^2 of drag at 70 m/s.
 constexpr Real kKdOverMMax_1_m = 2.0e-3f;
-// Sum of applied torques bound: 4 wheels x 400 kNm; sum of wheel speeds: 4 x 1000 rad/s.
-constexpr Real kSumTorqueLimit_Nm = 1.6e6f;
-constexpr Real kSumOmegaLimit_rad_s = 4000.0f;
+// Sum of grip moments bound: 4 wheels x 400 kNm.
+constexpr Real kSumPsiLimit_Nm = 1.6e6f;
+// Largest deceleration friction and drag can produce: mu = 1.2 on every wheel plus ~0.5 g of drag and margin.
+constexpr Real kDecelMax_mps2 = 1.7f * kGravity_mps2;
 }  // namespace
 
 void AircraftSpeedEstimator::configure(const Real tick_s, const Real rolling_radius_m, const Real kd_window_s,
@@ -67,26 +68,21 @@ Real AircraftSpeedEstimator::window_decel_mps2() const {
     return -slope_mps_per_tick / tick_s_;
 }
 
-void AircraftSpeedEstimator::start_braking(const Real sum_omega_rad_s) {
-    prev_sum_omega_rad_s_ = clamp(sum_omega_rad_s, 0.0f, kSumOmegaLimit_rad_s);
+void AircraftSpeedEstimator::start_braking() {
     // Eq. 46: k_d / m = (free-rolling deceleration) / v0^2; negative or implausible values are bounded.
     const Real v0 = max_of(v_hat_mps_, speed_min_mps_);
     kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
     braking_ = true;
 }
 
-void AircraftSpeedEstimator::update_braking(const Real sum_torque_Nm, const Real sum_omega_rad_s,
-                                            const Real inertia_kgm2, const Real mass_kg,
+void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real mass_kg,
                                             const Real fastest_wheel_speed_mps) {
     const Real m = clamp(mass_kg, 100.0f, 1.0e6f);
-    const Real torque = clamp(sum_torque_Nm, 0.0f, kSumTorqueLimit_Nm);
-    const Real omega = clamp(sum_omega_rad_s, 0.0f, kSumOmegaLimit_rad_s);
-    const Real j = clamp(inertia_kgm2, 0.1f, 1.0e4f);
+    const Real psi = clamp(sum_psi_Nm, -kSumPsiLimit_Nm, kSumPsiLimit_Nm);
     const Real v = v_hat_mps_;
-    // Eq. 43-44 over one tick: dv = -(k_d/m) v^2 dt - (int T dt + J d omega) / (r m).
-    const Real impulse_Nms = (torque * tick_s_) + (j * (omega - prev_sum_omega_rad_s_));
-    prev_sum_omega_rad_s_ = omega;
-    Real v_next = v - (kd_over_m_1_m_ * v * v * tick_s_) - (impulse_Nms / (radius_m_ * m));
+    // Eq. 43: v_dot = -(k_d/m) v^2 - sum(Psi_i) / (r m), one explicit step per tick (eq. 44).
+    const Real v_dot = clamp(-(kd_over_m_1_m_ * v * v) - (psi / (radius_m_ * m)), -kDecelMax_mps2, kDecelMax_mps2);
+    Real v_next = v + (v_dot * tick_s_);
     // Slip is never negative while braking: no wheel rolls faster than the aircraft.
     v_next = max_of(v_next, clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps));
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);

@@ -20,15 +20,11 @@ public:
     // Before braking the slip is null: v_hat follows the fastest wheel and the eq. 46 window fills.
     void update_free_rolling(Real fastest_wheel_speed_mps);
     // First braking tick: v0 = max r omega_m (eq. 44 initial value) and k_d / m frozen (eq. 46).
-    void start_braking(Real sum_omega_rad_s);
-    // Braking tick: eq. 44 integrated over one tick. The grip-moment integral is taken in its exact form
-    //   int Psi_i dt = int T_i dt + J (omega_i(t) - omega_i(t0))          (from J omega' = Psi - T_b, eq. 2)
-    // with the applied torque T_i (measured pressure x nominal gain) and the measured wheel speeds: the same
-    // quantity the ESO estimates, without the observer's ~2 zeta / omega_n = 50 ms lag, which eq. 43 would
-    // otherwise integrate into a lasting speed offset after every torque transient.
-    // sum_torque_Nm: sum of the braked wheels' applied torques; sum_omega_rad_s: sum of their measured speeds.
-    void update_braking(Real sum_torque_Nm, Real sum_omega_rad_s, Real inertia_kgm2, Real mass_kg,
-                        Real fastest_wheel_speed_mps);
+    void start_braking();
+    // Braking tick: eq. 43 integrated over one tick (eq. 44). sum_psi_Nm: the braked wheels' grip moments over
+    // the tick (estimation/grip_momentum.hpp). The deceleration is bounded by what friction can give (mu <= 1.2
+    // plus drag), so no corrupt grip value can collapse the estimate.
+    void update_braking(Real sum_psi_Nm, Real mass_kg, Real fastest_wheel_speed_mps);
 
     Real speed_mps() const { return v_hat_mps_; }
     Real drag_over_mass_1_m() const { return kd_over_m_1_m_; }
@@ -46,7 +42,6 @@ private:
     Real window_mps_[kWindowMax]{};
     Real v_hat_mps_{0.0f};
     Real kd_over_m_1_m_{0.0f};
-    Real prev_sum_omega_rad_s_{0.0f};
     bool braking_{false};
 };
 

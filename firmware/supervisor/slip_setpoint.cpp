@@ -2,17 +2,42 @@
 
 namespace bcu {
 
-void SlipSetpoint::configure(const Real setpoint, const Real tau_s, const Real dt_s) {
-    target_ = clamp(setpoint, 0.0f, 0.5f);
+void SlipSetpoint::configure(const SlipSetpointConfig& c, const Real dt_s) {
+    c_.min_slip = clamp(c.min_slip, 0.001f, 0.5f);
+    c_.max_slip = clamp(c.max_slip, c_.min_slip, 0.5f);
+    c_.initial = clamp(c.initial, c_.min_slip, c_.max_slip);
+    c_.tau_s = clamp(c.tau_s, 1.0e-4f, 10.0f);
+    c_.creep_per_s = clamp(c.creep_per_s, 0.0f, 1.0f);
+    c_.backoff_factor = clamp(c.backoff_factor, 0.1f, 1.0f);
+    c_.hysteresis_max = clamp(c.hysteresis_max, 0.0f, 0.2f);
+    c_.hysteresis_ratio = clamp(c.hysteresis_ratio, 0.0f, 2.0f);
+    c_.ceiling_ratio = clamp(c.ceiling_ratio, 0.1f, 1.0f);
+    c_.ceiling_relax_per_s = clamp(c.ceiling_relax_per_s, 0.0f, 1.0f);
+    dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
     // Forward-Euler first-order lag; dt / tau <= 1 keeps it monotone.
-    approach_per_tick_ = clamp(clamp(dt_s, 1.0e-4f, 0.1f) / clamp(tau_s, 1.0e-4f, 10.0f), 0.0f, 1.0f);
-    value_ = 0.0f;
+    approach_per_tick_ = clamp(dt_s_ / c_.tau_s, 0.0f, 1.0f);
+    start();
 }
 
-void SlipSetpoint::start() { value_ = 0.0f; }
+void SlipSetpoint::start() {
+    target_ = c_.initial;
+    value_ = 0.0f;
+    ceiling_ = c_.max_slip;
+}
 
-Real SlipSetpoint::update() {
-    value_ = min_of(value_ + ((target_ - value_) * approach_per_tick_), target_);
+Real SlipSetpoint::hysteresis() const { return min_of(c_.hysteresis_max, c_.hysteresis_ratio * value_); }
+
+Real SlipSetpoint::update(const bool skid_started) {
+    if (skid_started) {
+        const Real skid_setpoint = min_of(target_, value_);
+        ceiling_ = max_of(c_.min_slip, skid_setpoint * c_.ceiling_ratio);
+        target_ = max_of(c_.min_slip, skid_setpoint * c_.backoff_factor);
+        value_ = min_of(value_, target_);
+    } else {
+        ceiling_ = min_of(ceiling_ + (c_.ceiling_relax_per_s * dt_s_), c_.max_slip);
+        target_ = min_of(target_ + (c_.creep_per_s * dt_s_), max_of(ceiling_, target_));
+    }
+    value_ = clamp(value_ + ((target_ - value_) * approach_per_tick_), 0.0f, target_);
     return value_;
 }
 

@@ -1,7 +1,16 @@
-// Slip setpoint lambda_c. At brake onset it approaches the configured value as a first-order response
-// lambda_c (1 - e^{-t/tau}): fast where the friction curve is steep and the slip dynamics stable and fast, slow
-// near the peak where the loop is slowest (eq. 10) and an overshoot would cross into the unstable region.
-// A step from u = 0 falls into a relaxation cycle (prototype finding 1).
+// Per-wheel slip setpoint lambda_c that finds the friction peak online from BCU signals only (the paper leaves
+// lambda_opt identification to future work). "Creep and back off":
+//  - at brake onset lambda_c approaches its initial value as lambda_c0 (1 - e^{-t/tau}): fast where the curve is
+//    steep and the slip dynamics stable, slow near the peak where a step from u = 0 would overshoot into the
+//    unstable region and start a relaxation cycle (prototype finding 1);
+//  - while the PI holds the wheel, lambda_c creeps up at a fixed rate, towards the peak;
+//  - a skid (the switch hands the wheel to NDI: lambda_hat >= lambda_c + h, i.e. the PI could not hold the slip,
+//    section 3.3) means the peak lies below lambda_c + h: lambda_c is cut to a fraction of its value, and the
+//    creep stops just below the setpoint that skidded (a ceiling that relaxes slowly upward).
+// Near the peak the friction curve is flat (dry: mu(0.7 lambda_opt) = 0.99 mu_max), so riding the sawtooth just
+// below the instability boundary is close to optimal, and the same rule serves dry, wet, snow and ice and follows
+// a mu step, with one parameter set. The hysteresis h scales with lambda_c so that on ice (lambda_opt ~ 0.015) a
+// skid is still caught close to the peak; h is the paper's 0.03 at lambda_c >= 0.075.
 #ifndef BCU_SUPERVISOR_SLIP_SETPOINT_HPP
 #define BCU_SUPERVISOR_SLIP_SETPOINT_HPP
 
@@ -9,18 +18,36 @@
 
 namespace bcu {
 
+struct SlipSetpointConfig {
+    Real initial;          // lambda_c0
+    Real tau_s;            // onset approach time constant
+    Real creep_per_s;      // creep rate while stable
+    Real backoff_factor;   // lambda_c multiplied by this at each skid
+    Real min_slip;         // floor
+    Real max_slip;         // ceiling
+    Real hysteresis_max;   // h_lambda at large setpoints (paper: 0.03)
+    Real hysteresis_ratio; // h_lambda = min(hysteresis_max, ratio * lambda_c)
+    Real ceiling_ratio;    // after a skid at lambda_s the creep stops at ceiling_ratio * lambda_s ...
+    Real ceiling_relax_per_s; // ... and the ceiling relaxes upward at this rate (conditions change)
+};
+
 class SlipSetpoint {
 public:
     SlipSetpoint() = default;
-    void configure(Real setpoint, Real tau_s, Real dt_s);
+    void configure(const SlipSetpointConfig& c, Real dt_s);
     void start();
-    Real update();
+    // One tick; skid_started: the switch entered NDI this tick.
+    Real update(bool skid_started);
     Real value() const { return value_; }
+    Real hysteresis() const;
 
 private:
-    Real target_{0.07f};
-    Real approach_per_tick_{0.05f};   // dt / tau
-    Real value_{0.0f};
+    SlipSetpointConfig c_{0.07f, 0.3f, 0.01f, 0.7f, 0.005f, 0.12f, 0.03f, 0.4f, 0.95f, 0.005f};
+    Real ceiling_{0.12f};
+    Real dt_s_{0.007f};
+    Real approach_per_tick_{0.023f};   // dt / tau
+    Real target_{0.07f};               // the creeping / backed-off setpoint
+    Real value_{0.0f};                 // what the controller tracks: target approached at onset
 };
 
 }  // namespace bcu

@@ -98,14 +98,14 @@ TEST(NdiRelease, ReachesTheSetpointInTheTimeOfEquation34) {
     // Eq. 7 with a perfect grip estimate: lambda' = r/(J v) (T - Psi), T = Psi - Gamma v (t - t_k).
     const float gamma_release = 300.0f;
     bcu::NdiRelease ndi;
-    ndi.configure(gamma_release, 1e-4f, kTmax, kDt);   // tau -> 0: the transition operator is immediate
+    ndi.configure(gamma_release, 1e-4f, 0.4f, kTmax, kDt);   // tau -> 0: the transition operator is immediate
     for (double v : {20.0, 45.0, 70.0}) {
         const double psi = 30000.0, lam_c = 0.07, h = 0.03;
         double lam = lam_c + h;
         ndi.start(static_cast<float>(psi));
         int k = 0;
         for (; k < 1000 && lam > lam_c; ++k) {
-            const double u = ndi.update(static_cast<float>(psi), static_cast<float>(v), kTmax);
+            const double u = ndi.update(static_cast<float>(psi), static_cast<float>(v), kTmax, static_cast<float>(lam));
             lam += kR / (kJ * v) * (u - psi) * kDt;
         }
         const double t_nom = std::sqrt(2.0 * kJ * v / (gamma_release * v * kR) * h);   // eq. 34, K = Gamma v
@@ -115,22 +115,22 @@ TEST(NdiRelease, ReachesTheSetpointInTheTimeOfEquation34) {
 
 TEST(NdiRelease, TransitionStartsFromTheSwitchTorque) {
     bcu::NdiRelease ndi;
-    ndi.configure(300.0f, 0.02f, kTmax, kDt);
+    ndi.configure(300.0f, 0.02f, 0.4f, kTmax, kDt);
     ndi.start(40000.0f);
-    const float u1 = ndi.update(20000.0f, 50.0f, kTmax);
+    const float u1 = ndi.update(20000.0f, 50.0f, kTmax, 0.1f);
     // First tick: blend e^{-dt/tau} ~ 0.70 of u(t_k) + 0.30 of Psi_hat, minus the ramp Gamma v dt.
     EXPECT_NEAR(u1, 0.7047f * 40000.0f + 0.2953f * 20000.0f - 300.0f * 50.0f * kDt, 60.0f);
     for (int k = 0; k < 20; ++k) {
-        ndi.update(20000.0f, 50.0f, kTmax);
+        ndi.update(20000.0f, 50.0f, kTmax, 0.1f);
     }
     EXPECT_NEAR(ndi.output_Nm(), 20000.0f - 300.0f * 50.0f * 21 * kDt, 200.0f);
 }
 
 bcu::LawSwitch make_switch() {
     bcu::NdiRelease ndi;
-    ndi.configure(300.0f, 0.02f, kTmax, kDt);
+    ndi.configure(300.0f, 0.02f, 0.4f, kTmax, kDt);
     bcu::LawSwitch s;
-    s.configure(make_pi(), ndi, 0.03f);
+    s.configure(make_pi(), ndi);
     return s;
 }
 
@@ -138,7 +138,7 @@ TEST(LawSwitch, HysteresisSwitchesToNdiAtSetpointPlusHAndBackAtSetpoint) {
     bcu::LawSwitch s = make_switch();
     s.engage(20000.0f);
     const float lc = 0.07f;
-    auto step = [&](float lam) { return s.update(bcu::SlipControlInput{lc, lam, 50.0f, 25000.0f, kTmax}); };
+    auto step = [&](float lam) { return s.update(bcu::SlipControlInput{lc, lam, 50.0f, 25000.0f, kTmax, 0.03f}); };
     step(0.09f);
     EXPECT_EQ(s.law(), bcu::ActiveLaw::kPiLaw);
     step(0.0999f);
@@ -162,7 +162,7 @@ TEST(LawSwitch, CommandedTorqueIsContinuousAtEachSwitch) {
     const float seq[] = {0.06f, 0.08f, 0.095f, 0.10f, 0.105f, 0.09f, 0.075f, 0.07f, 0.065f};
     bcu::ActiveLaw prev_law = s.law();
     for (float lam : seq) {
-        const float u = s.update(bcu::SlipControlInput{lc, lam, v, psi, kTmax});
+        const float u = s.update(bcu::SlipControlInput{lc, lam, v, psi, kTmax, 0.03f});
         if (s.law() != prev_law) {
             const float pi_tick_bound = 0.5f * kAlpha * (kGamma0 + kJ * v / kR * kAlpha) * 0.05f * kDt +
                                         kJ * v / kR * kAlpha * 0.05f;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "estimation/aircraft_speed_estimator.hpp"
+#include "estimation/grip_momentum.hpp"
 
 namespace {
 
@@ -19,7 +20,7 @@ TEST(AircraftSpeedEstimator, DragConstantFromFreeRollingDecelerationEq46) {
         e.update_free_rolling(static_cast<float>(v));
         v -= kd_over_m * v * v * kDt;
     }
-    e.start_braking(0.0f);
+    e.start_braking();
     EXPECT_NEAR(e.drag_over_mass_1_m(), kd_over_m, 0.03 * kd_over_m);
 }
 
@@ -29,27 +30,60 @@ TEST(AircraftSpeedEstimator, IntegratesEquation43FromV0) {
     for (int k = 0; k < 20; ++k) {
         e.update_free_rolling(70.0f);
     }
-    e.start_braking(4.0f * 127.0f);
+    e.start_braking();
     EXPECT_FLOAT_EQ(e.speed_mps(), 70.0f);
-    // Four wheels at 36 kNm brake torque on 64.5 t, wheels decelerating with the aircraft: the grip moments are
-    // T + J omega' (eq. 2); over 2 s the speed falls by (int T dt + J d omega) / (r m) per eq. 44.
-    const double J = 40.0, d_omega_per_tick = -0.05;
-    double omega = 127.0;
+    // Four wheels at 36 kNm grip moment each on 64.5 t: decel = 4 * 36e3 / (0.55 * 64500) = 4.06 m/s^2, 2 s.
     for (int k = 0; k < 286; ++k) {
-        omega += d_omega_per_tick;
-        e.update_braking(4.0f * 36000.0f, static_cast<float>(4.0 * omega), static_cast<float>(J), 64500.0f, 0.0f);
+        e.update_braking(4.0f * 36000.0f, 64500.0f, 0.0f);
     }
-    const double expected = 70.0 - (4.0 * 36000.0 * 286 * kDt + 4.0 * J * d_omega_per_tick * 286) / (kR * 64500.0);
-    EXPECT_NEAR(e.speed_mps(), expected, 0.01);
+    EXPECT_NEAR(e.speed_mps(), 70.0 - 4.0 * 36000.0 / (kR * 64500.0) * 286 * kDt, 0.01);
+}
+
+TEST(AircraftSpeedEstimator, DecelerationIsBoundedByWhatFrictionCanGive) {
+    bcu::AircraftSpeedEstimator e;
+    e.configure(kDt, kR, 0.07f, 1.0f);
+    e.update_free_rolling(50.0f);
+    e.start_braking();
+    for (int k = 0; k < 100; ++k) {   // 0.7 s of an absurd grip moment
+        e.update_braking(1.0e6f, 10000.0f, 0.0f);
+    }
+    EXPECT_NEAR(e.speed_mps(), 50.0f - 1.7f * 9.80665f * 0.7f, 0.05f);
 }
 
 TEST(AircraftSpeedEstimator, NeverBelowTheFastestWheel) {
     bcu::AircraftSpeedEstimator e;
     e.configure(kDt, kR, 0.07f, 1.0f);
     e.update_free_rolling(50.0f);
-    e.start_braking(0.0f);
-    e.update_braking(1.0e6f, 0.0f, 40.0f, 64500.0f, 49.9f);   // absurd grip moment would collapse the estimate
+    e.start_braking();
+    e.update_braking(1.0e6f, 64500.0f, 49.9f);   // absurd grip moment would collapse the estimate
     EXPECT_FLOAT_EQ(e.speed_mps(), 49.9f);
+}
+
+TEST(GripMomentum, MomentumBalanceOfEquation2) {
+    bcu::GripMomentum g;
+    g.configure(40.0f, kDt, 120000.0f, 0.05f);
+    g.start(100.0f);
+    // Wheel decelerating at 50 rad/s^2 under 30 kNm: Psi = T + J omega' = 30000 - 40 * 50 = 28 kNm.
+    float omega = 100.0f;
+    for (int k = 0; k < 50; ++k) {
+        omega -= 50.0f * kDt;
+        g.update(30000.0f, omega, false);
+    }
+    EXPECT_NEAR(g.psi_Nm(), 28000.0f, 5.0f);
+    EXPECT_NEAR(g.trusted_psi_Nm(), 28000.0f, 50.0f);
+}
+
+TEST(GripMomentum, ASkiddingWheelHoldsTheLastTrustedValue) {
+    bcu::GripMomentum g;
+    g.configure(40.0f, kDt, 120000.0f, 0.05f);
+    g.start(100.0f);
+    for (int k = 0; k < 50; ++k) {
+        g.update(30000.0f, 100.0f, false);
+    }
+    // Locked: omega 0 and full brake torque; the balance would claim 60 kNm of grip.
+    for (int k = 0; k < 20; ++k) {
+        EXPECT_NEAR(g.update(60000.0f, 0.0f, true), 30000.0f, 50.0f);
+    }
 }
 
 TEST(SlipEstimate, Equation45AndItsBounds) {

@@ -1,0 +1,33 @@
+#include "estimation/grip_momentum.hpp"
+
+namespace bcu {
+
+void GripMomentum::configure(const Real inertia_kgm2, const Real dt_s, const Real psi_limit_Nm, const Real trust_tau_s) {
+    inertia_kgm2_ = clamp(inertia_kgm2, 0.1f, 1.0e4f);
+    dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
+    psi_limit_Nm_ = clamp(psi_limit_Nm, 1.0f, 1.0e7f);
+    trust_gain_ = clamp(dt_s_ / clamp(trust_tau_s, 1.0e-4f, 10.0f), 0.0f, 1.0f);
+    start(0.0f);
+}
+
+void GripMomentum::start(const Real omega_meas_rad_s) {
+    prev_omega_rad_s_ = clamp(finite_or(omega_meas_rad_s, 0.0f), 0.0f, 1000.0f);
+    psi_Nm_ = 0.0f;
+    trusted_Nm_ = 0.0f;
+}
+
+Real GripMomentum::update(const Real torque_applied_Nm, const Real omega_meas_rad_s, const bool skidding) {
+    const Real omega = clamp(finite_or(omega_meas_rad_s, prev_omega_rad_s_), 0.0f, 1000.0f);
+    const Real torque = clamp(finite_or(torque_applied_Nm, 0.0f), 0.0f, psi_limit_Nm_);
+    const Real balance_Nm = torque + ((inertia_kgm2_ * (omega - prev_omega_rad_s_)) / dt_s_);
+    prev_omega_rad_s_ = omega;
+    if (skidding) {
+        psi_Nm_ = trusted_Nm_;
+    } else {
+        psi_Nm_ = clamp(balance_Nm, -psi_limit_Nm_, psi_limit_Nm_);
+        trusted_Nm_ += (clamp(psi_Nm_, 0.0f, psi_limit_Nm_) - trusted_Nm_) * trust_gain_;
+    }
+    return psi_Nm_;
+}
+
+}  // namespace bcu
