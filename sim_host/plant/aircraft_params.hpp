@@ -43,7 +43,7 @@ constexpr double kFrictionSpeedFloor_mps = 10.0;  // speed dependence frozen bel
 constexpr double kDryC1 = 0.42;
 constexpr double kDryC2 = 62.0;
 constexpr double kDryC3 = 0.05;
-constexpr double kDryC4_s_per_m = 0.0141;   // [cal] 535 m peak-hold dry stop 70->10 m/s; mu_max 0.41 @70, 0.96 @10
+constexpr double kDryC4_s_per_m = 0.0135;   // [cal] 535 m peak-hold dry stop 70->10 m/s; mu_max 0.41 @70, 0.92 @10
 // Car curves [ds 3] scaled to an aircraft tyre at ~200 psi: slip axis by the dry peak-slip ratio
 // 0.10 / 0.17 (car dry asphalt 1.2801/23.99/0.52 peaks at lambda = 0.17).
 constexpr double kCarToAircraftSlipScale = 0.10 / 0.17;
@@ -52,7 +52,7 @@ constexpr double kCarToAircraftSlipScale = 0.10 / 0.17;
 constexpr double kWetC1 = 0.857;
 constexpr double kWetC2 = 33.82;
 constexpr double kWetC3 = 0.347;
-constexpr double kVeryWetFactor = 0.70;    // [cal] very wet = 0.70 x certification wet mu_max: the 1000 m dry(220 m)
+constexpr double kVeryWetFactor = 0.66;    // [cal] very wet = 0.66 x certification wet mu_max: the 1000 m dry(220 m)
                                            // ->very-wet stop; ~ 40 % longer stops than wet, as [ds 3] SAFO 15009
 // Snow: car snow 0.1946 / 94.13 / 0.0646 [ds 3] slip-scaled, peak scaled to 0.15 (airplane braking coefficient
 // "medium", compacted snow [est]); no speed dependence (no hydrodynamic film).

@@ -1,6 +1,7 @@
 // make_plant and the runway-condition names used by scenario files.
 #include <cstring>
 
+#include "plant/aircraft_model.hpp"
 #include "plant/aircraft_params.hpp"
 #include "plant/plant.hpp"
 #include "plant/single_wheel_model.hpp"
@@ -20,7 +21,7 @@ constexpr ConditionName kNames[] = {
 
 std::unique_ptr<Plant> make_plant(const PlantConfig& config) {
     if (config.model == PlantConfig::Model::kAircraft) {
-        return nullptr;  // aircraft model: next step
+        return std::make_unique<AircraftModel>(config);
     }
     return std::make_unique<SingleWheelModel>(config, params::kSingleWheelDrag_Ns2pm2);
 }

@@ -1,0 +1,192 @@
+#include "plant/airframe.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "plant/aircraft_params.hpp"
+
+namespace sim {
+
+namespace {
+using namespace params;
+
+constexpr double kWheelbase_m = kNoseGearX_m - kMainGearX_m;
+
+// Gear sized at the design mass: static loads from the moment balance about the CG (10.4 % on the nose).
+GearParams make_gear(double x, double y, int tyres, double tyre_k, double strut_k, double strut_c, double s_st,
+                     double s_max, double static_load_N) {
+    const AirSpring spring = AirSpring::from_static_point(static_load_N, s_st, strut_k);
+    const double tyre_deflection = static_load_N / (tyres * tyre_k);
+    return GearParams{x, y, tyres, tyre_k, strut_c, s_max, spring, kCgHeight_m + s_st + tyre_deflection};
+}
+
+double clamp_abs(double value, double limit) { return std::clamp(value, -limit, limit); }
+
+// Lateral tyre force F_y = -C alpha F_z inside the friction circle left by F_x.
+double lateral_force(double vy, double vx, double fz, double fx, double mu_peak) {
+    if (vy == 0.0) {
+        return 0.0;  // keeps symmetric runs exactly symmetric and avoids the sqrt
+    }
+    const double alpha = vy / std::max(std::fabs(vx), kLateralSpeedFloor_mps);
+    const double cap = mu_peak * fz;
+    const double room = std::sqrt(std::max(cap * cap - fx * fx, 0.0));
+    return clamp_abs(-kCorneringPerLoad_per_rad * alpha * fz, room);
+}
+}  // namespace
+
+Airframe::Airframe(double mass_kg, double thrust_N) : mass_(mass_kg), thrust_(thrust_N), x_(State::Zero()) {
+    const double w_design = kDesignMass_kg * kGravity_mps2;
+    const double nose_load = w_design * (-kMainGearX_m) / kWheelbase_m;
+    const double main_load = 0.5 * (w_design - nose_load);
+    gears_[kNose] = make_gear(kNoseGearX_m, 0.0, kNoseTyres, kNoseTyreStiffness_Npm, kNoseStrutStiffness_Npm,
+                              kNoseStrutDamping_Nspm, kNoseStaticStroke_m, kNoseMaxStroke_m, nose_load);
+    gears_[kLeft] = make_gear(kMainGearX_m, -kMainGearY_m, kMainTyresPerGear, kMainTyreStiffness_Npm,
+                              kMainStrutStiffness_Npm, kMainStrutDamping_Nspm, kMainStaticStroke_m, kMainMaxStroke_m,
+                              main_load);
+    gears_[kRight] = gears_[kLeft];
+    gears_[kRight].y_m = kMainGearY_m;
+    // Effective rolling radius 0.55 m at the design static deflection, dropping by 1/3 of any extra deflection.
+    radius_at_zero_deflection_m_ = kRollingRadius_m + kRadiusPerDeflection * main_load / (2.0 * kMainTyreStiffness_Npm);
+}
+
+double Airframe::rolling_radius_m(double tyre_deflection_m) const {
+    return radius_at_zero_deflection_m_ - kRadiusPerDeflection * std::max(tyre_deflection_m, 0.0);
+}
+
+double Airframe::braked_wheel_y_m(int wheel) {
+    static constexpr double kY[4] = {-(kMainGearY_m + kMainAxleHalfSpacing_m), -(kMainGearY_m - kMainAxleHalfSpacing_m),
+                                     kMainGearY_m - kMainAxleHalfSpacing_m, kMainGearY_m + kMainAxleHalfSpacing_m};
+    return kY[wheel];
+}
+
+double Airframe::compression_m(const State& x, int g) const {
+    const GearParams& p = gears_[static_cast<size_t>(g)];
+    return p.ref_height_m - (x[kH] + p.x_m * x[kTheta] - p.y_m * x[kPhi]);
+}
+
+double Airframe::speed_mps() const { return std::sqrt(x_[kU] * x_[kU] + x_[kV] * x_[kV]); }
+
+GearForce Airframe::gear(int g) const { return gear_force(gears_[static_cast<size_t>(g)], compression_m(x_, g),
+                                                          x_[kStrokeNose + g]); }
+
+void Airframe::trim(double v0_mps) {
+    x_ = State::Zero();
+    x_[kU] = v0_mps;
+    const double load = mass_ * kGravity_mps2 - kLift_Ns2pm2 * v0_mps * v0_mps;
+    // Newton on (h, theta): vertical force balance and pitch moment about the CG (no wheel forces).
+    auto residual = [&](double h, double theta, double out[2]) {
+        State s = x_;
+        s[kH] = h;
+        s[kTheta] = theta;
+        double fz = 0.0;
+        double m = 0.0;
+        for (int g = 0; g < 3; ++g) {
+            const GearParams& p = gears_[static_cast<size_t>(g)];
+            const double c = compression_m(s, g);
+            const double n = p.tyres * p.tyre_k_Npm * std::max(c - static_stroke_m(p, c), 0.0);
+            fz += n;
+            m += p.x_m * n;
+        }
+        out[0] = fz - load;
+        out[1] = m;
+    };
+    double h = kCgHeight_m;
+    double theta = 0.0;
+    for (int it = 0; it < 50; ++it) {
+        double r[2], rh[2], rt[2];
+        residual(h, theta, r);
+        const double dh = 1e-6;
+        const double dt = 1e-7;
+        residual(h + dh, theta, rh);
+        residual(h, theta + dt, rt);
+        const double a = (rh[0] - r[0]) / dh, b = (rt[0] - r[0]) / dt;
+        const double c = (rh[1] - r[1]) / dh, d = (rt[1] - r[1]) / dt;
+        const double det = a * d - b * c;
+        const double step_h = (d * r[0] - b * r[1]) / det;
+        const double step_t = (a * r[1] - c * r[0]) / det;
+        h -= step_h;
+        theta -= step_t;
+        if (std::fabs(step_h) < 1e-12 && std::fabs(step_t) < 1e-13) {
+            break;
+        }
+    }
+    x_[kH] = h;
+    x_[kTheta] = theta;
+    for (int g = 0; g < 3; ++g) {
+        x_[kStrokeNose + g] = static_stroke_m(gears_[static_cast<size_t>(g)], compression_m(x_, g));
+    }
+}
+
+WheelContact Airframe::braked_contact(int wheel) const {
+    const int g = gear_of_wheel(wheel);
+    const GearParams& p = gears_[static_cast<size_t>(g)];
+    const double deflection = compression_m(x_, g) - x_[kStrokeNose + g];
+    const double r = rolling_radius_m(deflection);
+    // Axle velocity = CG velocity + omega x (x_g, y_w, h - r): pitch rate moves the axle fore and aft.
+    const double v_axle = x_[kU] + x_[kQ] * (x_[kH] - r) - x_[kR] * braked_wheel_y_m(wheel);
+    return WheelContact{v_axle, p.tyre_k_Npm * std::max(deflection, 0.0), r, p.x_m};
+}
+
+Airframe::State Airframe::derivative(const State& x, const GroundForces& f) const {
+    GearForce gf[3];
+    for (int g = 0; g < 3; ++g) {
+        gf[g] = gear_force(gears_[static_cast<size_t>(g)], compression_m(x, g), x[kStrokeNose + g]);
+    }
+    const double h = x[kH];
+    const double u = x[kU];
+    // Nose gear: unbraked, rolling resistance only.
+    const double nose_fx = kNoseRollingResistance * gf[kNose].normal_N;
+    double fy = lateral_force(x[kV] + x[kR] * kNoseGearX_m - x[kP] * h, u, gf[kNose].normal_N, nose_fx,
+                              f.nose_mu_peak);
+    double yaw = kNoseGearX_m * fy;
+    for (int i = 0; i < 4; ++i) {
+        const int g = gear_of_wheel(i);
+        const double fz = gears_[static_cast<size_t>(g)].tyre_k_Npm * std::max(gf[g].tyre_deflection_m, 0.0);
+        const double fyi = lateral_force(x[kV] + x[kR] * kMainGearX_m - x[kP] * h, u, fz, f.fx_N[i], f.mu_peak[i]);
+        fy += fyi;
+        yaw += kMainGearX_m * fyi;
+    }
+    const double fx_brakes = (f.fx_N[0] + f.fx_N[3]) + (f.fx_N[1] + f.fx_N[2]);  // mirrored pairs: exact symmetry
+    const double f_long = -(fx_brakes + nose_fx);
+    // Yaw from differential braking, summed as mirrored pairs so that equal forces cancel exactly.
+    const double y_outer = braked_wheel_y_m(3);
+    const double y_inner = braked_wheel_y_m(2);
+    yaw += y_outer * (f.fx_N[3] - f.fx_N[0]) + y_inner * (f.fx_N[2] - f.fx_N[1]);
+    const double normal_sum = gf[kNose].normal_N + (gf[kLeft].normal_N + gf[kRight].normal_N);
+    const double drag = kDrag_Ns2pm2 * u * std::fabs(u);
+    const double lift = kLift_Ns2pm2 * u * u;
+
+    State d;
+    d[kY] = x[kV] + u * x[kPsi];  // runway frame, small heading angle
+    d[kPsi] = x[kR];
+    d[kU] = (f_long - drag + thrust_) / mass_ + x[kR] * x[kV];
+    d[kV] = fy / mass_ - x[kR] * u;
+    d[kR] = yaw / kIzz_kgm2;
+    d[kH] = x[kHdot];
+    d[kHdot] = (normal_sum + lift) / mass_ - kGravity_mps2;
+    d[kTheta] = x[kQ];
+    // Pitch: ground forces act h below the CG (braking pitches nose-down), normal forces at the gear stations.
+    d[kQ] = (h * f_long + kNoseGearX_m * gf[kNose].normal_N + kMainGearX_m * (gf[kLeft].normal_N + gf[kRight].normal_N)) /
+            kIyy_kgm2;
+    d[kPhi] = x[kP];
+    d[kP] = (-kMainGearY_m * (gf[kRight].normal_N - gf[kLeft].normal_N) - h * fy) / kIxx_kgm2;
+    d[kStrokeNose] = gf[kNose].stroke_rate_mps;
+    d[kStrokeLeft] = gf[kLeft].stroke_rate_mps;
+    d[kStrokeRight] = gf[kRight].stroke_rate_mps;
+    d[kPath] = std::sqrt(u * u + x[kV] * x[kV]);
+    return d;
+}
+
+void Airframe::step(double h_s, const GroundForces& forces) {
+    const State k1 = derivative(x_, forces);
+    const State k2 = derivative(x_ + 0.5 * h_s * k1, forces);
+    const State k3 = derivative(x_ + 0.5 * h_s * k2, forces);
+    const State k4 = derivative(x_ + h_s * k3, forces);
+    x_ += (h_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    x_[kU] = std::max(x_[kU], 0.0);  // ground friction stops the aircraft; it cannot push it backwards
+    for (int g = 0; g < 3; ++g) {
+        x_[kStrokeNose + g] = std::max(x_[kStrokeNose + g], 0.0);
+    }
+}
+
+}  // namespace sim
