@@ -50,7 +50,7 @@ TEST(Friction, PeakFinderFindsAStationaryMaximumForEveryCondition) {
             EXPECT_NEAR(curve.eval(pk.slip, curve.speed_factor(v)).dmu_dslip, 0.0, 1e-6) << runway_condition_name(c);
             EXPECT_GT(pk.mu, curve.mu(pk.slip - 0.005, v));
             EXPECT_GT(pk.mu, curve.mu(pk.slip + 0.005, v));
-            EXPECT_NEAR(curve.peak(v).slip, pk.slip, 1e-9);
+            EXPECT_NEAR(curve.peak(v).slip, pk.slip, 1e-7);  // a flat maximum: x resolves to ~sqrt(eps)
             EXPECT_NEAR(curve.peak(v).mu, pk.mu, 1e-12);
             EXPECT_GT(pk.slip, 0.01);  // aircraft tyres at ~200 psi peak at low slip [ds 3]
             EXPECT_LT(pk.slip, 0.15);
