@@ -58,11 +58,7 @@ void AircraftModel::advance(double dt_s) {
             wheels_[u].begin_step(in, runway_, plan.inner, plan.inner_s, static_cast<double>(time_ns_));
             last_contact_[u] = c;
         }
-        for (int k = 0; k < plan.inner; ++k) {
-            for (BrakedWheel& w : wheels_) {  // interleaved: the four wheels' independent work overlaps
-                w.substep(k);
-            }
-        }
+        BrakedWheel::substeps(wheels_.data(), kMaxBrakedWheels, plan.inner);
         for (int i = 0; i < kMaxBrakedWheels; ++i) {
             const size_t u = static_cast<size_t>(i);
             forces_.fx_N[u] = wheels_[u].end_step();

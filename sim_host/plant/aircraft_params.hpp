@@ -12,8 +12,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 // ---------------------------------------------------------------- integration (see single_wheel_model.cpp)
 constexpr double kTick_s = 0.007;          // [paper] BCU sample time Ts (eq. 12 context)
-constexpr int kWheelSubsteps = 28;         // wheel sub-step 7 ms / 28 = 0.25 ms; fastest used pole at 10 m/s is
-                                           // r*gamma0/(J v) ~ 1.5e3 1/s (h*p ~ 0.4); L-stable ROS2 covers the rest
+constexpr int kWheelSubsteps = 14;         // wheel sub-step h = 7 ms / 14 = 0.5 ms, L-stable ROS2 (braked_wheel.cpp).
+                                           // Fastest pole to resolve, r gamma / (J v) in the controlled region
+                                           // (lambda >= 0.02, dry, 10 m/s): ~1.6e3 1/s -> h p ~ 0.8. The free-rolling
+                                           // pole near lambda = 0 (5e3 1/s at 10 m/s, unbounded as v -> 0) is damped
+                                           // correctly by L-stability. Error vs a 1 us RK4: < 4e-3 rad/s down to 2 m/s
+                                           // (0.25 ms: 1.1e-3 rad/s at twice the cost; test_single_wheel.cpp)
 constexpr int kAirframeSubsteps = 2;       // airframe RK4 step 3.5 ms; fastest airframe pole ~ 30 1/s (h*p ~ 0.1)
 constexpr double kSlipSpeedFloor_mps = 0.1;  // eq. 4 denominator regularisation: lambda = (v - r w) / max(v, 0.1)
 

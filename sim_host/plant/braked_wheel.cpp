@@ -61,6 +61,7 @@ void BrakedWheel::set_faults(const WheelFaults& faults, double config_gain_facto
 }
 
 void BrakedWheel::update_surface(double x_m) {
+    next_change_m_ = runway_->next_change_after(x_m);
     const RunwayCondition c = runway_->condition_at(x_m);
     if (c == condition_ && curve_ != nullptr) {
         return;
@@ -84,6 +85,7 @@ void BrakedWheel::begin_step(const WheelStepInputs& in, const Runway& runway, in
     if (in.mass_kg <= 0.0) {
         v_ = std::max(in.v0_mps, 0.0);
     }
+    inv_mass_ = in.mass_kg > 0.0 ? 1.0 / in.mass_kg : 0.0;
     x_ = in.x0_m;
     curve_ = nullptr;  // force the speed-factor ramp to be rebuilt
     update_surface(x_);
@@ -102,28 +104,29 @@ BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, double tor
         e.mu = s * curve_->shape_peak();
         e.fx_N = fz * e.mu;
     } else {
-        const double vm = std::max(v, params::kSlipSpeedFloor_mps);
-        e.slip = (v - r * omega) / vm;  // eq. 4, regularised
+        const double inv_vm = 1.0 / std::max(v, params::kSlipSpeedFloor_mps);
+        e.slip = (v - r * omega) * inv_vm;  // eq. 4, regularised
         const MuSlope ms = curve_->eval(e.slip, s);
         e.mu = ms.mu;
         e.fx_N = fz * ms.mu;  // eq. 3
-        const double dslip_dw = -r / vm;
-        const double dslip_dv = v > params::kSlipSpeedFloor_mps ? r * omega / (v * v) : 1.0 / vm;
+        const double dslip_dw = -r * inv_vm;
+        const double dslip_dv = v > params::kSlipSpeedFloor_mps ? r * omega * inv_vm * inv_vm : inv_vm;
         const double dfx = fz * ms.dmu_dslip;
         const bool held = omega <= 0.0 && r * e.fx_N <= torque_Nm;  // static brake friction holds a locked wheel
         if (!held) {
-            e.f_w = (r * e.fx_N - torque_Nm) / params::kWheelInertia_kgm2;  // eq. 2
-            e.j_ww = r * dfx * dslip_dw / params::kWheelInertia_kgm2;
-            e.j_wv = r * dfx * dslip_dv / params::kWheelInertia_kgm2;
+            constexpr double kInvJ = 1.0 / params::kWheelInertia_kgm2;
+            e.f_w = (r * e.fx_N - torque_Nm) * kInvJ;  // eq. 2
+            e.j_ww = r * dfx * dslip_dw * kInvJ;
+            e.j_wv = r * dfx * dslip_dv * kInvJ;
         }
         if (coupled) {
-            e.j_vw = -dfx * dslip_dw / in_.mass_kg;
-            e.j_vv = -dfx * dslip_dv / in_.mass_kg;
+            e.j_vw = -dfx * dslip_dw * inv_mass_;
+            e.j_vv = -dfx * dslip_dv * inv_mass_;
         }
     }
     if (coupled) {
-        e.f_v = (-e.fx_N - in_.drag_Ns2pm2 * v * v) / in_.mass_kg;  // eq. 1 plus drag
-        e.j_vv -= 2.0 * in_.drag_Ns2pm2 * v / in_.mass_kg;
+        e.f_v = (-e.fx_N - in_.drag_Ns2pm2 * v * v) * inv_mass_;  // eq. 1 plus drag
+        e.j_vv -= 2.0 * in_.drag_Ns2pm2 * v * inv_mass_;
     } else {
         e.f_v = in_.dv_mps2;
     }
@@ -133,7 +136,9 @@ BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, double tor
 void BrakedWheel::substep(int k) {
     const double t = h_ * k;
     const double t1 = t + h_;
-    update_surface(x_);  // a mu step happens where this wheel's contact point crosses it
+    if (x_ >= next_change_m_) {
+        update_surface(x_);  // a mu step happens where this wheel's contact point crosses it
+    }
     const double torque0 = brake_.torque_Nm(valve_.pressure_Pa());
     valve_.step();
     const double torque1 = brake_.torque_Nm(valve_.pressure_Pa());
@@ -171,6 +176,14 @@ void BrakedWheel::substep(int k) {
     x_ += 0.5 * h_ * (v_ + v1);
     omega_ = w1;
     v_ = v1;
+}
+
+void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
+    for (int k = 0; k < n; ++k) {
+        for (int i = 0; i < count; ++i) {  // interleaved: the wheels' independent work overlaps in the CPU
+            wheels[i].substep(k);
+        }
+    }
 }
 
 double BrakedWheel::end_step() {

@@ -43,6 +43,8 @@ public:
     // Outer step: begin, n sub-steps of length h (wheels of one aircraft are interleaved by the caller), end.
     void begin_step(const WheelStepInputs& in, const Runway& runway, int n, double h_s, double t0_ns);
     void substep(int k);
+    // Sub-steps 0..n-1 of `count` wheels, interleaved (one call per outer step).
+    static void substeps(BrakedWheel* wheels, int count, int n);
     double end_step();  // returns the mean longitudinal tyre force over the step [N] (positive = retarding)
     void sample_transducer() { transducer_.sample(valve_.pressure_Pa()); }
 
@@ -81,6 +83,8 @@ private:
     double omega_ = 0.0;
     double v_ = 0.0;
     double x_ = 0.0;  // contact position along track
+    double next_change_m_ = 0.0;  // where the surface under this wheel next changes
+    double inv_mass_ = 0.0;
     WheelStepInputs in_{};
     double h_ = 0.0;
     double t0_ns_ = 0.0;

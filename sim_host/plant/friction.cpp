@@ -37,20 +37,6 @@ double FrictionCurve::speed_factor(double v_mps) const {
     }
 }
 
-double FrictionCurve::shape(double slip) const {
-    const double a = std::fabs(slip);
-    const double m = c1_ * (1.0 - std::exp(-c2_ * a)) - c3_ * a;
-    return slip < 0.0 ? -m : m;
-}
-
-MuSlope FrictionCurve::eval(double slip, double speed_factor) const {
-    const double a = std::fabs(slip);
-    const double e = std::exp(-c2_ * a);
-    const double m = c1_ * (1.0 - e) - c3_ * a;
-    const double d = c1_ * c2_ * e - c3_;  // even in lambda
-    return MuSlope{speed_factor * (slip < 0.0 ? -m : m), speed_factor * d};
-}
-
 FrictionPeak find_friction_peak(const FrictionCurve& curve, double v_mps) {
     const double g = 0.5 * (std::sqrt(5.0) - 1.0);
     double a = 0.0;

@@ -3,6 +3,8 @@
 #ifndef SIM_PLANT_FRICTION_HPP
 #define SIM_PLANT_FRICTION_HPP
 
+#include <cmath>
+
 #include "plant/plant.hpp"
 
 namespace sim {
@@ -29,8 +31,18 @@ public:
     double speed_factor(double v_mps) const;
     double mu(double slip, double v_mps) const { return speed_factor(v_mps) * shape(slip); }
     // mu and its slip derivative for a given speed factor (hot path: one exp).
-    MuSlope eval(double slip, double speed_factor) const;
-    double shape(double slip) const;
+    MuSlope eval(double slip, double speed_factor) const {
+        const double a = std::fabs(slip);
+        const double e = std::exp(-c2_ * a);
+        const double m = c1_ * (1.0 - e) - c3_ * a;
+        const double d = c1_ * c2_ * e - c3_;  // even in lambda
+        return MuSlope{speed_factor * (slip < 0.0 ? -m : m), speed_factor * d};
+    }
+    double shape(double slip) const {
+        const double a = std::fabs(slip);
+        const double m = c1_ * (1.0 - std::exp(-c2_ * a)) - c3_ * a;
+        return slip < 0.0 ? -m : m;
+    }
     // Cached peak (computed numerically once); mu_max scales with s(v).
     FrictionPeak peak(double v_mps) const { return FrictionPeak{slip_opt_, shape_peak_ * speed_factor(v_mps)}; }
     double shape_peak() const { return shape_peak_; }

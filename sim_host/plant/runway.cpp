@@ -1,5 +1,7 @@
 #include "plant/runway.hpp"
 
+#include <cmath>
+
 namespace sim {
 
 Runway::Runway(const std::vector<RunwaySegment>& segments) {
@@ -25,6 +27,16 @@ RunwayCondition Runway::condition_at(double x_m) const {
         c = s.condition;
     }
     return c;
+}
+
+double Runway::next_change_after(double x_m) const {
+    for (int i = 1; i < count_; ++i) {
+        const double start = segments_[static_cast<size_t>(i)].start_m;
+        if (x_m < start) {
+            return start;
+        }
+    }
+    return INFINITY;
 }
 
 }  // namespace sim

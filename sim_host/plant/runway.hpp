@@ -20,6 +20,8 @@ public:
     // point's position at brake onset). Points before the first segment get the first segment's condition.
     RunwayCondition condition_at(double x_m) const;
 
+    // Start of the first segment beyond x_m (infinity if none): the next place the condition can change.
+    double next_change_after(double x_m) const;
     int segment_count() const { return count_; }
 
 private:

@@ -31,9 +31,7 @@ void SingleWheelModel::advance(double dt_s) {
         const WheelStepInputs in{v0,  accel_mps2_, fz, 0.0, params::kRollingRadius_m, 0.0, distance_m_ - onset_m_,
                                  config_.mass_kg, drag_};
         wheel_.begin_step(in, runway_, plan.inner, plan.inner_s, static_cast<double>(time_ns_));
-        for (int k = 0; k < plan.inner; ++k) {
-            wheel_.substep(k);
-        }
+        BrakedWheel::substeps(&wheel_, 1, plan.inner);
         wheel_.end_step();
         distance_m_ += 0.5 * plan.outer_s * (v0 + wheel_.v_mps());
         accel_mps2_ = (wheel_.v_mps() - v0) / plan.outer_s;

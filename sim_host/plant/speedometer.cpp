@@ -48,7 +48,7 @@ void Speedometer::latch(double t_ns) {
     last_us_ = static_cast<uint32_t>(static_cast<uint64_t>(std::floor(t_ns * 1e-3)));
 }
 
-void Speedometer::advance(double dphase_teeth, double t0_ns, double h_ns) {
+void Speedometer::advance_edges(double dphase_teeth, double t0_ns, double h_ns) {
     const double p0 = phase_;
     double p1 = p0 + dphase_teeth;
     if (p1 >= 1.0 && mode_ != Mode::kOpen) {

@@ -19,13 +19,21 @@ public:
 
     void set_fault(Mode mode, double level, double now_ns);
     // The wheel turned from phase p0 by dphase tooth pitches (>= 0) during the sub-step [t0_ns, t0_ns + h_ns].
-    void advance(double dphase_teeth, double t0_ns, double h_ns);
+    void advance(double dphase_teeth, double t0_ns, double h_ns) {
+        const double p1 = phase_ + dphase_teeth;
+        if (p1 < 1.0 && mode_ != Mode::kSpikes) {
+            phase_ = p1;  // no boundary crossed in this sub-step (the common case)
+            return;
+        }
+        advance_edges(dphase_teeth, t0_ns, h_ns);
+    }
 
     ToothEdges edges() const { return ToothEdges{count_, last_us_}; }
     double phase_teeth() const { return phase_; }          // fraction of a pitch past the last boundary
     uint64_t true_edges() const { return true_edges_; }    // boundaries crossed, fault free
 
 private:
+    void advance_edges(double dphase_teeth, double t0_ns, double h_ns);
     void latch(double t_ns);
     bool tooth_missing(uint64_t edge_index) const;
     void schedule_spike(double from_ns);

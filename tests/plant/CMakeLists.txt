@@ -9,3 +9,8 @@ add_executable(plant_tests
 target_link_libraries(plant_tests PRIVATE sim_plant GTest::gtest_main)
 target_compile_options(plant_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(plant_tests DISCOVERY_TIMEOUT 60)
+
+# Not a test: the cost of one aircraft-plant tick (run it from a Release build).
+add_executable(plant_bench plant_bench.cpp)
+target_link_libraries(plant_bench PRIVATE sim_plant)
+target_compile_options(plant_bench PRIVATE -Wall -Wextra)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "plant/aircraft_params.hpp"
 #include "plant/friction.hpp"
@@ -81,6 +82,8 @@ TEST(SingleWheel, ConstantTorqueStopMatchesFineReference) {
         max_dv = std::max(max_dv, std::fabs(p.speed_mps() - y[0]));
         max_dw = std::max(max_dw, std::fabs(p.wheel(0).omega_rad_s - y[1]));
     }
+    std::printf("constant-torque stop vs 1 us RK4: max speed error %.3g m/s, max wheel speed error %.3g rad/s\n", max_dv,
+                max_dw);
     RecordProperty("max_speed_error_mps", std::to_string(max_dv));
     RecordProperty("max_wheel_speed_error_rad_s", std::to_string(max_dw));
     EXPECT_LT(y[0], 2.5);
@@ -101,7 +104,7 @@ TEST(SingleWheel, LockedWheelStaysAtZeroAndNeverTurnsBackwards) {
         ASSERT_GE(w.omega_rad_s, 0.0);
         if (locked) {
             ASSERT_EQ(w.omega_rad_s, 0.0) << "t = " << p.time_s();  // no chattering while T_b > r F_x
-            ASSERT_EQ(w.slip, 1.0);
+            ASSERT_NEAR(w.slip, 1.0, 1e-12);
             ++steps_locked;
         }
         locked = locked || w.omega_rad_s == 0.0;

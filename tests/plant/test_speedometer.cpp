@@ -12,8 +12,8 @@ namespace sim {
 namespace {
 
 constexpr double kN = params::kTeethPerRev;
-constexpr double kH_ns = 250.0e3;  // 0.25 ms sub-step
 constexpr int kSubstepsPerTick = params::kWheelSubsteps;
+constexpr double kH_ns = params::kTick_s * 1e9 / kSubstepsPerTick;  // the plant's wheel sub-step
 
 // Drives a speedometer with omega(t) = w0 - alpha t (exact angle increments per sub-step).
 struct Drive {
@@ -32,7 +32,7 @@ TEST(Speedometer, EdgeCountAndTimeExactAtConstantSpeed) {
     const Drive d{w, 0.0};
     Speedometer s(1U);
     const double period_s = 2.0 * params::kPi / (kN * w);
-    for (int k = 0; k < 40000; ++k) {  // 10 s
+    for (int k = 0; k < static_cast<int>(10.0e9 / kH_ns); ++k) {  // 10 s
         d.step(s, k);
         const ToothEdges e = s.edges();
         const double t_end_s = (k + 1) * kH_ns * 1e-9;
@@ -105,7 +105,7 @@ TEST(Speedometer, MissingTeethDropTheConfiguredFraction) {
     const Drive d{100.0, 0.0};
     Speedometer s(1U);
     s.set_fault(WheelFaults::Speedometer::kMissingTeeth, 0.1, 0.0);
-    for (int k = 0; k < 40000; ++k) d.step(s, k);
+    for (int k = 0; k < static_cast<int>(10.0e9 / kH_ns); ++k) d.step(s, k);
     EXPECT_NEAR(static_cast<double>(s.edges().edge_count), 0.9 * static_cast<double>(s.true_edges()), 10.0);
 }
 
@@ -116,7 +116,7 @@ TEST(Speedometer, NoiseIsSeededAndSpikesAddEdges) {
     b.set_fault(WheelFaults::Speedometer::kNoise, 20e-6, 0.0);
     c.set_fault(WheelFaults::Speedometer::kNoise, 20e-6, 0.0);
     bool differs = false;
-    for (int k = 0; k < 4000; ++k) {
+    for (int k = 0; k < static_cast<int>(1.0e9 / kH_ns); ++k) {
         d.step(a, k);
         d.step(b, k);
         d.step(c, k);
@@ -129,7 +129,7 @@ TEST(Speedometer, NoiseIsSeededAndSpikesAddEdges) {
 
     Speedometer sp(3U), ref(3U);
     sp.set_fault(WheelFaults::Speedometer::kSpikes, 5.0, 0.0);  // 5 bursts per second
-    for (int k = 0; k < 40000; ++k) {  // 10 s
+    for (int k = 0; k < static_cast<int>(10.0e9 / kH_ns); ++k) {  // 10 s
         d.step(sp, k);
         d.step(ref, k);
     }
