@@ -2,8 +2,11 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(sim_plant STATIC
+  aircraft_model.cpp
+  airframe.cpp
   braked_wheel.cpp
   friction.cpp
+  landing_gear.cpp
   plant_factory.cpp
   pressure_transducer.cpp
   runway.cpp

@@ -12,8 +12,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 // ---------------------------------------------------------------- integration (see single_wheel_model.cpp)
 constexpr double kTick_s = 0.007;          // [paper] BCU sample time Ts (eq. 12 context)
-constexpr int kWheelSubsteps = 28;         // wheel sub-step 7 ms / 28 = 0.25 ms; fastest used pole at 10 m/s is
-                                           // r*gamma0/(J v) ~ 1.5e3 1/s (h*p ~ 0.4); L-stable ROS2 covers the rest
+constexpr int kWheelSubsteps = 14;         // wheel sub-step h = 7 ms / 14 = 0.5 ms, L-stable ROS2 (braked_wheel.cpp).
+                                           // Fastest pole to resolve, r gamma / (J v) in the controlled region
+                                           // (lambda >= 0.02, dry, 10 m/s): ~1.6e3 1/s -> h p ~ 0.8. The free-rolling
+                                           // pole near lambda = 0 (5e3 1/s at 10 m/s, unbounded as v -> 0) is damped
+                                           // correctly by L-stability. Error vs a 1 us RK4: < 4e-3 rad/s down to 2 m/s
+                                           // (0.25 ms: 1.1e-3 rad/s at twice the cost; test_single_wheel.cpp)
 constexpr int kAirframeSubsteps = 2;       // airframe RK4 step 3.5 ms; fastest airframe pole ~ 30 1/s (h*p ~ 0.1)
 constexpr double kSlipSpeedFloor_mps = 0.1;  // eq. 4 denominator regularisation: lambda = (v - r w) / max(v, 0.1)
 
@@ -43,7 +47,7 @@ constexpr double kFrictionSpeedFloor_mps = 10.0;  // speed dependence frozen bel
 constexpr double kDryC1 = 0.42;
 constexpr double kDryC2 = 62.0;
 constexpr double kDryC3 = 0.05;
-constexpr double kDryC4_s_per_m = 0.0141;   // [cal] 535 m peak-hold dry stop 70->10 m/s; mu_max 0.41 @70, 0.96 @10
+constexpr double kDryC4_s_per_m = 0.0135;   // [cal] 535 m peak-hold dry stop 70->10 m/s; mu_max 0.41 @70, 0.92 @10
 // Car curves [ds 3] scaled to an aircraft tyre at ~200 psi: slip axis by the dry peak-slip ratio
 // 0.10 / 0.17 (car dry asphalt 1.2801/23.99/0.52 peaks at lambda = 0.17).
 constexpr double kCarToAircraftSlipScale = 0.10 / 0.17;
@@ -52,7 +56,7 @@ constexpr double kCarToAircraftSlipScale = 0.10 / 0.17;
 constexpr double kWetC1 = 0.857;
 constexpr double kWetC2 = 33.82;
 constexpr double kWetC3 = 0.347;
-constexpr double kVeryWetFactor = 0.70;    // [cal] very wet = 0.70 x certification wet mu_max: the 1000 m dry(220 m)
+constexpr double kVeryWetFactor = 0.66;    // [cal] very wet = 0.66 x certification wet mu_max: the 1000 m dry(220 m)
                                            // ->very-wet stop; ~ 40 % longer stops than wet, as [ds 3] SAFO 15009
 // Snow: car snow 0.1946 / 94.13 / 0.0646 [ds 3] slip-scaled, peak scaled to 0.15 (airplane braking coefficient
 // "medium", compacted snow [est]); no speed dependence (no hydrodynamic film).
