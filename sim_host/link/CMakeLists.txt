@@ -1,0 +1,20 @@
+# Firmware links of the simulator runner: in-process host link and the QEMU processor-in-the-loop link.
+set(BCU_PIL_IMAGE_DEFAULT "${PROJECT_SOURCE_DIR}/build/cortex-m4f/hal/cortex_m/bcu_pil_an386.elf"
+    CACHE FILEPATH "Cortex-M4F PIL image the PIL link starts by default (override at run time with BCU_PIL_IMAGE)")
+set(BCU_PIL_UART_IMAGE_DEFAULT "${PROJECT_SOURCE_DIR}/build/cortex-m4f/hal/cortex_m/bcu_pil_uart_an386.elf"
+    CACHE FILEPATH "Cortex-M4F PIL image using the UART transport")
+
+# QEMU TCG plugin counting guest instructions between the tick markers (plain C, host compiler).
+add_library(bcu_insn_count MODULE qemu_plugin/bcu_insn_count.c)
+set_target_properties(bcu_insn_count PROPERTIES C_STANDARD 11 C_VISIBILITY_PRESET hidden PREFIX "lib")
+target_compile_options(bcu_insn_count PRIVATE -Wall -Wextra -Werror)
+
+add_library(sim_link STATIC host_link.cpp pil_link.cpp synthetic_sensors.cpp)
+target_include_directories(sim_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(sim_link PUBLIC bcu_app bcu_hal_host bcu_link)
+target_compile_definitions(sim_link PRIVATE
+  BCU_PIL_DEFAULT_IMAGE="${BCU_PIL_IMAGE_DEFAULT}"
+  BCU_PIL_DEFAULT_UART_IMAGE="${BCU_PIL_UART_IMAGE_DEFAULT}"
+  BCU_PIL_DEFAULT_PLUGIN="$<TARGET_FILE:bcu_insn_count>")
+add_dependencies(sim_link bcu_insn_count)
+target_compile_options(sim_link PRIVATE -Wall -Wextra -Werror)

@@ -1,0 +1,39 @@
+// In-process link: the firmware compiled for the host, driven through the host HAL bus.
+#include "app/bcu_app.hpp"
+#include "hal_host.hpp"
+#include "link/firmware_link.hpp"
+
+namespace sim {
+namespace {
+
+class HostFirmwareLink final : public FirmwareLink {
+public:
+    HostFirmwareLink() { bcu::app_init(); }
+    bool exchange(const hal::SensorFrame& in, bcu::BcuOutput& out) override {
+        hal::host::bus().in = in;
+        bcu::app_step();
+        out = bcu::app_last_output();
+        return true;
+    }
+    const std::string& error() const override { return error_; }
+    std::string name() const override { return "host"; }
+
+private:
+    std::string error_;
+};
+
+}  // namespace
+
+std::unique_ptr<FirmwareLink> make_host_link() { return std::make_unique<HostFirmwareLink>(); }
+
+const char* law_name(const bcu::ActiveLaw law) {
+    switch (law) {
+        case bcu::ActiveLaw::kOff: return "OFF";
+        case bcu::ActiveLaw::kPi: return "PI";
+        case bcu::ActiveLaw::kNdi: return "NDI";
+        case bcu::ActiveLaw::kOpenLoop: return "OPEN";
+    }
+    return "?";
+}
+
+}  // namespace sim

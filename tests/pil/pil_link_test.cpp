@@ -1,0 +1,251 @@
+// Processor-in-the-loop tests: the Cortex-M4F image in QEMU against the host build of the same firmware.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "link/firmware_link.hpp"
+#include "link/pil_link_internal.hpp"
+#include "link/synthetic_sensors.hpp"
+
+namespace {
+
+bool on_path(const std::string& exe) {
+    if (exe.find('/') != std::string::npos) {
+        return access(exe.c_str(), X_OK) == 0;
+    }
+    const char* path = std::getenv("PATH");
+    std::string p = (path != nullptr) ? path : "";
+    size_t start = 0U;
+    while (start <= p.size()) {
+        const size_t end = p.find(':', start);
+        const std::string dir = p.substr(start, (end == std::string::npos) ? std::string::npos : end - start);
+        if (!dir.empty() && access((dir + "/" + exe).c_str(), X_OK) == 0) {
+            return true;
+        }
+        if (end == std::string::npos) {
+            break;
+        }
+        start = end + 1U;
+    }
+    return false;
+}
+
+#define REQUIRE_PIL(opts)                                                                   \
+    do {                                                                                    \
+        if (!on_path((opts).qemu_path)) {                                                   \
+            GTEST_SKIP() << "qemu-system-arm not found";                                    \
+        }                                                                                   \
+        if (access((opts).image_path.c_str(), R_OK) != 0) {                                 \
+            GTEST_SKIP() << "PIL image not built: " << (opts).image_path;                   \
+        }                                                                                   \
+    } while (false)
+
+sim::PilOptions pil_options() {
+    sim::PilOptions o = sim::default_pil_options();
+    o.timeout_ms = 5000;
+    return o;
+}
+
+// Bit-for-bit comparison of every BcuOutput field; reports the first difference.
+::testing::AssertionResult same_bits(const bcu::BcuOutput& a, const bcu::BcuOutput& b, const size_t tick) {
+    auto f = [](const float x) {
+        uint32_t u = 0U;
+        std::memcpy(&u, &x, sizeof(u));
+        return u;
+    };
+    auto diff = [&](const char* what, const float x, const float y) {
+        return ::testing::AssertionFailure() << "tick " << tick << ": " << what << " host " << x << " (0x" << std::hex
+                                             << f(x) << ") pil " << y << " (0x" << f(y) << ")";
+    };
+    for (uint32_t i = 0U; i < bcu::kMaxWheels; ++i) {
+        if (f(a.valve_cmd_Pa[i]) != f(b.valve_cmd_Pa[i])) return diff("valve_cmd_Pa", a.valve_cmd_Pa[i], b.valve_cmd_Pa[i]);
+        const bcu::WheelDiag& x = a.wheel[i];
+        const bcu::WheelDiag& y = b.wheel[i];
+        if (f(x.omega_meas_rad_s) != f(y.omega_meas_rad_s)) return diff("omega_meas", x.omega_meas_rad_s, y.omega_meas_rad_s);
+        if (f(x.omega_hat_rad_s) != f(y.omega_hat_rad_s)) return diff("omega_hat", x.omega_hat_rad_s, y.omega_hat_rad_s);
+        if (f(x.psi_hat_Nm) != f(y.psi_hat_Nm)) return diff("psi_hat", x.psi_hat_Nm, y.psi_hat_Nm);
+        if (f(x.slip_hat) != f(y.slip_hat)) return diff("slip_hat", x.slip_hat, y.slip_hat);
+        if (f(x.slip_setpoint) != f(y.slip_setpoint)) return diff("slip_setpoint", x.slip_setpoint, y.slip_setpoint);
+        if (f(x.torque_cmd_Nm) != f(y.torque_cmd_Nm)) return diff("torque_cmd", x.torque_cmd_Nm, y.torque_cmd_Nm);
+        if (x.law != y.law) return ::testing::AssertionFailure() << "tick " << tick << ": law of wheel " << i;
+    }
+    if (f(a.v_hat_mps) != f(b.v_hat_mps)) return diff("v_hat_mps", a.v_hat_mps, b.v_hat_mps);
+    if (f(a.drag_over_mass_1_m) != f(b.drag_over_mass_1_m)) return diff("drag_over_mass", a.drag_over_mass_1_m, b.drag_over_mass_1_m);
+    if (a.alerts != b.alerts) return ::testing::AssertionFailure() << "tick " << tick << ": alerts";
+    if (a.faults != b.faults) return ::testing::AssertionFailure() << "tick " << tick << ": faults";
+    return ::testing::AssertionSuccess();
+}
+
+// Runs n ticks of the synthetic sequence on the host build and returns every output.
+std::vector<bcu::BcuOutput> host_run(const size_t n) {
+    std::unique_ptr<sim::FirmwareLink> host = sim::make_host_link();
+    sim::SyntheticSensors sensors;
+    std::vector<bcu::BcuOutput> outs(n);
+    for (size_t i = 0U; i < n; ++i) {
+        EXPECT_TRUE(host->exchange(sensors.next(), outs[i]));
+    }
+    return outs;
+}
+
+void expect_bit_identical(sim::FirmwareLink& pil, const size_t n) {
+    const std::vector<bcu::BcuOutput> ref = host_run(n);
+    sim::SyntheticSensors sensors;
+    size_t mismatches = 0U;
+    for (size_t i = 0U; i < n; ++i) {
+        bcu::BcuOutput out{};
+        ASSERT_TRUE(pil.exchange(sensors.next(), out)) << pil.error();
+        const ::testing::AssertionResult r = same_bits(ref[i], out, i);
+        if (!r && mismatches < 5U) {
+            ADD_FAILURE() << r.message();
+        }
+        mismatches += r ? 0U : 1U;
+    }
+    EXPECT_EQ(mismatches, 0U);
+}
+
+TEST(PilLink, TwoThousandTicksBitIdenticalToHost) {
+    const sim::PilOptions o = pil_options();
+    REQUIRE_PIL(o);
+    std::unique_ptr<sim::FirmwareLink> pil = sim::make_pil_link(o);
+    ASSERT_TRUE(pil->error().empty()) << pil->error();
+    const auto t0 = std::chrono::steady_clock::now();
+    expect_bit_identical(*pil, 2000U);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("PIL (semihosting FIFOs): 2000 ticks in %.2f s including the host reference = %.0f ticks/s\n", s,
+                2000.0 / s);
+    sim::LinkHealth h;
+    ASSERT_TRUE(sim::pil_link_health(*pil, h));
+    EXPECT_EQ(h.frames, 2000U);
+    EXPECT_EQ(h.target_crc_errors + h.target_seq_errors + h.rx_crc_errors + h.rx_seq_errors, 0U);
+}
+
+TEST(PilLink, UartTransportBitIdenticalToHost) {
+    sim::PilOptions o = pil_options();
+    o.transport = sim::PilTransport::kUart;
+    o.image_path.clear();
+    std::unique_ptr<sim::FirmwareLink> pil = sim::make_pil_link(o);
+    if (pil->error().find("not found") != std::string::npos) {
+        GTEST_SKIP() << pil->error();
+    }
+    ASSERT_TRUE(pil->error().empty()) << pil->error();
+    const auto t0 = std::chrono::steady_clock::now();
+    expect_bit_identical(*pil, 200U);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("PIL (CMSDK UART): 200 ticks in %.2f s = %.0f ticks/s\n", s, 200.0 / s);
+}
+
+TEST(PilLink, CorruptedSensorFrameIsCountedByTargetAndHost) {
+    sim::PilOptions o = pil_options();
+    REQUIRE_PIL(o);
+    o.max_link_errors = 10U;
+    sim::PilFirmwareLink pil(o);
+    ASSERT_TRUE(pil.error().empty()) << pil.error();
+    sim::SyntheticSensors sensors;
+    bcu::BcuOutput out{};
+    for (int i = 0; i < 20; ++i) {
+        if (i == 5) pil.inject_fault(sim::LinkFault::kCorruptPayload);
+        if (i == 10) pil.inject_fault(sim::LinkFault::kSkipSequence);
+        if (i == 15) pil.inject_fault(sim::LinkFault::kRepeatSequence);
+        ASSERT_TRUE(pil.exchange(sensors.next(), out)) << pil.error();
+    }
+    const sim::LinkHealth& h = pil.health();
+    EXPECT_EQ(h.target_crc_errors, 1U);
+    EXPECT_EQ(h.target_seq_errors, 3U);   // skip: 1; repeat: the stale frame and then the gap after it
+    EXPECT_EQ(h.target_substituted, 2U);  // the corrupt frame and the stale frame
+    EXPECT_EQ(h.rx_seq_errors, 1U);       // the answer to the stale frame carries the stale sequence number
+}
+
+TEST(PilLink, LinkErrorFailsTheRunByDefault) {
+    const sim::PilOptions o = pil_options();
+    REQUIRE_PIL(o);
+    sim::PilFirmwareLink pil(o);
+    sim::SyntheticSensors sensors;
+    bcu::BcuOutput out{};
+    ASSERT_TRUE(pil.exchange(sensors.next(), out)) << pil.error();
+    pil.inject_fault(sim::LinkFault::kCorruptPayload);
+    EXPECT_FALSE(pil.exchange(sensors.next(), out));
+    EXPECT_NE(pil.error().find("target rejected sensor frame 1"), std::string::npos) << pil.error();
+    EXPECT_FALSE(pil.exchange(sensors.next(), out));  // stays broken
+}
+
+TEST(PilLink, DeadQemuEndsTheRunWithinTheTimeout) {
+    sim::PilOptions o = pil_options();
+    REQUIRE_PIL(o);
+    o.timeout_ms = 2000;
+    sim::PilFirmwareLink pil(o);
+    sim::SyntheticSensors sensors;
+    bcu::BcuOutput out{};
+    ASSERT_TRUE(pil.exchange(sensors.next(), out)) << pil.error();
+    kill(pil.qemu_pid(), SIGKILL);
+    const auto t0 = std::chrono::steady_clock::now();
+    bool ok = true;
+    for (int i = 0; i < 3 && ok; ++i) {
+        ok = pil.exchange(sensors.next(), out);
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_FALSE(ok);
+    EXPECT_LT(s, 3.0);
+    EXPECT_NE(pil.error().find("QEMU"), std::string::npos) << pil.error();
+    std::printf("dead QEMU reported after %.3f s: %s\n", s, pil.error().c_str());
+}
+
+TEST(PilLink, StalledQemuEndsTheRunWithinTheTimeout) {
+    sim::PilOptions o = pil_options();
+    REQUIRE_PIL(o);
+    o.timeout_ms = 1000;
+    sim::PilFirmwareLink pil(o);
+    sim::SyntheticSensors sensors;
+    bcu::BcuOutput out{};
+    ASSERT_TRUE(pil.exchange(sensors.next(), out)) << pil.error();
+    kill(pil.qemu_pid(), SIGSTOP);
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_FALSE(pil.exchange(sensors.next(), out));
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    kill(pil.qemu_pid(), SIGCONT);
+    EXPECT_GE(s, 0.9);
+    EXPECT_LT(s, 2.0);
+    EXPECT_NE(pil.error().find("stalled"), std::string::npos) << pil.error();
+}
+
+TEST(PilLink, MissingImageIsAClearError) {
+    sim::PilOptions o = pil_options();
+    o.image_path = "/nonexistent/bcu_pil.elf";
+    std::unique_ptr<sim::FirmwareLink> pil = sim::make_pil_link(o);
+    bcu::BcuOutput out{};
+    EXPECT_FALSE(pil->exchange(hal::SensorFrame{}, out));
+    EXPECT_NE(pil->error().find("PIL image not found"), std::string::npos) << pil->error();
+}
+
+TEST(PilLink, InstructionCountsAreDeterministic) {
+    sim::PilOptions o = pil_options();
+    REQUIRE_PIL(o);
+    o.insn_report = true;
+    std::vector<uint64_t> first;
+    for (int run = 0; run < 2; ++run) {
+        std::unique_ptr<sim::FirmwareLink> pil = sim::make_pil_link(o);
+        ASSERT_TRUE(pil->error().empty()) << pil->error();
+        sim::SyntheticSensors sensors;
+        bcu::BcuOutput out{};
+        for (int i = 0; i < 300; ++i) {
+            ASSERT_TRUE(pil->exchange(sensors.next(), out)) << pil->error();
+        }
+        sim::TickTiming t;
+        ASSERT_TRUE(sim::pil_tick_timing(*pil, t));
+        ASSERT_EQ(t.ticks, 300U);
+        EXPECT_GT(t.tick_insns_max, 0U);
+        if (run == 0) {
+            first = t.per_tick;
+        } else {
+            EXPECT_EQ(first, t.per_tick);
+        }
+    }
+}
+
+}  // namespace

@@ -1,0 +1,1 @@
+# CI hooks of the tools/ scripts.
