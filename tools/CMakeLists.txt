@@ -1,1 +1,1 @@
-# CI hooks of the tools/ scripts.
+# Benchmarks and reports

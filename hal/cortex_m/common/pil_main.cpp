@@ -44,24 +44,27 @@ uint32_t accept(const uint8_t* frame) {
     const link::DecodeStatus st = link::decode_sensor(frame, seq, f);
     g_pil.counters.last_status = static_cast<uint32_t>(st);
     uint32_t answer_seq = g_pil.expected_seq;
+    uint32_t next_expected = g_pil.expected_seq + 1U;
     if (st != link::DecodeStatus::kOk) {
         ++g_pil.counters.crc_errors;
         ++g_pil.counters.substituted;
         f = substitute(g_pil.last_good);
     } else if (seq == g_pil.expected_seq) {
         ++g_pil.counters.frames_good;
-    } else {
-        ++g_pil.counters.seq_errors;
+    } else if (seq > g_pil.expected_seq) {
+        ++g_pil.counters.seq_errors;  // frames were missed; this one is newer and valid: use it, resynchronise
+        ++g_pil.counters.frames_good;
         answer_seq = seq;
-        if (seq > g_pil.expected_seq) {
-            ++g_pil.counters.frames_good;  // frames were missed; this one is newer and valid
-        } else {
-            ++g_pil.counters.substituted;  // stale or repeated frame: its data is not used
-            f = substitute(g_pil.last_good);
-        }
+        next_expected = seq + 1U;
+    } else {
+        ++g_pil.counters.seq_errors;  // stale or repeated frame: its data is not used, the expectation holds
+        ++g_pil.counters.substituted;
+        answer_seq = seq;
+        next_expected = g_pil.expected_seq;
+        f = substitute(g_pil.last_good);
     }
     g_pil.last_good = f;
-    g_pil.expected_seq = answer_seq + 1U;
+    g_pil.expected_seq = next_expected;
     sensor_frame() = f;
     return answer_seq;
 }
