@@ -148,7 +148,7 @@ void encode_sensor(const uint32_t seq, const SensorFrame& in, uint8_t* out) {
     w.u8(static_cast<uint8_t>(in.pilot.autobrake));
     w.u8(in.discretes.weight_on_wheels ? 1U : 0U);
     w.u8(in.discretes.brake_enable ? 1U : 0U);
-    w.u8(0U);
+    w.u8(in.discretes.program_pins_wheels);
     w.f32(in.discretes.gross_weight_kg);
     put_crc(out, w.size());
 }
@@ -178,7 +178,8 @@ DecodeStatus decode_sensor(const uint8_t* frame, uint32_t& seq, SensorFrame& in)
     f.pilot.autobrake = ok ? static_cast<AutobrakeSelector>(ab) : AutobrakeSelector::kOff;
     f.discretes.weight_on_wheels = r.flag(ok);
     f.discretes.brake_enable = r.flag(ok);
-    ok = ok && (r.u8() == 0U);
+    f.discretes.program_pins_wheels = r.u8();
+    ok = ok && (f.discretes.program_pins_wheels <= kWheelChannels);
     f.discretes.gross_weight_kg = r.f32();
     if (!ok) {
         return DecodeStatus::kBadField;

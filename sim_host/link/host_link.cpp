@@ -29,8 +29,8 @@ std::unique_ptr<FirmwareLink> make_host_link() { return std::make_unique<HostFir
 const char* law_name(const bcu::ActiveLaw law) {
     switch (law) {
         case bcu::ActiveLaw::kOff: return "OFF";
-        case bcu::ActiveLaw::kPi: return "PI";
-        case bcu::ActiveLaw::kNdi: return "NDI";
+        case bcu::ActiveLaw::kPiLaw: return "PI";
+        case bcu::ActiveLaw::kNdiLaw: return "NDI";
         case bcu::ActiveLaw::kOpenLoop: return "OPEN";
     }
     return "?";

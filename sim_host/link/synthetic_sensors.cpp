@@ -45,6 +45,7 @@ hal::SensorFrame SyntheticSensors::next() {
     f.pilot.autobrake = (t0 < 6.0) ? hal::AutobrakeSelector::kMed : hal::AutobrakeSelector::kOff;
     f.discretes.weight_on_wheels = t0 > 0.2;
     f.discretes.brake_enable = t0 > 0.5;
+    f.discretes.program_pins_wheels = 4U;
     f.discretes.gross_weight_kg = (tick_ % 500U == 499U) ? 0.0f : 61000.0f;  // an invalid bus word now and then
     ++tick_;
     return f;

@@ -18,7 +18,7 @@ hal::SensorFrame sample_frame() {
         f.pressure_Pa[i] = 1.5e6f * static_cast<float>(i + 1U);
     }
     f.pilot = {0.25f, 0.75f, hal::AutobrakeSelector::kRto};
-    f.discretes = {true, false, 61234.5f};
+    f.discretes = {true, false, 61234.5f, 4U};
     return f;
 }
 
@@ -48,12 +48,13 @@ TEST(LinkCodec, SensorRoundTripIsBitExact) {
     EXPECT_TRUE(out.discretes.weight_on_wheels);
     EXPECT_FALSE(out.discretes.brake_enable);
     EXPECT_EQ(out.discretes.gross_weight_kg, 61234.5f);
+    EXPECT_EQ(out.discretes.program_pins_wheels, 4U);
 }
 
 TEST(LinkCodec, OutputRoundTripCarriesCounters) {
     bcu::BcuOutput o{};
     o.valve_cmd_Pa[3] = 1.0e7f;
-    o.wheel[1].law = bcu::ActiveLaw::kNdi;
+    o.wheel[1].law = bcu::ActiveLaw::kNdiLaw;
     o.wheel[2].slip_hat = 0.125f;
     o.v_hat_mps = 55.5f;
     o.alerts = 0x80000001U;
@@ -66,7 +67,7 @@ TEST(LinkCodec, OutputRoundTripCarriesCounters) {
     ASSERT_EQ(decode_output(buf, seq, r, rc), DecodeStatus::kOk);
     EXPECT_EQ(seq, 99U);
     EXPECT_EQ(std::memcmp(&r.valve_cmd_Pa, &o.valve_cmd_Pa, sizeof(o.valve_cmd_Pa)), 0);
-    EXPECT_EQ(r.wheel[1].law, bcu::ActiveLaw::kNdi);
+    EXPECT_EQ(r.wheel[1].law, bcu::ActiveLaw::kNdiLaw);
     EXPECT_EQ(r.wheel[2].slip_hat, 0.125f);
     EXPECT_EQ(r.alerts, 0x80000001U);
     EXPECT_EQ(rc.frames_good, 10U);

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -61,8 +62,10 @@ sim::PilOptions pil_options() {
         return u;
     };
     auto diff = [&](const char* what, const float x, const float y) {
-        return ::testing::AssertionFailure() << "tick " << tick << ": " << what << " host " << x << " (0x" << std::hex
-                                             << f(x) << ") pil " << y << " (0x" << f(y) << ")";
+        char text[160];
+        std::snprintf(text, sizeof(text), "tick %zu: %s host %.9g (0x%08x) pil %.9g (0x%08x)", tick, what,
+                      static_cast<double>(x), f(x), static_cast<double>(y), f(y));
+        return ::testing::AssertionFailure() << text;
     };
     for (uint32_t i = 0U; i < bcu::kMaxWheels; ++i) {
         if (f(a.valve_cmd_Pa[i]) != f(b.valve_cmd_Pa[i])) return diff("valve_cmd_Pa", a.valve_cmd_Pa[i], b.valve_cmd_Pa[i]);
