@@ -18,3 +18,7 @@ target_compile_definitions(sim_link PRIVATE
   BCU_PIL_DEFAULT_PLUGIN="$<TARGET_FILE:bcu_insn_count>")
 add_dependencies(sim_link bcu_insn_count)
 target_compile_options(sim_link PRIVATE -Wall -Wextra -Werror)
+
+# Instruction-count run on the synthetic sequence, for tools/timing_report.py (and its budget check).
+add_executable(bcu_pil_timing pil_timing_main.cpp)
+target_link_libraries(bcu_pil_timing PRIVATE sim_link)

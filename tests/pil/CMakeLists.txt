@@ -7,3 +7,14 @@ gtest_discover_tests(bcu_link_codec_tests PROPERTIES LABELS "unit;link")
 add_executable(bcu_pil_tests pil_link_test.cpp)
 target_link_libraries(bcu_pil_tests PRIVATE sim_link GTest::gtest_main)
 gtest_discover_tests(bcu_pil_tests PROPERTIES LABELS "pil" TIMEOUT 300)
+
+# Tick-timing budget (tools/timing_budget.txt): instruction counts of the synthetic run, checked by the report.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME pil_timing_budget
+    COMMAND sh -c "command -v qemu-system-arm >/dev/null && test -r '${BCU_PIL_IMAGE_DEFAULT}' || exit 77; \
+$<TARGET_FILE:bcu_pil_timing> --ticks 2000 --csv tick_insns.csv && \
+${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/timing_report.py tick_insns.csv --json tick_timing.json"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(pil_timing_budget PROPERTIES LABELS "pil" SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
