@@ -23,6 +23,8 @@ if(BCU_COVERAGE)
   add_link_options(--coverage)
 endif()
 
+# Tests on every platform: host unit/PIL tests, and the image gates + QEMU smoke tests of a cross build.
+enable_testing()
 add_subdirectory(firmware)
 add_subdirectory(hal)
 

@@ -41,3 +41,17 @@ endfunction()
 bcu_add_image(bcu_pil_${BCU_BOARD} common/pil_main.cpp common/transport_semihost.cpp)
 bcu_add_image(bcu_pil_uart_${BCU_BOARD} common/pil_main.cpp common/transport_uart.cpp)
 bcu_add_image(bcu_rt_${BCU_BOARD} common/rt_main.cpp)
+
+# Embedded gates and QEMU smoke tests of this board's images: ctest --test-dir build/<preset>
+set(bcu_lib_ci_dirs ${PROJECT_BINARY_DIR}/firmware ${PROJECT_BINARY_DIR}/hal/CMakeFiles
+    ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/bcu_hal_cortex_m.dir)
+foreach(image bcu_pil_${BCU_BOARD} bcu_pil_uart_${BCU_BOARD} bcu_rt_${BCU_BOARD})
+  add_test(NAME gate_${image}
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/check_image.sh $<TARGET_FILE:${image}>
+            ${bcu_lib_ci_dirs} ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${image}.dir
+            --isr Default_Handler --isr SysTick_Handler)
+  set_tests_properties(gate_${image} PROPERTIES LABELS "gate")
+endforeach()
+add_test(NAME rt_smoke_${BCU_BOARD}
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/rt_smoke.sh $<TARGET_FILE:bcu_rt_${BCU_BOARD}> mps2-${BCU_BOARD})
+set_tests_properties(rt_smoke_${BCU_BOARD} PROPERTIES LABELS "qemu" SKIP_RETURN_CODE 77 TIMEOUT 60)

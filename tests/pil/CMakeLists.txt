@@ -6,6 +6,8 @@ gtest_discover_tests(bcu_link_codec_tests PROPERTIES LABELS "unit;link")
 
 add_executable(bcu_pil_tests pil_link_test.cpp)
 target_link_libraries(bcu_pil_tests PRIVATE sim_link GTest::gtest_main)
+target_compile_definitions(bcu_pil_tests PRIVATE
+  BCU_PIL_M7_IMAGE="${PROJECT_SOURCE_DIR}/build/cortex-m7/hal/cortex_m/bcu_pil_an500.elf")
 gtest_discover_tests(bcu_pil_tests PROPERTIES LABELS "pil" TIMEOUT 300)
 
 # Tick-timing budget (tools/timing_budget.txt): instruction counts of the synthetic run, checked by the report.

@@ -129,6 +129,16 @@ TEST(PilLink, TwoThousandTicksBitIdenticalToHost) {
     EXPECT_EQ(h.target_crc_errors + h.target_seq_errors + h.rx_crc_errors + h.rx_seq_errors, 0U);
 }
 
+TEST(PilLink, CortexM7ImageBitIdenticalToHost) {
+    sim::PilOptions o = pil_options();
+    o.image_path = BCU_PIL_M7_IMAGE;
+    o.machine = "mps2-an500";
+    REQUIRE_PIL(o);
+    std::unique_ptr<sim::FirmwareLink> pil = sim::make_pil_link(o);
+    ASSERT_TRUE(pil->error().empty()) << pil->error();
+    expect_bit_identical(*pil, 2000U);
+}
+
 TEST(PilLink, UartTransportBitIdenticalToHost) {
     sim::PilOptions o = pil_options();
     o.transport = sim::PilTransport::kUart;
