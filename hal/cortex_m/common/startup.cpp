@@ -64,11 +64,14 @@ extern "C" void Reset_Handler() {
     hal::cm::dsb();
     hal::cm::isb();
 
+    // Linker-defined bounds are distinct symbols by construction (CODING_RULES.md deviation D2).
     const uint32_t* src = &__data_load__;
+    // cppcheck-suppress comparePointers
     for (uint32_t* dst = &__data_start__; dst < &__data_end__; ++dst) {
         *dst = *src;
         ++src;
     }
+    // cppcheck-suppress comparePointers
     for (uint32_t* dst = &__bss_start__; dst < &__bss_end__; ++dst) {
         *dst = 0U;
     }
