@@ -1,0 +1,16 @@
+# Shared part of the arm-none-eabi toolchain files: the including file sets BCU_CPU_FLAGS and BCU_BOARD first.
+set(CMAKE_SYSTEM_NAME Generic)
+set(CMAKE_SYSTEM_PROCESSOR arm)
+set(CMAKE_C_COMPILER arm-none-eabi-gcc)
+set(CMAKE_CXX_COMPILER arm-none-eabi-g++)
+set(CMAKE_ASM_COMPILER arm-none-eabi-gcc)
+set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
+# -fstack-usage/-fcallgraph-info feed the worst-path stack gate (tools/gates/stack_usage.py).
+set(BCU_ANALYSIS_FLAGS "-fstack-usage -fcallgraph-info=su")
+set(CMAKE_C_FLAGS_INIT "${BCU_CPU_FLAGS} -ffunction-sections -fdata-sections ${BCU_ANALYSIS_FLAGS}")
+set(CMAKE_CXX_FLAGS_INIT "${BCU_CPU_FLAGS} -ffunction-sections -fdata-sections ${BCU_ANALYSIS_FLAGS}")
+set(CMAKE_ASM_FLAGS_INIT "${BCU_CPU_FLAGS}")
+set(CMAKE_EXE_LINKER_FLAGS_INIT "-Wl,--gc-sections")
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
