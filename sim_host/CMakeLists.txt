@@ -17,3 +17,6 @@ add_executable(bcu_sim bcu_sim_main.cpp)
 target_compile_definitions(bcu_sim PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bcu_sim PRIVATE -Wall -Wextra)
 target_link_libraries(bcu_sim PRIVATE sim_core)
+
+# Firmware links (host, PIL) used by the runner.
+add_subdirectory(link)

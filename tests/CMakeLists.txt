@@ -23,3 +23,6 @@ gtest_discover_tests(sim_tests PROPERTIES LABELS sim)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plant/CMakeLists.txt)
   add_subdirectory(plant)
 endif()
+
+# Link codec and processor-in-the-loop tests (label pil).
+add_subdirectory(pil)
