@@ -28,7 +28,7 @@ BcuParams default_params() {
     p.ndi_transition_tau_s = 0.02f;
     p.ndi_dump_slip = 0.4f;
     p.hysteresis_slip = 0.03f;
-    p.hysteresis_ratio = 0.4f;
+    p.hysteresis_ratio = 1.0f;
     p.slip_setpoint = 0.07f;
     p.setpoint_creep_per_s = 0.01f;
     p.setpoint_backoff = 0.7f;
