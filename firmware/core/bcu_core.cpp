@@ -7,6 +7,8 @@ namespace {
 // and the trusted value is filtered over 50 ms (a few tooth-quantisation periods of J d omega / dt).
 constexpr Real kSkidSlip = 0.3f;
 constexpr Real kGripTrustTau_s = 0.05f;
+// Below this grip moment a wheel counts as free rolling (~4 % of a dry peak grip moment: slip < ~0.3 %).
+constexpr Real kFreeGrip_Nm = 1500.0f;
 }  // namespace
 
 bool BcuCore::configure(const BcuParams& p) {
@@ -49,6 +51,20 @@ Real BcuCore::fastest_wheel_speed_mps() const {
         fastest_rad_s = max_of(fastest_rad_s, wheel_[i].speedometer.speed_rad_s());
     }
     return fastest_rad_s * p_.rolling_radius_m;
+}
+
+Real BcuCore::free_wheel_speed_mps() const {
+    // A wheel whose momentum balance shows (almost) no grip moment, not skidding, rolls at the aircraft speed.
+    Real fastest_free_rad_s = -1.0f;
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        const WheelChannel& w = wheel_[i];
+        const bool free = (abs_of(w.momentum.trusted_psi_Nm()) < kFreeGrip_Nm) && (w.slip_hat < kSkidSlip) &&
+                          (w.speedometer.speed_rad_s() > 0.0f);
+        if (free) {
+            fastest_free_rad_s = max_of(fastest_free_rad_s, w.speedometer.speed_rad_s());
+        }
+    }
+    return (fastest_free_rad_s > 0.0f) ? (fastest_free_rad_s * p_.rolling_radius_m) : -1.0f;
 }
 
 void BcuCore::start_braking() {
@@ -96,7 +112,7 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         // no transition
     }
     if (braking_) {
-        speed_.update_braking(sum_psi_Nm, mass_kg_, fastest_mps);
+        speed_.update_braking(sum_psi_Nm, mass_kg_, fastest_mps, free_wheel_speed_mps());
     } else {
         speed_.update_free_rolling(fastest_mps);
     }

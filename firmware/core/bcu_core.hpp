@@ -42,6 +42,7 @@ public:
 private:
     void start_braking();
     Real fastest_wheel_speed_mps() const;
+    Real free_wheel_speed_mps() const;
     void write_output(BcuOutput& out) const;
 
     BcuParams p_{};

@@ -10,6 +10,14 @@ constexpr Real kKdOverMMax_1_m = 2.0e-3f;
 constexpr Real kSumPsiLimit_Nm = 1.6e6f;
 // Largest deceleration friction and drag can produce: mu = 1.2 on every wheel plus ~0.5 g of drag and margin.
 constexpr Real kDecelMax_mps2 = 1.7f * kGravity_mps2;
+// A free wheel still carries rolling resistance and a small grip moment: its slip is below ~0.5 %.
+constexpr Real kFreeWheelSlip = 0.005f;
+// Per-tick gain of the free-wheel correction (time constant ~35 ms: the free-wheel reading is good to ~0.5 %).
+constexpr Real kFreeWheelGain = 0.2f;
+// Adaptation of the grip scale per unit relative speed correction, and its range (K_b r^2 m errors of +-50 %).
+constexpr Real kScaleGain = 2.0f;
+constexpr Real kScaleMin = 0.5f;
+constexpr Real kScaleMax = 2.0f;
 }  // namespace
 
 void AircraftSpeedEstimator::configure(const Real tick_s, const Real rolling_radius_m, const Real kd_window_s,
@@ -30,6 +38,7 @@ void AircraftSpeedEstimator::reset() {
     }
     v_hat_mps_ = 0.0f;
     kd_over_m_1_m_ = 0.0f;
+    grip_scale_ = 1.0f;
     braking_ = false;
 }
 
@@ -76,15 +85,29 @@ void AircraftSpeedEstimator::start_braking() {
 }
 
 void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real mass_kg,
-                                            const Real fastest_wheel_speed_mps) {
+                                            const Real fastest_wheel_speed_mps, const Real free_wheel_speed_mps) {
     const Real m = clamp(mass_kg, 100.0f, 1.0e6f);
     const Real psi = clamp(sum_psi_Nm, -kSumPsiLimit_Nm, kSumPsiLimit_Nm);
     const Real v = v_hat_mps_;
-    // Eq. 43: v_dot = -(k_d/m) v^2 - sum(Psi_i) / (r m), one explicit step per tick (eq. 44).
-    const Real v_dot = clamp(-(kd_over_m_1_m_ * v * v) - (psi / (radius_m_ * m)), -kDecelMax_mps2, kDecelMax_mps2);
+    // Eq. 43: v_dot = -(k_d/m) v^2 - c sum(Psi_i) / (r m), one explicit step per tick (eq. 44).
+    const Real v_dot = clamp(-(kd_over_m_1_m_ * v * v) - ((grip_scale_ * psi) / (radius_m_ * m)), -kDecelMax_mps2,
+                             kDecelMax_mps2);
     Real v_next = v + (v_dot * tick_s_);
-    // Slip is never negative while braking: no wheel rolls faster than the aircraft.
-    v_next = max_of(v_next, clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps));
+    const Real v_floor = max_of(v_next, speed_min_mps_);
+    Real correction_mps = 0.0f;
+    const Real fastest = clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps);
+    if (v_next < fastest) {
+        correction_mps = fastest - v_next;   // model decelerates too hard: c too large
+        v_next = fastest;
+    }
+    if (free_wheel_speed_mps > 0.0f) {
+        const Real v_free = clamp(free_wheel_speed_mps, 0.0f, kSpeedMax_mps) * (1.0f + kFreeWheelSlip);
+        const Real step = kFreeWheelGain * (v_free - v_next);
+        correction_mps += step;
+        v_next += step;
+    }
+    // A negative correction (v_hat pulled down) means the model under-predicted the deceleration: raise c.
+    grip_scale_ = clamp(grip_scale_ - (kScaleGain * correction_mps / v_floor), kScaleMin, kScaleMax);
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
 }
 

@@ -24,7 +24,17 @@ public:
     // Braking tick: eq. 43 integrated over one tick (eq. 44). sum_psi_Nm: the braked wheels' grip moments over
     // the tick (estimation/grip_momentum.hpp). The deceleration is bounded by what friction can give (mu <= 1.2
     // plus drag), so no corrupt grip value can collapse the estimate.
-    void update_braking(Real sum_psi_Nm, Real mass_kg, Real fastest_wheel_speed_mps);
+    //
+    // Beyond the paper: eq. 43 needs K_b, r and m, and any error in them (carbon brake gain, loaded rolling
+    // radius, bus weight) integrates into v_hat; a v_hat that runs high makes the slip loop release the brakes
+    // (lambda_hat > lambda_c with the wheel rolling free): a silent loss of braking. Two measurements bound it:
+    //  - no wheel rolls faster than the aircraft: v_hat >= fastest r omega (lower bound);
+    //  - a wheel that transmits almost no grip moment has almost no slip (the friction curve passes through 0):
+    //    its r omega is the aircraft speed (free_wheel_speed_mps, < 0 when no wheel is free).
+    // Each correction also adapts a scale c on the grip term, v_dot = -(k_d/m) v^2 - c sum(Psi)/(r m), so that
+    // the model error is learnt rather than corrected again and again.
+    void update_braking(Real sum_psi_Nm, Real mass_kg, Real fastest_wheel_speed_mps, Real free_wheel_speed_mps);
+    Real grip_scale() const { return grip_scale_; }
 
     Real speed_mps() const { return v_hat_mps_; }
     Real drag_over_mass_1_m() const { return kd_over_m_1_m_; }
@@ -42,6 +52,7 @@ private:
     Real window_mps_[kWindowMax]{};
     Real v_hat_mps_{0.0f};
     Real kd_over_m_1_m_{0.0f};
+    Real grip_scale_{1.0f};
     bool braking_{false};
 };
 

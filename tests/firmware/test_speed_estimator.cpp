@@ -34,7 +34,7 @@ TEST(AircraftSpeedEstimator, IntegratesEquation43FromV0) {
     EXPECT_FLOAT_EQ(e.speed_mps(), 70.0f);
     // Four wheels at 36 kNm grip moment each on 64.5 t: decel = 4 * 36e3 / (0.55 * 64500) = 4.06 m/s^2, 2 s.
     for (int k = 0; k < 286; ++k) {
-        e.update_braking(4.0f * 36000.0f, 64500.0f, 0.0f);
+        e.update_braking(4.0f * 36000.0f, 64500.0f, 0.0f, -1.0f);
     }
     EXPECT_NEAR(e.speed_mps(), 70.0 - 4.0 * 36000.0 / (kR * 64500.0) * 286 * kDt, 0.01);
 }
@@ -45,7 +45,7 @@ TEST(AircraftSpeedEstimator, DecelerationIsBoundedByWhatFrictionCanGive) {
     e.update_free_rolling(50.0f);
     e.start_braking();
     for (int k = 0; k < 100; ++k) {   // 0.7 s of an absurd grip moment
-        e.update_braking(1.0e6f, 10000.0f, 0.0f);
+        e.update_braking(1.0e6f, 10000.0f, 0.0f, -1.0f);
     }
     EXPECT_NEAR(e.speed_mps(), 50.0f - 1.7f * 9.80665f * 0.7f, 0.05f);
 }
@@ -55,7 +55,7 @@ TEST(AircraftSpeedEstimator, NeverBelowTheFastestWheel) {
     e.configure(kDt, kR, 0.07f, 1.0f);
     e.update_free_rolling(50.0f);
     e.start_braking();
-    e.update_braking(1.0e6f, 64500.0f, 49.9f);   // absurd grip moment would collapse the estimate
+    e.update_braking(1.0e6f, 64500.0f, 49.9f, -1.0f);   // absurd grip moment would collapse the estimate
     EXPECT_FLOAT_EQ(e.speed_mps(), 49.9f);
 }
 
