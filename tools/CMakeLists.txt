@@ -1,3 +1,7 @@
 # Development tools and benchmarks (host only).
 add_executable(bcu_tune bcu_tune.cpp)
 target_link_libraries(bcu_tune PRIVATE sim_core)
+
+add_executable(bcu_table1 bcu_table1.cpp)
+target_compile_definitions(bcu_table1 PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bcu_table1 PRIVATE sim_core)

@@ -58,7 +58,8 @@ Real BcuCore::free_wheel_speed_mps() const {
     Real fastest_free_rad_s = -1.0f;
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         const WheelChannel& w = wheel_[i];
-        const bool free = (abs_of(w.momentum.trusted_psi_Nm()) < kFreeGrip_Nm) && (w.slip_hat < kSkidSlip) &&
+        const bool free = (abs_of(w.momentum.trusted_psi_Nm()) < kFreeGrip_Nm) &&
+                          (w.torque_applied_Nm < kFreeGrip_Nm) && (w.slip_hat < kSkidSlip) &&
                           (w.speedometer.speed_rad_s() > 0.0f);
         if (free) {
             fastest_free_rad_s = max_of(fastest_free_rad_s, w.speedometer.speed_rad_s());
@@ -74,7 +75,6 @@ void BcuCore::start_braking() {
         wheel_[i].control.engage(0.0f);
         wheel_[i].setpoint.start();
         wheel_[i].skid_pending = false;
-        wheel_[i].momentum.start(wheel_[i].speedometer.speed_rad_s());
     }
 }
 

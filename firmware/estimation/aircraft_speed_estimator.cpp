@@ -10,8 +10,8 @@ constexpr Real kKdOverMMax_1_m = 2.0e-3f;
 constexpr Real kSumPsiLimit_Nm = 1.6e6f;
 // Largest deceleration friction and drag can produce: mu = 1.2 on every wheel plus ~0.5 g of drag and margin.
 constexpr Real kDecelMax_mps2 = 1.7f * kGravity_mps2;
-// A free wheel still carries rolling resistance and a small grip moment: its slip is below ~0.5 %.
-constexpr Real kFreeWheelSlip = 0.005f;
+// A free wheel still carries rolling resistance and a small grip moment: its slip is ~0.05 %.
+constexpr Real kFreeWheelSlip = 0.0005f;
 // Per-tick gain of the free-wheel correction (time constant ~35 ms: the free-wheel reading is good to ~0.5 %).
 constexpr Real kFreeWheelGain = 0.2f;
 // Adaptation of the grip scale per unit relative speed correction, and its range (K_b r^2 m errors of +-50 %).
