@@ -11,7 +11,7 @@ add_library(sim_core STATIC
 )
 target_include_directories(sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sim_core PRIVATE -Wall -Wextra -ffp-contract=off)
-target_link_libraries(sim_core PUBLIC sim_plant bcu_app bcu_hal_host)
+target_link_libraries(sim_core PUBLIC sim_plant sim_link)
 
 add_executable(bcu_sim bcu_sim_main.cpp)
 target_compile_definitions(bcu_sim PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

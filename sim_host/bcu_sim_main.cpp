@@ -1,5 +1,6 @@
-// bcu_sim SCENARIO.ini [--out DIR] [--no-plots] [--no-trace] [--keys]
-// Runs one scenario with the BCU firmware in the loop and writes summary.json, trace.csv and plots.
+// bcu_sim SCENARIO.ini [--out DIR] [--no-plots] [--no-trace] [--pil [--uart] [--no-insn]] [--keys]
+// Runs one scenario with the BCU firmware in the loop (in this process, or with --pil inside qemu-system-arm on
+// the Cortex-M4F image) and writes summary.json, trace.csv and plots (and, in PIL, the tick-timing report).
 // Exit status: 0 run completed, 1 run failed (link broke, v_end not reached), 2 bad command line or scenario.
 #include <sys/stat.h>
 #include <unistd.h>
@@ -10,8 +11,10 @@
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <string>
 
+#include "link/firmware_link.hpp"
 #include "runner/lockstep_runner.hpp"
 #include "runner/run_outputs.hpp"
 #include "scenario/scenario.hpp"
@@ -23,8 +26,11 @@
 namespace {
 
 void usage(std::ostream& o) {
-    o << "usage: bcu_sim SCENARIO.ini [--out DIR] [--no-plots] [--no-trace]\n"
-         "       bcu_sim --keys      (documents every scenario key)\n";
+    o << "usage: bcu_sim SCENARIO.ini [--out DIR] [--no-plots] [--no-trace] [--pil [--uart] [--no-insn]]\n"
+         "       bcu_sim --keys      (documents every scenario key)\n"
+         "  --pil      run the firmware in qemu-system-arm (mps2-an386 image of the cortex-m4f preset)\n"
+         "  --uart     PIL over the emulated UART instead of semihosting (realistic, slow)\n"
+         "  --no-insn  PIL without the per-tick instruction count\n";
 }
 
 void print_keys() {
@@ -63,6 +69,9 @@ int main(int argc, char** argv) {
     std::string out_dir;
     bool plots = true;
     bool trace = true;
+    bool pil = false;
+    bool uart = false;
+    bool insn = true;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--keys") {
@@ -77,6 +86,12 @@ int main(int argc, char** argv) {
                 return 2;
             }
             out_dir = argv[++i];
+        } else if (a == "--pil") {
+            pil = true;
+        } else if (a == "--uart") {
+            uart = true;
+        } else if (a == "--no-insn") {
+            insn = false;
         } else if (a == "--no-plots") {
             plots = false;
         } else if (a == "--no-trace") {
@@ -107,16 +122,57 @@ int main(int argc, char** argv) {
         out_dir = "runs/" + sc.name;
     }
 
-    sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), trace);
+    std::unique_ptr<sim::FirmwareLink> link;
+    if (pil) {
+        sim::PilOptions opt = sim::default_pil_options();
+        opt.transport = uart ? sim::PilTransport::kUart : sim::PilTransport::kSemihosting;
+        if (uart) {
+            opt.image_path.clear();   // make_pil_link picks the UART image
+        }
+        opt.insn_report = insn;
+        link = sim::make_pil_link(opt);
+    } else {
+        link = sim::make_host_link();
+    }
+    sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), trace);
     r.min_distance_m = sim::run_min_distance(sc);
     std::cout << sim::human_summary(sc, r);
 
-    if (!make_dirs(out_dir, error) || !sim::write_file_atomic(out_dir, "summary.json", sim::summary_json(sc, r, {}), error) ||
+    std::map<std::string, double> extra;
+    sim::TickTiming timing;
+    const bool have_timing = pil && sim::pil_tick_timing(*link, timing);
+    if (have_timing) {
+        extra["tick_insns_max"] = static_cast<double>(timing.tick_insns_max);
+        extra["tick_insns_mean"] = timing.tick_insns_mean;
+    }
+    sim::LinkHealth health;
+    if (pil && sim::pil_link_health(*link, health)) {
+        extra["pil_frames"] = static_cast<double>(health.frames);
+        extra["pil_host_rx_errors"] = static_cast<double>(health.rx_crc_errors + health.rx_seq_errors);
+        extra["pil_target_rx_errors"] = static_cast<double>(health.target_crc_errors + health.target_seq_errors);
+    }
+    if (!make_dirs(out_dir, error) ||
+        !sim::write_file_atomic(out_dir, "summary.json", sim::summary_json(sc, r, extra), error) ||
         (trace && !sim::write_file_atomic(out_dir, "trace.csv", sim::trace_csv(r), error))) {
         std::cerr << "bcu_sim: " << error << "\n";
         return 1;
     }
-    std::cout << "  outputs in " << out_dir << "/\n";
+    std::cout << "  firmware: " << link->name() << "\n  outputs in " << out_dir << "/\n";
+    if (have_timing) {
+        const std::string csv = out_dir + "/tick_timing.csv";
+        if (sim::write_tick_timing_csv(timing, csv)) {
+            const char* py = (::access("/usr/bin/python3", X_OK) == 0) ? "/usr/bin/python3" : "python3";
+            const std::string cmd = std::string(py) + " \"" + BCU_SOURCE_DIR + "/tools/timing_report.py\" \"" + csv +
+                                    "\" --budget \"" + BCU_SOURCE_DIR + "/tools/timing_budget.txt\" > \"" + out_dir +
+                                    "/timing_report.txt\"";
+            std::cout << std::flush;
+            if (std::system(cmd.c_str()) != 0) {
+                std::cerr << "bcu_sim: tick-timing budget exceeded or report failed (see timing_report.txt)\n";
+            }
+        }
+        std::cout << "  tick instructions: max " << timing.tick_insns_max << ", mean " << timing.tick_insns_mean
+                  << " (timing_report.txt)\n";
+    }
     if (plots) {
         // Debian's interpreter carries python3-matplotlib; a user's own python3 on PATH may not.
         const char* py = (::access("/usr/bin/python3", X_OK) == 0) ? "/usr/bin/python3" : "python3";

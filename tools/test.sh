@@ -1,12 +1,20 @@
 #!/bin/sh
-# Quick start, command 2 (and what CI runs): installs what is missing, builds the host preset and runs the whole
-# test suite, then cross-builds the firmware for the Cortex-M4F target with -Werror.
+# Quick start, command 2 (and what CI runs): installs what is missing, then
+#  1. cross-builds the firmware for Cortex-M4F and Cortex-M7 with -Werror and runs the image gates (no heap, no
+#     exceptions, no double precision, flash/RAM/stack budgets) and the real-time smoke runs in QEMU;
+#  2. builds the host preset and runs the whole test suite (firmware, plant, scenarios, faults, PIL bit identity
+#     and timing budget against the M4F image);
+#  3. runs the static-analysis gate (clang-tidy MISRA-flavoured profile, cppcheck): zero findings.
 set -eu
 cd "$(dirname "$0")/.."
-sh tools/deps.sh
-cmake --preset host
+sh tools/deps.sh qemu-system-arm clang-tidy cppcheck
+for preset in cortex-m4f cortex-m7; do
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset"
+  ctest --test-dir "build/$preset" --output-on-failure
+done
+cmake --preset host >/dev/null
 cmake --build --preset host
 ctest --preset host
-cmake --preset cortex-m4f
-cmake --build --preset cortex-m4f
-echo "test.sh: all host tests passed; cortex-m4f firmware built without warnings"
+sh tools/gates/static_analysis.sh build/host
+echo "test.sh: all host and target tests passed, gates clean"

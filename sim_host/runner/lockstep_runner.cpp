@@ -4,19 +4,25 @@
 #include <cmath>
 #include <memory>
 
-#include "app/bcu_app.hpp"
-#include "hal_host.hpp"
+#include "link/firmware_link.hpp"
 #include "plant/plant.hpp"
 
 namespace sim {
 
-FirmwareStep make_host_firmware_step() {
-    bcu::app_init();
-    return [](const hal::SensorFrame& in, bcu::BcuOutput& out, std::string&) {
-        hal::host::bus().in = in;
-        bcu::app_step();
-        out = bcu::app_last_output();
+FirmwareStep link_firmware_step(FirmwareLink& link) {
+    return [&link](const hal::SensorFrame& in, bcu::BcuOutput& out, std::string& error) {
+        if (!link.exchange(in, out)) {
+            error = link.name() + " link: " + link.error();
+            return false;
+        }
         return true;
+    };
+}
+
+FirmwareStep make_host_firmware_step() {
+    std::shared_ptr<FirmwareLink> link(make_host_link());
+    return [link](const hal::SensorFrame& in, bcu::BcuOutput& out, std::string& error) {
+        return link_firmware_step(*link)(in, out, error);
     };
 }
 

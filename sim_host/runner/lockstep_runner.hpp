@@ -52,7 +52,10 @@ struct RunResult {
     std::vector<TraceRow> trace;
 };
 
-// Host firmware in this process, through the host HAL backend.
+class FirmwareLink;
+// A FirmwareStep driving a firmware link (host or PIL); the link must outlive the step.
+FirmwareStep link_firmware_step(FirmwareLink& link);
+// Host firmware in this process, through the host HAL backend (a host link owned by the step).
 FirmwareStep make_host_firmware_step();
 
 RunResult run_closed_loop(const Scenario& sc, const FirmwareStep& firmware, bool keep_trace);

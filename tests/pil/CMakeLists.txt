@@ -20,3 +20,9 @@ ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/timing_report.py tick_insns.cs
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(pil_timing_budget PROPERTIES LABELS "pil" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# Whole-scenario PIL vs host comparison (label "pil"; skips without QEMU or the image).
+add_executable(bcu_pil_scenario_tests pil_scenario_test.cpp)
+target_link_libraries(bcu_pil_scenario_tests PRIVATE sim_core GTest::gtest_main)
+target_compile_definitions(bcu_pil_scenario_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(bcu_pil_scenario_tests PROPERTIES LABELS "pil" TIMEOUT 300)
