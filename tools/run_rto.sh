@@ -5,7 +5,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 sh tools/deps.sh
-SCEN="${1:-sim_host/scenarios/rto_single_wheel_dry.ini}"
+SCEN="${1:-sim_host/scenarios/rto_dry.ini}"
 [ $# -gt 0 ] && shift
 cmake --preset host >/dev/null
 cmake --build --preset host --target bcu_sim >/dev/null
