@@ -28,7 +28,7 @@ Real LawSwitch::update(const SlipControlInput& in) {
     if (law_ == ActiveLaw::kNdiLaw) {
         u_Nm_ = ndi_.update(in.psi_hat_Nm, in.speed_mps, in.torque_limit_Nm, in.slip_hat);
     } else {
-        u_Nm_ = pi_.update(in.slip_setpoint, in.slip_hat, in.speed_mps, in.torque_limit_Nm);
+        u_Nm_ = pi_.update(in.slip_setpoint, in.slip_hat, in.speed_mps, in.torque_limit_Nm, in.grip_scale);
     }
     return u_Nm_;
 }

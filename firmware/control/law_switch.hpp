@@ -18,6 +18,7 @@ struct SlipControlInput {
     Real psi_hat_Nm;
     Real torque_limit_Nm;   // demanded torque: the slip controller limits it, never exceeds it
     Real hysteresis_slip;   // h_lambda of section 3.3 (the setpoint supervisor scales it with lambda_c)
+    Real grip_scale;        // wheel grip level / the eq. 24 fit curve's peak grip (see SlipPi::gains)
 };
 
 class LawSwitch {

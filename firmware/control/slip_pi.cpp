@@ -13,11 +13,11 @@ void SlipPi::configure(const Real alpha_1_s, const Real gamma0_Nm, const Real ga
     start(0.0f);
 }
 
-SlipPiGains SlipPi::gains(const Real slip, const Real speed_mps) const {
+SlipPiGains SlipPi::gains(const Real slip, const Real speed_mps, const Real grip_scale) const {
     const Real v = clamp(speed_mps, 0.0f, 150.0f);
     const Real lam = clamp(slip, 0.0f, 1.0f);
     const Real jv_over_r = j_over_r_ * v;
-    const Real gamma_Nm = max_of(gamma0_Nm_ - (gamma1_Nm_ * lam), 0.0f);               // eq. 24
+    const Real gamma_Nm = clamp(grip_scale, 0.0f, 4.0f) * max_of(gamma0_Nm_ - (gamma1_Nm_ * lam), 0.0f);  // eq. 24
     const Real kp = jv_over_r * alpha_1_s_;                                              // eq. 23
     const Real ki = 0.5f * alpha_1_s_ * (gamma_Nm + (jv_over_r * alpha_1_s_));           // eq. 27
     return SlipPiGains{kp, ki};
@@ -29,11 +29,12 @@ void SlipPi::start(const Real torque_at_switch_Nm) {
     u_Nm_ = u_k_Nm_;
 }
 
-Real SlipPi::update(const Real slip_setpoint, const Real slip, const Real speed_mps, const Real torque_limit_Nm) {
+Real SlipPi::update(const Real slip_setpoint, const Real slip, const Real speed_mps, const Real torque_limit_Nm,
+                    const Real grip_scale) {
     const Real u_max = clamp(torque_limit_Nm, 0.0f, torque_max_Nm_);
     const Real lam = clamp(slip, 0.0f, 1.0f);
     const Real err = clamp(slip_setpoint, 0.0f, 1.0f) - lam;
-    const SlipPiGains k = gains(lam, speed_mps);
+    const SlipPiGains k = gains(lam, speed_mps, grip_scale);
     const Real proportional = k.kp_Nm * err;
     // Eq. 38: u = u(t_k) + K_p e + integral of K_i e. Anti-windup: the integral is clamped to the range that
     // keeps the sum within [0, T_max], so it never winds beyond what the actuator can follow.

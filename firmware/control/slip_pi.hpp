@@ -20,11 +20,14 @@ public:
                    Real torque_max_Nm, Real dt_s);
     // Eq. 23 and eq. 27; gamma(lambda) of eq. 24 is floored at 0, where eq. 27's premise gamma(lambda_c) ~ 0
     // holds, so K_i never turns negative past the fit's zero crossing (prototype finding 2).
-    SlipPiGains gains(Real slip, Real speed_mps) const;
+    // grip_scale: gamma = r F_z dmu/dlambda (eq. 9) scales with the load and the friction level; the eq. 24 fit is
+    // the dry curve at F_z = 160 kN. The caller passes the wheel's grip level relative to that curve's peak grip
+    // moment, so that on a wet runway (grip ~0.4x) K_i is not 2-3x what eq. 20b asks for.
+    SlipPiGains gains(Real slip, Real speed_mps, Real grip_scale) const;
     // Start of a PI interval at t_k (eq. 38): u(t_k) is the torque then commanded.
     void start(Real torque_at_switch_Nm);
     // torque_limit_Nm: the demanded torque; the slip controller only ever reduces the demand.
-    Real update(Real slip_setpoint, Real slip, Real speed_mps, Real torque_limit_Nm);
+    Real update(Real slip_setpoint, Real slip, Real speed_mps, Real torque_limit_Nm, Real grip_scale);
     Real output_Nm() const { return u_Nm_; }
 
 private:

@@ -7,8 +7,15 @@ namespace {
 // and the trusted value is filtered over 50 ms (a few tooth-quantisation periods of J d omega / dt).
 constexpr Real kSkidSlip = 0.3f;
 constexpr Real kGripTrustTau_s = 0.05f;
-// Below this grip moment a wheel counts as free rolling (~4 % of a dry peak grip moment: slip < ~0.3 %).
-constexpr Real kFreeGrip_Nm = 1500.0f;
+// A wheel counts as free rolling when its grip moment and brake torque are both below this share of the largest
+// grip moment it has recently transmitted (on every curve the slip is then below ~0.1 lambda_opt), and that
+// largest grip decays with this time constant (the friction level changes along the runway).
+constexpr Real kFreeGripShare = 0.08f;
+constexpr Real kGripPeakTau_s = 1.0f;
+// Peak grip moment of the eq. 24 fit curve: r F_z mu_max = 0.55 m x 160 kN x 0.414 (data sheet 1).
+constexpr Real kFitPeakGrip_Nm = 36400.0f;
+constexpr Real kGripScaleMin = 0.1f;
+constexpr Real kGripScaleMax = 2.5f;
 }  // namespace
 
 bool BcuCore::configure(const BcuParams& p) {
@@ -36,11 +43,13 @@ bool BcuCore::configure(const BcuParams& p) {
         w.control.configure(pi, ndi);
         w.setpoint.configure(sp, p_.tick_s);
         w.skid_pending = false;
+        w.grip_peak_Nm = 0.0f;
         w.torque_cmd_Nm = 0.0f;
         w.torque_applied_Nm = 0.0f;
         w.slip_hat = 0.0f;
         w.law = ActiveLaw::kOff;
     }
+    grip_peak_decay_ = 1.0f - clamp(p_.tick_s / kGripPeakTau_s, 0.0f, 1.0f);
     speed_.configure(p_.tick_s, p_.rolling_radius_m, p_.kd_window_s, p_.speed_est_min_mps);
     return ok;
 }
@@ -58,9 +67,9 @@ Real BcuCore::free_wheel_speed_mps() const {
     Real fastest_free_rad_s = -1.0f;
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         const WheelChannel& w = wheel_[i];
-        const bool free = (abs_of(w.momentum.trusted_psi_Nm()) < kFreeGrip_Nm) &&
-                          (w.torque_applied_Nm < kFreeGrip_Nm) && (w.slip_hat < kSkidSlip) &&
-                          (w.speedometer.speed_rad_s() > 0.0f);
+        const Real free_Nm = kFreeGripShare * w.grip_peak_Nm;
+        const bool free = (abs_of(w.momentum.trusted_psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) &&
+                          (w.slip_hat < kSkidSlip) && (w.speedometer.speed_rad_s() > 0.0f);
         if (free) {
             fastest_free_rad_s = max_of(fastest_free_rad_s, w.speedometer.speed_rad_s());
         }
@@ -75,6 +84,7 @@ void BcuCore::start_braking() {
         wheel_[i].control.engage(0.0f);
         wheel_[i].setpoint.start();
         wheel_[i].skid_pending = false;
+        wheel_[i].grip_peak_Nm = kFitPeakGrip_Nm;
     }
 }
 
@@ -99,6 +109,7 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         w.torque_applied_Nm = torque_Nm;
         w.observer.update(torque_Nm, omega);
         sum_psi_Nm += w.momentum.update(torque_Nm, omega, w.slip_hat >= kSkidSlip);
+        w.grip_peak_Nm = max_of(w.grip_peak_Nm * grip_peak_decay_, w.momentum.trusted_psi_Nm());
     }
 
     // Aircraft speed (eqs. 43-46).
@@ -136,8 +147,9 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
             w.law = ActiveLaw::kOpenLoop;
         } else {
             w.lambda_c = w.setpoint.update(w.skid_pending);
+            const Real grip_scale = clamp(w.grip_peak_Nm / kFitPeakGrip_Nm, kGripScaleMin, kGripScaleMax);
             const SlipControlInput ci{w.lambda_c, w.slip_hat, v_hat, w.observer.psi_hat_Nm(), demand_Nm,
-                                      w.setpoint.hysteresis()};
+                                      w.setpoint.hysteresis(), grip_scale};
             const ActiveLaw before = w.control.law();
             w.torque_cmd_Nm = w.control.update(ci);
             w.law = w.control.law();

@@ -24,6 +24,7 @@ struct WheelChannel {
     LawSwitch control;
     SlipSetpoint setpoint;
     bool skid_pending;        // the switch entered NDI on the previous tick
+    Real grip_peak_Nm;        // largest grip moment recently transmitted (decaying)
     Real torque_cmd_Nm;
     Real torque_applied_Nm;   // measured pressure x nominal brake gain
     Real slip_hat;
@@ -52,6 +53,7 @@ private:
     bool braking_{false};
     Real torque_max_Nm_{0.0f};
     Real mass_kg_{0.0f};
+    Real grip_peak_decay_{0.9986f};
 };
 
 }  // namespace bcu

@@ -35,7 +35,7 @@ std::pair<std::complex<double>, std::complex<double>> closed_loop_poles(double g
 TEST(SlipPi, GainsFollowEquations23And27) {
     const bcu::SlipPi pi = make_pi();
     const float v = 50.0f, lam = 0.03f;
-    const bcu::SlipPiGains g = pi.gains(lam, v);
+    const bcu::SlipPiGains g = pi.gains(lam, v, 1.0f);
     const double jv_r = kJ * v / kR;
     EXPECT_NEAR(g.kp_Nm, jv_r * kAlpha, 1.0);
     EXPECT_NEAR(g.ki_Nm_s, 0.5 * kAlpha * ((kGamma0 - kGamma1 * lam) + jv_r * kAlpha), 10.0);
@@ -45,7 +45,7 @@ TEST(SlipPi, PolesNearThePeakMatchEquation21) {
     const bcu::SlipPi pi = make_pi();
     for (float v : {15.0f, 40.0f, 70.0f}) {
         const float lam_peak = kGamma0 / kGamma1;   // gamma(lambda) = 0 on the eq. 24 fit
-        const bcu::SlipPiGains g = pi.gains(lam_peak, v);
+        const bcu::SlipPiGains g = pi.gains(lam_peak, v, 1.0f);
         const auto p = closed_loop_poles(0.0, g.kp_Nm, g.ki_Nm_s, v);
         EXPECT_NEAR(p.first.real(), -kAlpha / 2.0, 0.05) << v;
         EXPECT_NEAR(std::fabs(p.first.imag()), kAlpha / 2.0, 0.05) << v;
@@ -59,7 +59,7 @@ TEST(SlipPi, FarFromThePeakOnePoleIsTheOpenLoopPoleAndTheOtherHalfAlpha) {
     const bcu::SlipPi pi = make_pi();
     const float v = 40.0f, lam = 0.005f;
     const double gamma = kGamma0 - kGamma1 * lam;
-    const bcu::SlipPiGains g = pi.gains(lam, v);
+    const bcu::SlipPiGains g = pi.gains(lam, v, 1.0f);
     const auto p = closed_loop_poles(gamma, g.kp_Nm, g.ki_Nm_s, v);
     EXPECT_NEAR(p.second.real(), -kR * gamma / (kJ * v), 0.05 * kR * gamma / (kJ * v));
     EXPECT_NEAR(p.first.real(), -kAlpha / 2.0, 0.3);
@@ -68,7 +68,7 @@ TEST(SlipPi, FarFromThePeakOnePoleIsTheOpenLoopPoleAndTheOtherHalfAlpha) {
 TEST(SlipPi, IntegralGainNeverTurnsNegativePastTheFitZero) {
     const bcu::SlipPi pi = make_pi();
     for (float lam = 0.0f; lam <= 1.0f; lam += 0.01f) {
-        EXPECT_GT(pi.gains(lam, 10.0f).ki_Nm_s, 0.0f) << lam;
+        EXPECT_GT(pi.gains(lam, 10.0f, 1.0f).ki_Nm_s, 0.0f) << lam;
     }
 }
 
@@ -76,13 +76,13 @@ TEST(SlipPi, AntiWindupKeepsTheCommandInRangeAndRecoversAtOnce) {
     bcu::SlipPi pi = make_pi();
     pi.start(0.0f);
     for (int k = 0; k < 500; ++k) {   // slip stuck at 0: error +0.07 for 3.5 s
-        const float u = pi.update(0.07f, 0.0f, 50.0f, kTmax);
+        const float u = pi.update(0.07f, 0.0f, 50.0f, kTmax, 1.0f);
         EXPECT_LE(u, kTmax);
         EXPECT_GE(u, 0.0f);
     }
     EXPECT_FLOAT_EQ(pi.output_Nm(), kTmax);
     // Once the slip exceeds the setpoint the command leaves saturation on the next tick (no wound-up integral).
-    const float u = pi.update(0.07f, 0.2f, 50.0f, kTmax);
+    const float u = pi.update(0.07f, 0.2f, 50.0f, kTmax, 1.0f);
     EXPECT_LT(u, kTmax);
 }
 
@@ -90,7 +90,7 @@ TEST(SlipPi, DemandLimitIsNeverExceeded) {
     bcu::SlipPi pi = make_pi();
     pi.start(0.0f);
     for (int k = 0; k < 200; ++k) {
-        EXPECT_LE(pi.update(0.07f, 0.0f, 50.0f, 12000.0f), 12000.0f);
+        EXPECT_LE(pi.update(0.07f, 0.0f, 50.0f, 12000.0f, 1.0f), 12000.0f);
     }
 }
 
@@ -138,7 +138,7 @@ TEST(LawSwitch, HysteresisSwitchesToNdiAtSetpointPlusHAndBackAtSetpoint) {
     bcu::LawSwitch s = make_switch();
     s.engage(20000.0f);
     const float lc = 0.07f;
-    auto step = [&](float lam) { return s.update(bcu::SlipControlInput{lc, lam, 50.0f, 25000.0f, kTmax, 0.03f}); };
+    auto step = [&](float lam) { return s.update(bcu::SlipControlInput{lc, lam, 50.0f, 25000.0f, kTmax, 0.03f, 1.0f}); };
     step(0.09f);
     EXPECT_EQ(s.law(), bcu::ActiveLaw::kPiLaw);
     step(0.0999f);
@@ -162,7 +162,7 @@ TEST(LawSwitch, CommandedTorqueIsContinuousAtEachSwitch) {
     const float seq[] = {0.06f, 0.08f, 0.095f, 0.10f, 0.105f, 0.09f, 0.075f, 0.07f, 0.065f};
     bcu::ActiveLaw prev_law = s.law();
     for (float lam : seq) {
-        const float u = s.update(bcu::SlipControlInput{lc, lam, v, psi, kTmax, 0.03f});
+        const float u = s.update(bcu::SlipControlInput{lc, lam, v, psi, kTmax, 0.03f, 1.0f});
         if (s.law() != prev_law) {
             const float pi_tick_bound = 0.5f * kAlpha * (kGamma0 + kJ * v / kR * kAlpha) * 0.05f * kDt +
                                         kJ * v / kR * kAlpha * 0.05f;
