@@ -14,8 +14,11 @@ constexpr Real kDecelMax_mps2 = 1.7f * kGravity_mps2;
 constexpr Real kFreeWheelSlip = 0.0005f;
 // Per-tick gain of the free-wheel correction (time constant ~35 ms: the free-wheel reading is good to ~0.5 %).
 constexpr Real kFreeWheelGain = 0.2f;
-// Adaptation of the grip scale per unit relative speed correction, and its range (K_b r^2 m errors of +-50 %).
-constexpr Real kScaleGain = 2.0f;
+// Grip-scale learning: gain on the measured ratio, smallest predicted speed drop worth a comparison, and the
+// anchor error below which the window simply restarts; range of the scale (K_b r^2 m errors of +-50 %).
+constexpr Real kScaleGain = 0.7f;
+constexpr Real kAnchorMinDrop_mps = 3.0f;
+constexpr Real kAnchorSettled_mps = 0.05f;
 constexpr Real kScaleMin = 0.5f;
 constexpr Real kScaleMax = 2.0f;
 }  // namespace
@@ -39,6 +42,7 @@ void AircraftSpeedEstimator::reset() {
     v_hat_mps_ = 0.0f;
     kd_over_m_1_m_ = 0.0f;
     grip_scale_ = 1.0f;
+    anchor_drop_mps_ = 0.0f;
     braking_ = false;
 }
 
@@ -81,6 +85,7 @@ void AircraftSpeedEstimator::start_braking() {
     // Eq. 46: k_d / m = (free-rolling deceleration) / v0^2; negative or implausible values are bounded.
     const Real v0 = max_of(v_hat_mps_, speed_min_mps_);
     kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
+    anchor_drop_mps_ = 0.0f;
     braking_ = true;
 }
 
@@ -90,24 +95,38 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     const Real psi = clamp(sum_psi_Nm, -kSumPsiLimit_Nm, kSumPsiLimit_Nm);
     const Real v = v_hat_mps_;
     // Eq. 43: v_dot = -(k_d/m) v^2 - c sum(Psi_i) / (r m), one explicit step per tick (eq. 44).
-    const Real v_dot = clamp(-(kd_over_m_1_m_ * v * v) - ((grip_scale_ * psi) / (radius_m_ * m)), -kDecelMax_mps2,
-                             kDecelMax_mps2);
-    Real v_next = v + (v_dot * tick_s_);
-    const Real v_floor = max_of(v_next, speed_min_mps_);
-    Real correction_mps = 0.0f;
+    const Real grip_drop_mps = (grip_scale_ * psi * tick_s_) / (radius_m_ * m);
+    const Real drag_drop_mps = kd_over_m_1_m_ * v * v * tick_s_;
+    const Real max_drop_mps = kDecelMax_mps2 * tick_s_;
+    Real v_next = v - clamp(grip_drop_mps + drag_drop_mps, -max_drop_mps, max_drop_mps);
+    anchor_drop_mps_ = clamp(anchor_drop_mps_ + grip_drop_mps, -kSpeedMax_mps, kSpeedMax_mps);
+
+    // Anchors: a speed the aircraft certainly has (a free-rolling wheel) or at least has (the fastest wheel).
     const Real fastest = clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps);
+    Real anchor_error_mps = 0.0f;   // v_hat - anchor: > 0 when the model under-predicted the deceleration
+    bool anchored = false;
     if (v_next < fastest) {
-        correction_mps = fastest - v_next;   // model decelerates too hard: c too large
+        anchor_error_mps = v_next - fastest;
+        anchored = true;
         v_next = fastest;
     }
     if (free_wheel_speed_mps > 0.0f) {
         const Real v_free = clamp(free_wheel_speed_mps, 0.0f, kSpeedMax_mps) * (1.0f + kFreeWheelSlip);
-        const Real step = kFreeWheelGain * (v_free - v_next);
-        correction_mps += step;
-        v_next += step;
+        anchor_error_mps = v_next - v_free;
+        anchored = true;
+        v_next -= kFreeWheelGain * anchor_error_mps;
     }
-    // A negative correction (v_hat pulled down) means the model under-predicted the deceleration: raise c.
-    grip_scale_ = clamp(grip_scale_ - (kScaleGain * correction_mps / v_floor), kScaleMin, kScaleMax);
+    // Learn the grip scale from the speed drop the model predicted since the previous anchor and the error found:
+    // true drop = predicted drop + error, so c_true / c = (D + e) / D, taken with a gain and bounded per step.
+    if (anchored && (anchor_drop_mps_ > kAnchorMinDrop_mps)) {
+        const Real ratio = clamp((anchor_drop_mps_ + anchor_error_mps) / anchor_drop_mps_, 0.8f, 1.25f);
+        grip_scale_ = clamp(grip_scale_ * (1.0f + (kScaleGain * (ratio - 1.0f))), kScaleMin, kScaleMax);
+        anchor_drop_mps_ = 0.0f;
+    } else if (anchored && (abs_of(anchor_error_mps) < kAnchorSettled_mps)) {
+        anchor_drop_mps_ = 0.0f;   // consistent anchor: restart the comparison window from here
+    } else {
+        // keep integrating the window
+    }
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
 }
 

@@ -31,8 +31,8 @@ public:
     //  - no wheel rolls faster than the aircraft: v_hat >= fastest r omega (lower bound);
     //  - a wheel that transmits almost no grip moment has almost no slip (the friction curve passes through 0):
     //    its r omega is the aircraft speed (free_wheel_speed_mps, < 0 when no wheel is free).
-    // Each correction also adapts a scale c on the grip term, v_dot = -(k_d/m) v^2 - c sum(Psi)/(r m), so that
-    // the model error is learnt rather than corrected again and again.
+    // Each anchor also adapts a scale c on the grip term, v_dot = -(k_d/m) v^2 - c sum(Psi)/(r m), from the speed
+    // drop predicted since the previous anchor, so the model error is learnt rather than corrected again and again.
     void update_braking(Real sum_psi_Nm, Real mass_kg, Real fastest_wheel_speed_mps, Real free_wheel_speed_mps);
     Real grip_scale() const { return grip_scale_; }
 
@@ -53,6 +53,7 @@ private:
     Real v_hat_mps_{0.0f};
     Real kd_over_m_1_m_{0.0f};
     Real grip_scale_{1.0f};
+    Real anchor_drop_mps_{0.0f};   // grip-term speed drop predicted since the last anchor
     bool braking_{false};
 };
 
