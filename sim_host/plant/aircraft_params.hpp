@@ -37,6 +37,8 @@ constexpr int kTransducerBits = 12;             // 4096 codes, LSB = 25 MPa / 40
 
 // ---------------------------------------------------------------- single wheel (quarter-aircraft) model
 constexpr double kSingleWheelDrag_Ns2pm2 = 1.75;  // k_d: a quarter of the aircraft's ~7 N s^2/m^2 [ds 2]
+constexpr double kSingleWheelMass_kg = 16310.0;   // default m of eq. 1 when PlantConfig::mass_kg is 0: F_z = 160 kN,
+                                                  // the load of the paper's gamma fit (eq. 24)
 
 // ---------------------------------------------------------------- friction (Burckhardt, see friction.cpp)
 constexpr double kFrictionRefSpeed_mps = 70.0;  // speed at which the dry curve is the nominal (gamma-fit) curve: the
@@ -79,6 +81,8 @@ constexpr double kCgHeight_m = 3.2;         // [ds 2] CG height 3.0-3.4 m at sta
 constexpr double kDrag_Ns2pm2 = 7.0;        // [ds 2] ground-roll k_d 6-8 N s^2/m^2: 34 kN at 70 m/s
 constexpr double kLift_Ns2pm2 = 5.0;        // [est] spoilers out: C_L ~ 0.07 on S = 122.6 m^2 -> 24.5 kN at 70 m/s
 constexpr double kNoseRollingResistance = 0.015;  // [est] unbraked radial aircraft tyre rolling resistance
+// Thrust: PlantConfig::thrust_N as given (0 by default, through the CG). The Table 1 calibration uses 0; a realistic
+// idle on the ground roll is ~ 2 x 2 kN [est], which lengthens the dry peak-hold stop by ~1.5 %.
 
 // Gear geometry (body axes: x forward of CG, y to the right).
 constexpr double kNoseGearX_m = 11.2;       // [ds 2] nose gear ahead of CG (JSBSim A320)

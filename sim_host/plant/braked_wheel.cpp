@@ -12,32 +12,6 @@ namespace {
 // bound as v -> 0, so the wheel integrator must stay stable for h * p >> 1 (RK4 fails for h * p > 2.8).
 const double kRosGamma = 1.0 + 1.0 / std::sqrt(2.0);
 constexpr double kTeethPerRad = params::kTeethPerRev / (2.0 * params::kPi);
-
-ServoValve::Mode valve_mode(WheelFaults::Valve v) {
-    switch (v) {
-        case WheelFaults::Valve::kStuck:
-            return ServoValve::Mode::kStuck;
-        case WheelFaults::Valve::kSlow:
-            return ServoValve::Mode::kSlow;
-        case WheelFaults::Valve::kOk:
-        default:
-            return ServoValve::Mode::kOk;
-    }
-}
-
-PressureTransducer::Mode transducer_mode(WheelFaults::Transducer t) {
-    switch (t) {
-        case WheelFaults::Transducer::kFailedLow:
-            return PressureTransducer::Mode::kFailedLow;
-        case WheelFaults::Transducer::kFailedHigh:
-            return PressureTransducer::Mode::kFailedHigh;
-        case WheelFaults::Transducer::kStuck:
-            return PressureTransducer::Mode::kStuck;
-        case WheelFaults::Transducer::kOk:
-        default:
-            return PressureTransducer::Mode::kOk;
-    }
-}
 }  // namespace
 
 BrakedWheel::BrakedWheel(uint32_t seed) : speedometer_(seed) {}
@@ -54,9 +28,9 @@ void BrakedWheel::reset(double v_mps, double r_m, double fz_N, const Runway& run
 }
 
 void BrakedWheel::set_faults(const WheelFaults& faults, double config_gain_factor, double now_ns) {
-    valve_.set_fault(valve_mode(faults.valve), faults.valve_slow_factor);
+    valve_.set_fault(faults.valve, faults.valve_slow_factor);
     brake_.set_gain_factors(config_gain_factor, faults.brake_gain_factor);
-    transducer_.set_fault(transducer_mode(faults.transducer));
+    transducer_.set_fault(faults.transducer);
     speedometer_.set_fault(faults.speedometer, faults.speedometer_level, now_ns);
 }
 

@@ -20,10 +20,15 @@ constexpr ConditionName kNames[] = {
 }  // namespace
 
 std::unique_ptr<Plant> make_plant(const PlantConfig& config) {
-    if (config.model == PlantConfig::Model::kAircraft) {
-        return std::make_unique<AircraftModel>(config);
+    PlantConfig c = config;
+    const bool aircraft = c.model == PlantConfig::Model::kAircraft;
+    if (!(c.mass_kg > 0.0)) {  // unset (0): the default scenario mass
+        c.mass_kg = aircraft ? params::kDesignMass_kg : params::kSingleWheelMass_kg;
     }
-    return std::make_unique<SingleWheelModel>(config, params::kSingleWheelDrag_Ns2pm2);
+    if (aircraft) {
+        return std::make_unique<AircraftModel>(c);
+    }
+    return std::make_unique<SingleWheelModel>(c, params::kSingleWheelDrag_Ns2pm2);
 }
 
 bool parse_runway_condition(const std::string& name, RunwayCondition& out) {

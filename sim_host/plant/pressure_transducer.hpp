@@ -2,11 +2,13 @@
 #ifndef SIM_PLANT_PRESSURE_TRANSDUCER_HPP
 #define SIM_PLANT_PRESSURE_TRANSDUCER_HPP
 
+#include "plant/plant.hpp"
+
 namespace sim {
 
 class PressureTransducer {
 public:
-    enum class Mode { kOk, kFailedLow, kFailedHigh, kStuck };
+    using Mode = WheelFaults::Transducer;  // kOk, kFailedLow (0), kFailedHigh (full scale), kStuck (frozen)
 
     void set_fault(Mode mode) { mode_ = mode; }
     // Sample the true pressure (once per tick); returns and holds the reading.

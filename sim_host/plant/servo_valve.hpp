@@ -3,11 +3,13 @@
 #ifndef SIM_PLANT_SERVO_VALVE_HPP
 #define SIM_PLANT_SERVO_VALVE_HPP
 
+#include "plant/plant.hpp"
+
 namespace sim {
 
 class ServoValve {
 public:
-    enum class Mode { kOk, kStuck, kSlow };
+    using Mode = WheelFaults::Valve;  // kOk, kStuck (output frozen), kSlow (omega0 / slow factor)
 
     ServoValve();
     // Sub-step length; recomputes the transition matrix only when it or the fault changes.

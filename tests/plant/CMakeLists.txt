@@ -3,6 +3,7 @@ add_executable(plant_tests
   test_friction.cpp
   test_brake_chain.cpp
   test_speedometer.cpp
+  test_runway.cpp
   test_single_wheel.cpp
   test_aircraft.cpp
 )

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "plant/aircraft_model.hpp"
 #include "plant/aircraft_params.hpp"
@@ -145,30 +146,32 @@ StopResult peak_hold_stop(const std::vector<RunwaySegment>& runway) {
     return r;
 }
 
-TEST(AircraftCalibration, DryPeakHoldStopMatchesTable1Minimum) {
-    const StopResult r = peak_hold_stop(kDry);
-    std::printf("dry peak-hold 70->10 m/s: %.1f m (paper minimum 535 m)\n", r.distance_m);
-    RecordProperty("dry_peak_hold_m", std::to_string(r.distance_m));
-    EXPECT_NEAR(r.distance_m, 535.0, 0.05 * 535.0);
+// Peak-hold stop from brake onset at 70 m/s to 10 m/s, checked against a Table 1 minimum distance (+-5 %).
+StopResult expect_table1_stop(const std::vector<RunwaySegment>& runway, double table1_m, const char* name) {
+    const StopResult r = peak_hold_stop(runway);
+    std::printf("%s peak-hold 70->10 m/s: %.1f m (paper minimum %.0f m)\n", name, r.distance_m, table1_m);
+    ::testing::Test::RecordProperty(std::string(name) + "_peak_hold_m", std::to_string(r.distance_m));
+    EXPECT_NEAR(r.distance_m, table1_m, 0.05 * table1_m);
     EXPECT_TRUE(r.symmetric);
+    return r;
+}
+
+TEST(AircraftCalibration, DryPeakHoldStopMatchesTable1Minimum) {
+    const StopResult r = expect_table1_stop(kDry, 535.0, "dry");
     // Braking pitches nose-down and transfers load from the mains to the nose.
     const HandLoads s = hand_loads(kMass_kg);
     EXPECT_LT(r.min_pitch_rad, -0.002);
     EXPECT_GT(r.max_nose_load_N, 1.5 * s.nose_N);
-    EXPECT_LT(r.min_main_load_N, 0.5 * s.main_gear_N);
+    EXPECT_LT(r.min_main_load_N, 0.5 * s.main_gear_N);  // below the static load of one main wheel
 }
 
 TEST(AircraftCalibration, DryThenVeryWetPeakHoldStopMatchesTable1Minimum) {
-    const StopResult r = peak_hold_stop(kDryThenVeryWet);
-    std::printf("dry(220 m)->very wet peak-hold 70->10 m/s: %.1f m (paper minimum 1000 m)\n", r.distance_m);
-    RecordProperty("hetero_peak_hold_m", std::to_string(r.distance_m));
-    EXPECT_NEAR(r.distance_m, 1000.0, 0.05 * 1000.0);
-    EXPECT_TRUE(r.symmetric);
+    const StopResult r = expect_table1_stop(kDryThenVeryWet, 1000.0, "dry_then_very_wet");
     // The mains (1.3 m aft of the CG) meet the mu step when the CG is 1.3 m past it.
     EXPECT_NEAR(r.mains_step_m, 220.0 - params::kMainGearX_m, 0.3);
 }
 
-TEST(Aircraft, RightBrakingYawsRightAndStaysInsideFrictionCircle) {
+TEST(Aircraft, RightBrakingYawsRightAndSlipsTheRightWheels) {
     AircraftModel p(aircraft_config(kDry));
     p.mark_brake_onset();
     for (int i = 0; i < 300; ++i) {
