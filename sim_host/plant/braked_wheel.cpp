@@ -53,6 +53,7 @@ void BrakedWheel::begin_step(const WheelStepInputs& in, const Runway& runway, in
     runway_ = &runway;
     in_ = in;
     h_ = h_s;
+    n_ = n;
     t0_ns_ = t0_ns;
     step_s_ = h_s * n;
     valve_.set_step(h_s);
@@ -163,8 +164,7 @@ void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
 double BrakedWheel::end_step() {
     const double torque = brake_.torque_Nm(valve_.pressure_Pa());
     const Eval e = eval(step_s_, omega_, v_, torque);
-    const int n = static_cast<int>(std::lround(step_s_ / h_));
-    const double mean_fx = (fx_sum_ + 0.5 * (e.fx_N - fx_first_)) / n;  // trapezoid rule over the sub-steps
+    const double mean_fx = (fx_sum_ + 0.5 * (e.fx_N - fx_first_)) / n_;  // trapezoid rule over the sub-steps
     const double r = in_.r0_m + in_.dr_mps * step_s_;
     const FrictionPeak pk = curve_->peak(v_);
     truth_.omega_rad_s = omega_;

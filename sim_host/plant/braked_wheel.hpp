@@ -87,6 +87,7 @@ private:
     double inv_mass_ = 0.0;
     WheelStepInputs in_{};
     double h_ = 0.0;
+    int n_ = 1;
     double t0_ns_ = 0.0;
     double step_s_ = 0.0;  // H
     double s0_ = 1.0;      // speed factor at the step start and its rate (linear over the step)

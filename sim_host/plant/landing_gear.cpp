@@ -30,13 +30,6 @@ double AirSpring::stiffness_Npm(double stroke_m) const {
     return params::kPolytropicExponent * force_N(stroke_m) / (length_m - stroke_m);
 }
 
-double AirSpring::stroke_for_force_m(double force_N) const {
-    if (force_N <= preload_N) {
-        return 0.0;
-    }
-    return length_m * (1.0 - std::pow(preload_N / force_N, 1.0 / params::kPolytropicExponent));
-}
-
 GearForce gear_force(const GearParams& g, double compression_m, double stroke_m) {
     const double deflection = compression_m - stroke_m;
     const double tyre_force = g.tyres * g.tyre_k_Npm * std::max(deflection, 0.0);

@@ -15,7 +15,6 @@ struct AirSpring {
     static AirSpring from_static_point(double static_load_N, double static_stroke_m, double static_stiffness_Npm);
     double force_N(double stroke_m) const;
     double stiffness_Npm(double stroke_m) const;
-    double stroke_for_force_m(double force_N) const;  // inverse of force_N (0 below the preload)
 };
 
 struct GearParams {

@@ -1,4 +1,9 @@
 # Unit and calibration tests of the host plant simulator.
+if(NOT TARGET GTest::gtest_main)
+  find_package(GTest REQUIRED)
+endif()
+include(GoogleTest)
+
 add_executable(plant_tests
   test_friction.cpp
   test_brake_chain.cpp
