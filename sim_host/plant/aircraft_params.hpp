@@ -19,6 +19,10 @@ constexpr int kWheelSubsteps = 14;         // wheel sub-step h = 7 ms / 14 = 0.5
                                            // correctly by L-stability. Error vs a 1 us RK4: < 4e-3 rad/s down to 2 m/s
                                            // (0.25 ms: 1.1e-3 rad/s at twice the cost; test_single_wheel.cpp)
 constexpr int kAirframeSubsteps = 2;       // airframe RK4 step 3.5 ms; fastest airframe pole ~ 30 1/s (h*p ~ 0.1)
+constexpr double kCreepSpeed_mps = 3.0;     // aircraft axle speed below which the wheel rolls kinematically and
+                                           // passes T_b / r (capped by sliding grip): the slip force's stiffness
+                                           // 4 F_z mu'(0) / (m v) ~ 500 / v 1/s would make the explicit 3.5 ms
+                                           // airframe coupling unstable below ~2 m/s; 3 m/s << 10 m/s antiskid range
 constexpr double kSlipSpeedFloor_mps = 0.1;  // eq. 4 denominator regularisation: lambda = (v - r w) / max(v, 0.1)
 
 // ---------------------------------------------------------------- wheel, tyre and brake (one braked wheel)

@@ -147,7 +147,10 @@ Airframe::State Airframe::derivative(const State& x, const GroundForces& f) cons
         yaw += kMainGearX_m * fyi;
     }
     const double fx_brakes = (f.fx_N[0] + f.fx_N[3]) + (f.fx_N[1] + f.fx_N[2]);  // mirrored pairs: exact symmetry
-    const double f_long = -(fx_brakes + nose_fx);
+    double f_long = -(fx_brakes + nose_fx);
+    if (u <= 0.0 && f_long + thrust_ < 0.0) {
+        f_long = -thrust_;  // stopped: static friction holds the aircraft (it cannot be pushed backwards)
+    }
     // Yaw from differential braking, summed as mirrored pairs so that equal forces cancel exactly.
     const double y_outer = braked_wheel_y_m(3);
     const double y_inner = braked_wheel_y_m(2);

@@ -78,6 +78,14 @@ BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, double tor
         e.slip = curve_->peak(0.0).slip;
         e.mu = s * curve_->shape_peak();
         e.fx_N = fz * e.mu;
+    } else if (!coupled && v < params::kCreepSpeed_mps) {
+        // Creep (aircraft below 3 m/s): the wheel rolls with the axle and passes the brake torque to the ground,
+        // F_x = T_b / r, unless T_b exceeds the sliding grip r F_z mu(1): then it is locked and slides.
+        const double mu_lock = s * curve_->shape(1.0);
+        const bool locked = torque_Nm >= r * fz * mu_lock;
+        e.slip = locked ? 1.0 : 0.0;
+        e.fx_N = locked ? fz * mu_lock : torque_Nm / r;
+        e.mu = fz > 0.0 ? e.fx_N / fz : 0.0;
     } else {
         const double inv_vm = 1.0 / std::max(v, params::kSlipSpeedFloor_mps);
         e.slip = (v - r * omega) * inv_vm;  // eq. 4, regularised
@@ -142,8 +150,8 @@ void BrakedWheel::substep(int k) {
     double v1 = in_.mass_kg > 0.0 ? v_ + h_ * (1.5 * k1v + 0.5 * k2v) : in_.v0_mps + in_.dv_mps2 * t1;
     v1 = std::max(v1, 0.0);  // ground friction cannot push the mass backwards
     double w1 = omega_ + h_ * (1.5 * k1w + 0.5 * k2w);
-    if (peak_hold_) {
-        w1 = v1 * (1.0 - e0.slip) / (in_.r0_m + in_.dr_mps * t1);
+    if (peak_hold_ || (in_.mass_kg <= 0.0 && v_ < params::kCreepSpeed_mps)) {
+        w1 = v1 * (1.0 - e0.slip) / (in_.r0_m + in_.dr_mps * t1);  // kinematic: peak hold or creep
     }
     w1 = std::max(w1, 0.0);  // a friction brake stops the wheel, it never drives it backwards
 

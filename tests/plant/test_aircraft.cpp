@@ -186,6 +186,47 @@ TEST(Aircraft, RightBrakingYawsRightAndSlipsTheRightWheels) {
     EXPECT_GT(p.wheel(3).slip, p.wheel(0).slip);
 }
 
+TEST(Aircraft, StopsAndStaysStoppedWithBrakesOn) {
+    // 60 s with a constant 12 MPa (36 kNm, below the dry locking torque) on all wheels: the aircraft stops,
+    // nothing goes negative or non-finite. (Locked wheels on the very wet part would still slide after 60 s.)
+    AircraftModel p(aircraft_config(kDry));
+    p.mark_brake_onset();
+    for (int w = 0; w < 4; ++w) p.set_valve_command(w, 12.0e6);
+    for (int i = 0; i < 8572; ++i) {
+        p.advance(kTick);
+        for (int w = 0; w < 4; ++w) {
+            ASSERT_GE(p.wheel(w).omega_rad_s, 0.0);
+            ASSERT_TRUE(std::isfinite(p.wheel(w).slip));
+        }
+        ASSERT_GE(p.speed_mps(), 0.0);
+        ASSERT_TRUE(std::isfinite(p.pitch_rad()));
+    }
+    EXPECT_LT(p.speed_mps(), 0.05);
+    EXPECT_LT(p.wheel(0).omega_rad_s, 0.1);
+    EXPECT_NEAR(p.pitch_rad(), 0.0, 0.01);
+    const double d = p.distance_m();
+    for (int i = 0; i < 500; ++i) p.advance(kTick);
+    EXPECT_NEAR(p.distance_m(), d, 0.05);
+}
+
+TEST(Aircraft, LowSpeedBrakePulsesStayStable) {
+    // 6 m/s on a very wet runway, the brakes banged between 0 and 20 MPa every 0.5 s: locks, spin-ups and the
+    // hand-over to creep below 3 m/s must not excite the airframe.
+    AircraftModel p(aircraft_config({RunwaySegment{0.0, RunwayCondition::kVeryWet}}, 6.0));
+    p.mark_brake_onset();
+    double max_rate = 0.0;
+    for (int i = 0; i < 3000; ++i) {
+        const double cmd = (i / 71) % 2 == 0 ? 0.0 : params::kPressureMax_Pa;
+        for (int w = 0; w < 4; ++w) p.set_valve_command(w, cmd);
+        p.advance(kTick);
+        max_rate = std::max(max_rate, std::fabs(p.airframe().state()[Airframe::kQ]));
+        for (int w = 0; w < 4; ++w) ASSERT_GE(p.wheel(w).omega_rad_s, 0.0);
+        ASSERT_TRUE(std::isfinite(p.speed_mps()));
+    }
+    EXPECT_LT(max_rate, 0.1);  // rad/s
+    EXPECT_LT(p.speed_mps(), 0.05);
+}
+
 double controlled_run_checksum(uint32_t seed) {
     PlantConfig c = aircraft_config(kDryThenVeryWet);
     c.seed = seed;
