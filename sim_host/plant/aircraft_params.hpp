@@ -53,25 +53,27 @@ constexpr double kFrictionSpeedFloor_mps = 10.0;  // speed dependence frozen bel
 constexpr double kDryC1 = 0.42;
 constexpr double kDryC2 = 62.0;
 constexpr double kDryC3 = 0.05;
-constexpr double kDryC4_s_per_m = 0.0135;   // [cal] 535 m peak-hold dry stop 70->10 m/s; mu_max 0.41 @70, 0.92 @10
-// Car curves [ds 3] scaled to an aircraft tyre at ~200 psi: slip axis by the dry peak-slip ratio
-// 0.10 / 0.17 (car dry asphalt 1.2801/23.99/0.52 peaks at lambda = 0.17).
+constexpr double kDryC4_s_per_m = 0.0135;   // [cal] 535 m peak-hold dry stop 70->10 m/s;
+                                            // mu_max 0.41 @ 70 m/s, 0.62 @ 40, 0.93 @ 10
+// Car curves [ds 3] scaled to an aircraft tyre at ~200 psi: the adhesion term's slip axis by the dry peak-slip
+// ratio 0.10 / 0.17 (car dry asphalt 1.2801/23.99/0.52 peaks at lambda = 0.17); the sliding term is kept.
 constexpr double kCarToAircraftSlipScale = 0.10 / 0.17;
 // Wet shape: car wet asphalt 0.857 / 33.82 / 0.347 [ds 3], slip-scaled, normalised to peak 1 and multiplied by the
-// CS 25.109(c)(1) mu_max(V) polynomial (200 psi) [ds 3].
+// CS 25.109(c)(1) mu_max(V) polynomial (200 psi) [ds 3]: lambda_opt 0.086, mu(1) = 0.62 mu_max ("moderate slope
+// above the peak", paper section 5.1); mu_max 0.18 at 70 m/s, 0.32 at 40 m/s, 0.57 at 10 m/s.
 constexpr double kWetC1 = 0.857;
 constexpr double kWetC2 = 33.82;
 constexpr double kWetC3 = 0.347;
 constexpr double kVeryWetFactor = 0.66;    // [cal] very wet = 0.66 x certification wet mu_max: the 1000 m dry(220 m)
                                            // ->very-wet stop; ~ 40 % longer stops than wet, as [ds 3] SAFO 15009
 // Snow: car snow 0.1946 / 94.13 / 0.0646 [ds 3] slip-scaled, peak scaled to 0.15 (airplane braking coefficient
-// "medium", compacted snow [est]); no speed dependence (no hydrodynamic film).
+// "medium", compacted snow [est]); no speed dependence (no hydrodynamic film). lambda_opt 0.039.
 constexpr double kSnowC1 = 0.1946;
 constexpr double kSnowC2 = 94.13;
 constexpr double kSnowC3 = 0.0646;
 constexpr double kSnowPeakMu = 0.15;
 // Ice: car ice 0.05 / 306.4 / 0 [ds 3] slip-scaled; c3 = 0.01 [est] added so that a locked wheel loses grip and
-// the curve has a peak (lambda_opt ~ 0.019, mu_max ~ 0.049, "poor").
+// the curve has a peak (lambda_opt ~ 0.015, mu_max ~ 0.050, airplane braking coefficient "poor").
 constexpr double kIceC1 = 0.05;
 constexpr double kIceC2 = 306.4;
 constexpr double kIceC3 = 0.01;

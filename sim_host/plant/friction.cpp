@@ -66,17 +66,16 @@ FrictionPeak find_friction_peak(const FrictionCurve& curve, double v_mps) {
 
 namespace {
 
-// A car curve [ds 3] moved to an aircraft tyre: slip axis scaled by sigma, amplitude by k.
-FrictionCurve scaled_car_curve(double c1, double c2, double c3, double k, FrictionCurve::SpeedLaw law,
+// A car curve [ds 3] moved to an aircraft tyre: the adhesion term's slip axis scaled by sigma (peak at lower
+// slip), the sliding term c3 lambda kept (so the locked-wheel to peak ratio stays the car curve's, not an
+// extrapolation beyond the car's lambda = 1), and the amplitude set so that the shape peaks at `peak`
+// (peak <= 0: the car curve's own amplitude).
+FrictionCurve scaled_car_curve(double c1, double c2, double c3, double peak, FrictionCurve::SpeedLaw law,
                                double factor) {
-    const double sigma = params::kCarToAircraftSlipScale;
-    return FrictionCurve(k * c1, c2 / sigma, k * c3 / sigma, law, factor);
-}
-
-// Peak of a Burckhardt curve, used only to normalise amplitudes (the numeric finder gives the cached peaks).
-double car_peak(double c1, double c2, double c3) {
-    const FrictionCurve c(c1, c2, c3, FrictionCurve::SpeedLaw::kConstant, 1.0);
-    return c.shape_peak();
+    const double c2_scaled = c2 / params::kCarToAircraftSlipScale;
+    const double own_peak = FrictionCurve(c1, c2_scaled, c3, FrictionCurve::SpeedLaw::kConstant, 1.0).shape_peak();
+    const double k = peak > 0.0 ? peak / own_peak : 1.0;
+    return FrictionCurve(k * c1, c2_scaled, k * c3, law, factor);
 }
 
 struct CurveTable {
@@ -92,14 +91,13 @@ CurveTable make_table() {
     using params::kWetC2;
     using params::kWetC3;
     using Law = FrictionCurve::SpeedLaw;
-    const double wet_norm = 1.0 / car_peak(kWetC1, kWetC2, kWetC3);  // shape peak 1, the speed law sets mu_max
-    const double snow_k = params::kSnowPeakMu / car_peak(params::kSnowC1, params::kSnowC2, params::kSnowC3);
     return CurveTable{
         FrictionCurve(params::kDryC1, params::kDryC2, params::kDryC3, Law::kExponential, params::kDryC4_s_per_m),
-        scaled_car_curve(kWetC1, kWetC2, kWetC3, wet_norm, Law::kCertificationWet, 1.0),
-        scaled_car_curve(kWetC1, kWetC2, kWetC3, wet_norm, Law::kCertificationWet, params::kVeryWetFactor),
-        scaled_car_curve(params::kSnowC1, params::kSnowC2, params::kSnowC3, snow_k, Law::kConstant, 1.0),
-        scaled_car_curve(params::kIceC1, params::kIceC2, params::kIceC3, 1.0, Law::kConstant, 1.0),
+        // wet shapes peak at 1: the CS 25.109 speed law gives mu_max
+        scaled_car_curve(kWetC1, kWetC2, kWetC3, 1.0, Law::kCertificationWet, 1.0),
+        scaled_car_curve(kWetC1, kWetC2, kWetC3, 1.0, Law::kCertificationWet, params::kVeryWetFactor),
+        scaled_car_curve(params::kSnowC1, params::kSnowC2, params::kSnowC3, params::kSnowPeakMu, Law::kConstant, 1.0),
+        scaled_car_curve(params::kIceC1, params::kIceC2, params::kIceC3, 0.0, Law::kConstant, 1.0),
     };
 }
 
