@@ -7,7 +7,9 @@ namespace sim {
 
 namespace {
 // Independent, deterministic noise streams per wheel from the one configured seed.
-uint32_t wheel_seed(uint32_t seed, int wheel) { return seed * 4U + static_cast<uint32_t>(wheel) * 0x9E3779B9U + 1U; }
+uint32_t wheel_seed(uint32_t seed, int wheel) {
+    return seed * 4U + static_cast<uint32_t>(wheel) * 0x9E3779B9U + 1U;
+}
 }  // namespace
 
 AircraftModel::AircraftModel(const PlantConfig& config)
@@ -39,7 +41,8 @@ void AircraftModel::set_peak_hold(bool on) {
 
 void AircraftModel::set_faults(int wheel, const WheelFaults& faults) {
     if (valid(wheel)) {
-        wheels_[static_cast<size_t>(wheel)].set_faults(faults, config_.brake_gain_factor, static_cast<double>(time_ns_));
+        wheels_[static_cast<size_t>(wheel)].set_faults(faults, config_.brake_gain_factor,
+                                                       static_cast<double>(time_ns_));
     }
 }
 
@@ -53,8 +56,10 @@ void AircraftModel::advance(double dt_s) {
             const WheelContact c = airframe_.braked_contact(i);
             const WheelContact& p = last_contact_[u];
             // Linear extrapolation over the step with the rates of the previous step (backward differences).
-            const WheelStepInputs in{c.v_axle_mps, (c.v_axle_mps - p.v_axle_mps) * inv_h, c.fz_N, (c.fz_N - p.fz_N) * inv_h,
-                                     c.radius_m,   (c.radius_m - p.radius_m) * inv_h,     along_m + c.x_m, 0.0, 0.0};
+            const WheelStepInputs in{
+                c.v_axle_mps, (c.v_axle_mps - p.v_axle_mps) * inv_h, c.fz_N,          (c.fz_N - p.fz_N) * inv_h,
+                c.radius_m,   (c.radius_m - p.radius_m) * inv_h,     along_m + c.x_m, 0.0,
+                0.0};
             wheels_[u].begin_step(in, runway_, plan.inner, plan.inner_s, static_cast<double>(time_ns_));
             last_contact_[u] = c;
         }
@@ -74,7 +79,9 @@ void AircraftModel::advance(double dt_s) {
     }
 }
 
-WheelTruth AircraftModel::wheel(int i) const { return valid(i) ? wheels_[static_cast<size_t>(i)].truth() : WheelTruth{}; }
+WheelTruth AircraftModel::wheel(int i) const {
+    return valid(i) ? wheels_[static_cast<size_t>(i)].truth() : WheelTruth{};
+}
 
 ToothEdges AircraftModel::tooth_edges(int i) const {
     return valid(i) ? wheels_[static_cast<size_t>(i)].tooth_edges() : ToothEdges{0U, 0U};

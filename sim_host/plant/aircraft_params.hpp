@@ -10,34 +10,34 @@ namespace params {
 constexpr double kGravity_mps2 = 9.80665;  // standard gravity
 constexpr double kPi = 3.14159265358979323846;
 
-// ---------------------------------------------------------------- integration (see single_wheel_model.cpp)
-constexpr double kTick_s = 0.007;          // [paper] BCU sample time Ts (eq. 12 context)
-constexpr int kWheelSubsteps = 14;         // wheel sub-step h = 7 ms / 14 = 0.5 ms, L-stable ROS2 (braked_wheel.cpp).
-                                           // Fastest pole to resolve, r gamma / (J v) in the controlled region
-                                           // (lambda >= 0.02, dry, 10 m/s): ~1.6e3 1/s -> h p ~ 0.8. The free-rolling
-                                           // pole near lambda = 0 (5e3 1/s at 10 m/s, unbounded as v -> 0) is damped
-                                           // correctly by L-stability. Error vs a 1 us RK4: < 4e-3 rad/s down to 2 m/s
-                                           // (0.25 ms: 1.1e-3 rad/s at twice the cost; test_single_wheel.cpp)
-constexpr int kAirframeSubsteps = 2;       // airframe RK4 step 3.5 ms; fastest airframe pole ~ 30 1/s (h*p ~ 0.1)
-constexpr double kCreepSpeed_mps = 3.0;     // aircraft axle speed below which the wheel rolls kinematically and
-                                           // passes T_b / r (capped by sliding grip): the slip force's stiffness
-                                           // 4 F_z mu'(0) / (m v) ~ 500 / v 1/s would make the explicit 3.5 ms
-                                           // airframe coupling unstable below ~2 m/s; 3 m/s << 10 m/s antiskid range
+// ---------------------------------------------------------------- integration (step_plan.hpp, braked_wheel.cpp)
+constexpr double kTick_s = 0.007;        // [paper] BCU sample time Ts (eq. 12 context)
+constexpr int kWheelSubsteps = 14;       // wheel sub-step h = 7 ms / 14 = 0.5 ms, L-stable ROS2 (braked_wheel.cpp).
+                                         // Fastest pole to resolve, r gamma / (J v) in the controlled region
+                                         // (lambda >= 0.02, dry, 10 m/s): ~1.6e3 1/s -> h p ~ 0.8. The free-rolling
+                                         // pole near lambda = 0 (5e3 1/s at 10 m/s, unbounded as v -> 0) is damped
+                                         // correctly by L-stability. Error vs a 1 us RK4: < 4e-3 rad/s down to 2 m/s
+                                         // (0.25 ms: 1.1e-3 rad/s at twice the cost; test_single_wheel.cpp)
+constexpr int kAirframeSubsteps = 2;     // airframe RK4 step 3.5 ms; fastest airframe pole ~ 30 1/s (h*p ~ 0.1)
+constexpr double kCreepSpeed_mps = 3.0;  // aircraft axle speed below which the wheel rolls kinematically and
+                                         // passes T_b / r (capped by sliding grip): the slip force's stiffness
+                                         // 4 F_z mu'(0) / (m v) ~ 500 / v 1/s would make the explicit 3.5 ms
+                                         // airframe coupling unstable below ~2 m/s; 3 m/s << 10 m/s antiskid range
 constexpr double kSlipSpeedFloor_mps = 0.1;  // eq. 4 denominator regularisation: lambda = (v - r w) / max(v, 0.1)
 
 // ---------------------------------------------------------------- wheel, tyre and brake (one braked wheel)
-constexpr double kWheelInertia_kgm2 = 40.0;     // [ds 2] J = 25-45 kg m^2 per main wheel (wheel + tyre + brake)
-constexpr double kRollingRadius_m = 0.55;       // [ds 1] r of the paper's gamma fit; effective radius at static load
-constexpr double kBrakeGain_NmPerPa = 3.0e-3;   // K_b: 60 kNm at 20 MPa, [ds 2] max brake torque 50-70 kNm
-constexpr double kTeethPerRev = 100.0;          // [paper] N = 100 (eq. 12)
+constexpr double kWheelInertia_kgm2 = 40.0;    // [ds 2] J = 25-45 kg m^2 per main wheel (wheel + tyre + brake)
+constexpr double kRollingRadius_m = 0.55;      // [ds 1] r of the paper's gamma fit; effective radius at static load
+constexpr double kBrakeGain_NmPerPa = 3.0e-3;  // K_b: 60 kNm at 20 MPa, [ds 2] max brake torque 50-70 kNm
+constexpr double kTeethPerRev = 100.0;         // [paper] N = 100 (eq. 12)
 
 // ---------------------------------------------------------------- servo-valve (eq. 11) and pressure limits
-constexpr double kValveOmega0_rad_s = 30.0;     // [paper] eq. 11 natural frequency
-constexpr double kValveDamping = 0.6;           // [paper] eq. 11 damping ratio
-constexpr double kPressureMin_Pa = 0.0;         // return pressure; a brake cannot pull
-constexpr double kPressureMax_Pa = 20.0e6;      // [ds 2] ~2900 psi normal circuit: 20 MPa
+constexpr double kValveOmega0_rad_s = 30.0;         // [paper] eq. 11 natural frequency
+constexpr double kValveDamping = 0.6;               // [paper] eq. 11 damping ratio
+constexpr double kPressureMin_Pa = 0.0;             // return pressure; a brake cannot pull
+constexpr double kPressureMax_Pa = 20.0e6;          // [ds 2] ~2900 psi normal circuit: 20 MPa
 constexpr double kTransducerFullScale_Pa = 25.0e6;  // 12-bit transducer range 0..25 MPa (headroom over 20 MPa)
-constexpr int kTransducerBits = 12;             // 4096 codes, LSB = 25 MPa / 4095 = 6.1 kPa
+constexpr int kTransducerBits = 12;                 // 4096 codes, LSB = 25 MPa / 4095 = 6.1 kPa
 
 // ---------------------------------------------------------------- single wheel (quarter-aircraft) model
 constexpr double kSingleWheelDrag_Ns2pm2 = 1.75;  // k_d: a quarter of the aircraft's ~7 N s^2/m^2 [ds 2]
@@ -45,16 +45,16 @@ constexpr double kSingleWheelMass_kg = 16310.0;   // default m of eq. 1 when Pla
                                                   // the load of the paper's gamma fit (eq. 24)
 
 // ---------------------------------------------------------------- friction (Burckhardt, see friction.cpp)
-constexpr double kFrictionRefSpeed_mps = 70.0;  // speed at which the dry curve is the nominal (gamma-fit) curve: the
-                                                // paper's brake-onset speed v1 = 70 m/s
+constexpr double kFrictionRefSpeed_mps = 70.0;    // speed at which the dry curve is the nominal (gamma-fit) curve: the
+                                                  // paper's brake-onset speed v1 = 70 m/s
 constexpr double kFrictionSpeedFloor_mps = 10.0;  // speed dependence frozen below 10 m/s (antiskid cut-out range)
 // Dry: c1, c2, c3 from [ds 1]; gives lambda_opt ~ 0.10, mu_max ~ 0.41, gamma0 ~ 1.11e6, gamma1 ~ 1.49e7 Nm at
 // r = 0.55 m, Fz = 160 kN (eq. 24). Speed dependence exp(c4 (v_ref - v)) (Burckhardt's e^(-c4 v), [ds 3]).
 constexpr double kDryC1 = 0.42;
 constexpr double kDryC2 = 62.0;
 constexpr double kDryC3 = 0.05;
-constexpr double kDryC4_s_per_m = 0.0135;   // [cal] 535 m peak-hold dry stop 70->10 m/s;
-                                            // mu_max 0.41 @ 70 m/s, 0.62 @ 40, 0.93 @ 10
+constexpr double kDryC4_s_per_m = 0.0135;  // [cal] 535 m peak-hold dry stop 70->10 m/s;
+                                           // mu_max 0.41 @ 70 m/s, 0.62 @ 40, 0.93 @ 10
 // Car curves [ds 3] scaled to an aircraft tyre at ~200 psi: the adhesion term's slip axis by the dry peak-slip
 // ratio 0.10 / 0.17 (car dry asphalt 1.2801/23.99/0.52 peaks at lambda = 0.17); the sliding term is kept.
 constexpr double kCarToAircraftSlipScale = 0.10 / 0.17;
@@ -64,8 +64,8 @@ constexpr double kCarToAircraftSlipScale = 0.10 / 0.17;
 constexpr double kWetC1 = 0.857;
 constexpr double kWetC2 = 33.82;
 constexpr double kWetC3 = 0.347;
-constexpr double kVeryWetFactor = 0.66;    // [cal] very wet = 0.66 x certification wet mu_max: the 1000 m dry(220 m)
-                                           // ->very-wet stop; ~ 40 % longer stops than wet, as [ds 3] SAFO 15009
+constexpr double kVeryWetFactor = 0.66;  // [cal] very wet = 0.66 x certification wet mu_max: the 1000 m dry(220 m)
+                                         // ->very-wet stop; ~ 40 % longer stops than wet, as [ds 3] SAFO 15009
 // Snow: car snow 0.1946 / 94.13 / 0.0646 [ds 3] slip-scaled, peak scaled to 0.15 (airplane braking coefficient
 // "medium", compacted snow [est]); no speed dependence (no hydrodynamic film). lambda_opt 0.039.
 constexpr double kSnowC1 = 0.1946;
@@ -91,21 +91,21 @@ constexpr double kNoseRollingResistance = 0.015;  // [est] unbraked radial aircr
 // idle on the ground roll is ~ 2 x 2 kN [est], which lengthens the dry peak-hold stop by ~1.5 %.
 
 // Gear geometry (body axes: x forward of CG, y to the right).
-constexpr double kNoseGearX_m = 11.2;       // [ds 2] nose gear ahead of CG (JSBSim A320)
-constexpr double kMainGearX_m = -1.3;       // [ds 2] mains aft of CG -> 1.3 / 12.5 = 10.4 % static nose load
-constexpr double kMainGearY_m = 7.59 / 2.0; // [ds 2] main track 7.59 m
+constexpr double kNoseGearX_m = 11.2;            // [ds 2] nose gear ahead of CG (JSBSim A320)
+constexpr double kMainGearX_m = -1.3;            // [ds 2] mains aft of CG -> 1.3 / 12.5 = 10.4 % static nose load
+constexpr double kMainGearY_m = 7.59 / 2.0;      // [ds 2] main track 7.59 m
 constexpr double kMainAxleHalfSpacing_m = 0.46;  // [est] twin wheels ~0.92 m apart on each main axle
 
 // Tyres (linear vertical springs, no tension).
 constexpr double kMainTyreStiffness_Npm = 2.0e6;  // [ds 2] 1.5-2.5 MN/m per main tyre (46x17R20)
 constexpr double kNoseTyreStiffness_Npm = 1.2e6;  // [est] per nose tyre (30x8.8R15, smaller than the main tyre)
 constexpr int kMainTyresPerGear = 2;
-constexpr int kNoseTyres = 2;                     // lumped as one unbraked wheel
+constexpr int kNoseTyres = 2;                       // lumped as one unbraked wheel
 constexpr double kRadiusPerDeflection = 1.0 / 3.0;  // [est] radial tyre: effective radius drops ~1/3 of deflection
 
 // Shock absorbers: polytropic air spring F = F_pre (L / (L - s))^n sized so that at the design mass the static stroke
 // is s_st and the local stiffness n F / (L - s) equals the data-sheet linear stiffness; linear damping.
-constexpr double kPolytropicExponent = 1.25;  // [est] dynamic polytropic range 1.1-1.4; 1.25 = x * sqrt(sqrt(x))
+constexpr double kPolytropicExponent = 1.25;        // [est] dynamic polytropic range 1.1-1.4; 1.25 = x * sqrt(sqrt(x))
 constexpr double kMainStrutStiffness_Npm = 0.94e6;  // [ds 2] JSBSim A320 main strut k (per gear)
 constexpr double kMainStrutDamping_Nspm = 0.24e6;   // [ds 2] JSBSim A320 main strut c
 constexpr double kMainStaticStroke_m = 0.25;        // [est] about half of a ~0.47 m main stroke

@@ -20,7 +20,9 @@ GearParams make_gear(double x, double y, int tyres, double tyre_k, double strut_
     return GearParams{x, y, tyres, tyre_k, strut_c, s_max, spring, kCgHeight_m + s_st + tyre_deflection};
 }
 
-double clamp_abs(double value, double limit) { return std::clamp(value, -limit, limit); }
+double clamp_abs(double value, double limit) {
+    return std::clamp(value, -limit, limit);
+}
 
 // Lateral tyre force F_y = -C alpha F_z inside the friction circle left by F_x.
 double lateral_force(double vy, double vx, double fz, double fx, double mu_peak) {
@@ -40,9 +42,9 @@ Airframe::Airframe(double mass_kg, double thrust_N) : mass_(mass_kg), thrust_(th
     const double main_load = 0.5 * (w_design - nose_load);
     gears_[kNose] = make_gear(kNoseGearX_m, 0.0, kNoseTyres, kNoseTyreStiffness_Npm, kNoseStrutStiffness_Npm,
                               kNoseStrutDamping_Nspm, kNoseStaticStroke_m, kNoseMaxStroke_m, nose_load);
-    gears_[kLeft] = make_gear(kMainGearX_m, -kMainGearY_m, kMainTyresPerGear, kMainTyreStiffness_Npm,
-                              kMainStrutStiffness_Npm, kMainStrutDamping_Nspm, kMainStaticStroke_m, kMainMaxStroke_m,
-                              main_load);
+    gears_[kLeft] =
+        make_gear(kMainGearX_m, -kMainGearY_m, kMainTyresPerGear, kMainTyreStiffness_Npm, kMainStrutStiffness_Npm,
+                  kMainStrutDamping_Nspm, kMainStaticStroke_m, kMainMaxStroke_m, main_load);
     gears_[kRight] = gears_[kLeft];
     gears_[kRight].y_m = kMainGearY_m;
     // Effective rolling radius 0.55 m at the design static deflection, dropping by 1/3 of any extra deflection.
@@ -64,10 +66,13 @@ double Airframe::compression_m(const State& x, int g) const {
     return p.ref_height_m - (x[kH] + p.x_m * x[kTheta] - p.y_m * x[kPhi]);
 }
 
-double Airframe::speed_mps() const { return std::sqrt(x_[kU] * x_[kU] + x_[kV] * x_[kV]); }
+double Airframe::speed_mps() const {
+    return std::sqrt(x_[kU] * x_[kU] + x_[kV] * x_[kV]);
+}
 
-GearForce Airframe::gear(int g) const { return gear_force(gears_[static_cast<size_t>(g)], compression_m(x_, g),
-                                                          x_[kStrokeNose + g]); }
+GearForce Airframe::gear(int g) const {
+    return gear_force(gears_[static_cast<size_t>(g)], compression_m(x_, g), x_[kStrokeNose + g]);
+}
 
 void Airframe::trim(double v0_mps) {
     x_ = State::Zero();
@@ -136,8 +141,7 @@ Airframe::State Airframe::derivative(const State& x, const GroundForces& f) cons
     const double u = x[kU];
     // Nose gear: unbraked, rolling resistance only.
     const double nose_fx = kNoseRollingResistance * gf[kNose].normal_N;
-    double fy = lateral_force(x[kV] + x[kR] * kNoseGearX_m - x[kP] * h, u, gf[kNose].normal_N, nose_fx,
-                              f.nose_mu_peak);
+    double fy = lateral_force(x[kV] + x[kR] * kNoseGearX_m - x[kP] * h, u, gf[kNose].normal_N, nose_fx, f.nose_mu_peak);
     double yaw = kNoseGearX_m * fy;
     for (int i = 0; i < 4; ++i) {
         const int g = gear_of_wheel(i);
@@ -169,8 +173,9 @@ Airframe::State Airframe::derivative(const State& x, const GroundForces& f) cons
     d[kHdot] = (normal_sum + lift) / mass_ - kGravity_mps2;
     d[kTheta] = x[kQ];
     // Pitch: ground forces act h below the CG (braking pitches nose-down), normal forces at the gear stations.
-    d[kQ] = (h * f_long + kNoseGearX_m * gf[kNose].normal_N + kMainGearX_m * (gf[kLeft].normal_N + gf[kRight].normal_N)) /
-            kIyy_kgm2;
+    d[kQ] =
+        (h * f_long + kNoseGearX_m * gf[kNose].normal_N + kMainGearX_m * (gf[kLeft].normal_N + gf[kRight].normal_N)) /
+        kIyy_kgm2;
     d[kPhi] = x[kP];
     d[kP] = (-kMainGearY_m * (gf[kRight].normal_N - gf[kLeft].normal_N) - h * fy) / kIxx_kgm2;
     d[kStrokeNose] = gf[kNose].stroke_rate_mps;

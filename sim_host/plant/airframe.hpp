@@ -14,23 +14,39 @@ namespace sim {
 
 // Tyre forces the braked wheels exert over one airframe step, and the friction available to each contact.
 struct GroundForces {
-    std::array<double, 4> fx_N;       // braked wheels' mean longitudinal force, positive = retarding
-    std::array<double, 4> mu_peak;    // friction-circle limit of each braked wheel
+    std::array<double, 4> fx_N;     // braked wheels' mean longitudinal force, positive = retarding
+    std::array<double, 4> mu_peak;  // friction-circle limit of each braked wheel
     double nose_mu_peak;
 };
 
 // What one braked wheel sees of the airframe.
 struct WheelContact {
-    double v_axle_mps;     // axle longitudinal speed over ground
-    double fz_N;           // normal load of this tyre
-    double radius_m;       // effective rolling radius
-    double x_m;            // body x of the contact point
+    double v_axle_mps;  // axle longitudinal speed over ground
+    double fz_N;        // normal load of this tyre
+    double radius_m;    // effective rolling radius
+    double x_m;         // body x of the contact point
 };
 
 class Airframe {
 public:
-    enum Index { kY, kPsi, kU, kV, kR, kH, kHdot, kTheta, kQ, kPhi, kP, kStrokeNose, kStrokeLeft, kStrokeRight,
-                 kPath, kStates };
+    enum Index {
+        kY,
+        kPsi,
+        kU,
+        kV,
+        kR,
+        kH,
+        kHdot,
+        kTheta,
+        kQ,
+        kPhi,
+        kP,
+        kStrokeNose,
+        kStrokeLeft,
+        kStrokeRight,
+        kPath,
+        kStates
+    };
     using State = Eigen::Matrix<double, kStates, 1>;
     static constexpr int kNose = 0;
     static constexpr int kLeft = 1;

@@ -19,15 +19,15 @@ namespace sim {
 
 // What the owner gives the wheel for one outer step of length H = n h: values at the step start and their rates.
 struct WheelStepInputs {
-    double v0_mps;        // axle longitudinal ground speed (the v of eq. 4)
-    double dv_mps2;       // its rate: prescribed ramp when mass_kg == 0, predictor only otherwise
-    double fz0_N;         // normal load F_z
+    double v0_mps;   // axle longitudinal ground speed (the v of eq. 4)
+    double dv_mps2;  // its rate: prescribed ramp when mass_kg == 0, predictor only otherwise
+    double fz0_N;    // normal load F_z
     double dfz_Nps;
-    double r0_m;          // rolling radius r
+    double r0_m;  // rolling radius r
     double dr_mps;
-    double x0_m;          // contact point along track, from the brake-onset reference point
-    double mass_kg;       // > 0: v is integrated with the wheel, m dv/dt = -F_x - k_d v^2 (eq. 1)
-    double drag_Ns2pm2;   // k_d, used only when mass_kg > 0
+    double x0_m;         // contact point along track, from the brake-onset reference point
+    double mass_kg;      // > 0: v is integrated with the wheel, m dv/dt = -F_x - k_d v^2 (eq. 1)
+    double drag_Ns2pm2;  // k_d, used only when mass_kg > 0
 };
 
 class BrakedWheel {
@@ -57,9 +57,9 @@ public:
 
 private:
     struct Eval {
-        double f_w;      // d omega / dt
-        double f_v;      // dv / dt
-        double j_ww;     // Jacobian entries
+        double f_w;   // d omega / dt
+        double f_v;   // dv / dt
+        double j_ww;  // Jacobian entries
         double j_wv;
         double j_vw;
         double j_vv;
@@ -82,7 +82,7 @@ private:
 
     double omega_ = 0.0;
     double v_ = 0.0;
-    double x_ = 0.0;  // contact position along track
+    double x_ = 0.0;              // contact position along track
     double next_change_m_ = 0.0;  // where the surface under this wheel next changes
     double inv_mass_ = 0.0;
     WheelStepInputs in_{};

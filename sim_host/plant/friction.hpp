@@ -15,8 +15,8 @@ struct FrictionPeak {
 };
 
 struct MuSlope {
-    double mu;        // mu(lambda, v)
-    double dmu_dslip; // d mu / d lambda (eq. 9 without r F_z)
+    double mu;         // mu(lambda, v)
+    double dmu_dslip;  // d mu / d lambda (eq. 9 without r F_z)
 };
 
 // mu(lambda, v) = s(v) * (C1 (1 - exp(-C2 lambda)) - C3 lambda), odd in lambda (a wheel spinning faster than the

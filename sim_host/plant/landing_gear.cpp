@@ -11,7 +11,9 @@ namespace {
 constexpr double kBottomingStiffness_Npm = 50.0e6;  // [est] metal-to-metal stop, 50x the strut stiffness
 
 // x^1.25 = x sqrt(sqrt(x)): the polytropic law without pow() in the hot path.
-double pow_polytropic(double x) { return x * std::sqrt(std::sqrt(x)); }
+double pow_polytropic(double x) {
+    return x * std::sqrt(std::sqrt(x));
+}
 static_assert(params::kPolytropicExponent == 1.25, "pow_polytropic assumes n = 1.25");
 }  // namespace
 

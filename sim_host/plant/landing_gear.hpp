@@ -8,8 +8,8 @@ namespace sim {
 
 // F_air(s) = F_pre (L / (L - s))^n with n = params::kPolytropicExponent (1.25).
 struct AirSpring {
-    double preload_N;   // F_pre, fully extended force
-    double length_m;    // L: equivalent gas column length (gas volume / piston area)
+    double preload_N;  // F_pre, fully extended force
+    double length_m;   // L: equivalent gas column length (gas volume / piston area)
 
     // Sized so that at static load F_st the stroke is s_st and the local stiffness n F / (L - s) equals k_st.
     static AirSpring from_static_point(double static_load_N, double static_stroke_m, double static_stiffness_Npm);
@@ -18,15 +18,15 @@ struct AirSpring {
 };
 
 struct GearParams {
-    double x_m;             // body x of the gear (forward of CG)
-    double y_m;             // body y (right of CG)
-    int tyres;              // tyres sharing the strut
-    double tyre_k_Npm;      // per tyre
-    double damping_Nspm;    // strut c
-    double max_stroke_m;    // bottoming
+    double x_m;           // body x of the gear (forward of CG)
+    double y_m;           // body y (right of CG)
+    int tyres;            // tyres sharing the strut
+    double tyre_k_Npm;    // per tyre
+    double damping_Nspm;  // strut c
+    double max_stroke_m;  // bottoming
     AirSpring spring;
-    double ref_height_m;    // CG height at which the gear touches with zero stroke and zero tyre deflection (theta =
-                            // phi = 0): compression = ref_height - (h + x theta - y phi)
+    double ref_height_m;  // CG height at which the gear touches with zero stroke and zero tyre deflection (theta =
+                          // phi = 0): compression = ref_height - (h + x theta - y phi)
 };
 
 struct GearForce {

@@ -14,8 +14,8 @@ struct ConditionName {
     const char* name;
 };
 constexpr ConditionName kNames[] = {
-    {RunwayCondition::kDry, "dry"},       {RunwayCondition::kWet, "wet"}, {RunwayCondition::kVeryWet, "very_wet"},
-    {RunwayCondition::kSnow, "snow"},     {RunwayCondition::kIce, "ice"},
+    {RunwayCondition::kDry, "dry"},   {RunwayCondition::kWet, "wet"}, {RunwayCondition::kVeryWet, "very_wet"},
+    {RunwayCondition::kSnow, "snow"}, {RunwayCondition::kIce, "ice"},
 };
 }  // namespace
 

@@ -28,7 +28,7 @@ private:
     void update_matrix();
 
     Mode mode_ = Mode::kOk;
-    double omega0_;   // current natural frequency (nominal / slow factor when slow)
+    double omega0_;  // current natural frequency (nominal / slow factor when slow)
     double h_s_ = 0.0;
     double phi_[2][2] = {{1.0, 0.0}, {0.0, 1.0}};  // e^(A h)
     double cmd_Pa_ = 0.0;

@@ -28,8 +28,8 @@ void SingleWheelModel::advance(double dt_s) {
     const double fz = config_.mass_kg * params::kGravity_mps2;  // F_z = m g
     for (int j = 0; j < plan.outer; ++j) {
         const double v0 = wheel_.v_mps();
-        const WheelStepInputs in{v0,  accel_mps2_, fz, 0.0, params::kRollingRadius_m, 0.0, distance_m_ - onset_m_,
-                                 config_.mass_kg, drag_};
+        const WheelStepInputs in{
+            v0, accel_mps2_, fz, 0.0, params::kRollingRadius_m, 0.0, distance_m_ - onset_m_, config_.mass_kg, drag_};
         wheel_.begin_step(in, runway_, plan.inner, plan.inner_s, static_cast<double>(time_ns_));
         BrakedWheel::substeps(&wheel_, 1, plan.inner);
         wheel_.end_step();
@@ -40,10 +40,16 @@ void SingleWheelModel::advance(double dt_s) {
     wheel_.sample_transducer();
 }
 
-WheelTruth SingleWheelModel::wheel(int i) const { return i == 0 ? wheel_.truth() : WheelTruth{}; }
+WheelTruth SingleWheelModel::wheel(int i) const {
+    return i == 0 ? wheel_.truth() : WheelTruth{};
+}
 
-ToothEdges SingleWheelModel::tooth_edges(int i) const { return i == 0 ? wheel_.tooth_edges() : ToothEdges{0U, 0U}; }
+ToothEdges SingleWheelModel::tooth_edges(int i) const {
+    return i == 0 ? wheel_.tooth_edges() : ToothEdges{0U, 0U};
+}
 
-double SingleWheelModel::pressure_transducer_Pa(int i) const { return i == 0 ? wheel_.transducer_Pa() : 0.0; }
+double SingleWheelModel::pressure_transducer_Pa(int i) const {
+    return i == 0 ? wheel_.transducer_Pa() : 0.0;
+}
 
 }  // namespace sim

@@ -7,7 +7,7 @@
 namespace sim {
 
 namespace {
-constexpr int kSpikeBurstEdges = 3;          // [est] one EMI burst = 3 spurious edges ...
+constexpr int kSpikeBurstEdges = 3;             // [est] one EMI burst = 3 spurious edges ...
 constexpr double kSpikeBurstSpacing_ns = 10e3;  // ... 10 us apart
 }  // namespace
 

@@ -29,8 +29,8 @@ public:
     }
 
     ToothEdges edges() const { return ToothEdges{count_, last_us_}; }
-    double phase_teeth() const { return phase_; }          // fraction of a pitch past the last boundary
-    uint64_t true_edges() const { return true_edges_; }    // boundaries crossed, fault free
+    double phase_teeth() const { return phase_; }        // fraction of a pitch past the last boundary
+    uint64_t true_edges() const { return true_edges_; }  // boundaries crossed, fault free
 
 private:
     void advance_edges(double dphase_teeth, double t0_ns, double h_ns);

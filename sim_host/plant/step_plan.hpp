@@ -11,11 +11,11 @@
 namespace sim {
 
 struct StepPlan {
-    int outer;          // outer steps in dt (airframe RK4 / speed-factor refresh)
-    int inner;          // wheel sub-steps per outer step
-    double outer_s;     // H
-    double inner_s;     // h = H / inner
-    int64_t outer_ns;   // H in whole nanoseconds (simulation time is kept in integer ns)
+    int outer;         // outer steps in dt (airframe RK4 / speed-factor refresh)
+    int inner;         // wheel sub-steps per outer step
+    double outer_s;    // H
+    double inner_s;    // h = H / inner
+    int64_t outer_ns;  // H in whole nanoseconds (simulation time is kept in integer ns)
 };
 
 // dt is rounded to whole nanoseconds; a 7 ms tick gives 2 outer steps of 3.5 ms, each of 14 wheel sub-steps of

@@ -77,8 +77,8 @@ TEST(Aircraft, StaticStrutAndTyreDeflectionMatchHandCalculation) {
         const Airframe::State& x = p.airframe().state();
         const double main_stroke = hand_stroke(hand.main_gear_N, design.main_gear_N, params::kMainStaticStroke_m,
                                                params::kMainStrutStiffness_Npm);
-        const double nose_stroke = hand_stroke(hand.nose_N, design.nose_N, params::kNoseStaticStroke_m,
-                                               params::kNoseStrutStiffness_Npm);
+        const double nose_stroke =
+            hand_stroke(hand.nose_N, design.nose_N, params::kNoseStaticStroke_m, params::kNoseStrutStiffness_Npm);
         EXPECT_NEAR(x[Airframe::kStrokeLeft], main_stroke, 1e-3 * main_stroke);
         EXPECT_NEAR(x[Airframe::kStrokeRight], main_stroke, 1e-3 * main_stroke);
         EXPECT_NEAR(x[Airframe::kStrokeNose], nose_stroke, 1e-3 * nose_stroke);
@@ -102,8 +102,7 @@ TEST(Aircraft, FreeRollStaysLevelAndSymmetric) {
     EXPECT_NEAR(x[Airframe::kTheta], 0.0, 2e-3);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(p.wheel(i).slip, 0.0, 1e-4);
     EXPECT_LT(p.speed_mps(), 70.0);
-    for (Airframe::Index k : {Airframe::kY, Airframe::kPsi, Airframe::kV, Airframe::kR, Airframe::kPhi,
-                              Airframe::kP}) {
+    for (Airframe::Index k : {Airframe::kY, Airframe::kPsi, Airframe::kV, Airframe::kR, Airframe::kPhi, Airframe::kP}) {
         EXPECT_EQ(x[k], 0.0) << k;
     }
 }
@@ -113,7 +112,7 @@ struct StopResult {
     double min_pitch_rad;
     double max_nose_load_N;
     double min_main_load_N;
-    double mains_step_m;   // CG distance since onset at which the main wheels' available mu dropped
+    double mains_step_m;  // CG distance since onset at which the main wheels' available mu dropped
     bool symmetric;
 };
 
@@ -133,7 +132,8 @@ StopResult peak_hold_stop(const std::vector<RunwaySegment>& runway) {
         r.min_pitch_rad = std::min(r.min_pitch_rad, p.pitch_rad());
         r.max_nose_load_N = std::max(r.max_nose_load_N, p.airframe().gear(Airframe::kNose).normal_N);
         r.min_main_load_N = std::min(r.min_main_load_N, p.wheel(0).normal_load_N);
-        if (r.mains_step_m < 0.0 && p.wheel(0).mu_peak < 0.8 * last_mu) r.mains_step_m = p.distance_since_onset_m();
+        if (r.mains_step_m < 0.0 && p.wheel(0).mu_peak < 0.8 * last_mu)
+            r.mains_step_m = p.distance_since_onset_m();
         last_mu = p.wheel(0).mu_peak;
         r.symmetric = r.symmetric && x[Airframe::kV] == 0.0 && x[Airframe::kR] == 0.0 && x[Airframe::kPhi] == 0.0 &&
                       p.wheel(0).omega_rad_s == p.wheel(3).omega_rad_s;

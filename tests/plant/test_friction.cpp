@@ -10,9 +10,9 @@
 namespace sim {
 namespace {
 
-constexpr double kFitRadius_m = 0.55;     // eq. 24 fit conditions [ds 1]
+constexpr double kFitRadius_m = 0.55;  // eq. 24 fit conditions [ds 1]
 constexpr double kFitLoad_N = 160.0e3;
-constexpr double kGamma0_Nm = 1.11e6;     // eq. 24
+constexpr double kGamma0_Nm = 1.11e6;  // eq. 24
 constexpr double kGamma1_Nm = 1.48e7;
 
 TEST(Friction, DryGammaFitMatchesEq24AtReferenceSpeed) {
@@ -64,8 +64,8 @@ TEST(Friction, DocumentedPeakLevels) {
     EXPECT_NEAR(peak(RunwayCondition::kDry, 10.0).mu, 0.41 * std::exp(params::kDryC4_s_per_m * 60.0), 0.01);
     EXPECT_NEAR(peak(RunwayCondition::kWet, 70.0).mu, certification_wet_mu_max(70.0), 1e-9);
     EXPECT_NEAR(certification_wet_mu_max(136.0 * 0.514444), 0.18, 0.01);  // [ds 3]: ~0.18 at 136 kt
-    EXPECT_NEAR(peak(RunwayCondition::kVeryWet, 40.0).mu,
-                params::kVeryWetFactor * peak(RunwayCondition::kWet, 40.0).mu, 1e-12);
+    EXPECT_NEAR(peak(RunwayCondition::kVeryWet, 40.0).mu, params::kVeryWetFactor * peak(RunwayCondition::kWet, 40.0).mu,
+                1e-12);
     EXPECT_NEAR(peak(RunwayCondition::kSnow, 30.0).mu, params::kSnowPeakMu, 1e-9);
     EXPECT_NEAR(peak(RunwayCondition::kIce, 30.0).mu, 0.05, 0.005);
     for (double v = 10.0; v <= 70.0; v += 5.0) {

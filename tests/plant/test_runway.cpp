@@ -33,7 +33,8 @@ TEST(Runway, SingleWheelMeetsTheMuStepWhereItCrossesIt) {
     double last_peak = p->wheel(0).mu_peak;
     while (p->distance_since_onset_m() < 150.0) {
         p->advance(0.007);
-        if (step_at < 0.0 && p->wheel(0).mu_peak < 0.8 * last_peak) step_at = p->distance_since_onset_m();
+        if (step_at < 0.0 && p->wheel(0).mu_peak < 0.8 * last_peak)
+            step_at = p->distance_since_onset_m();
         last_peak = p->wheel(0).mu_peak;
     }
     EXPECT_NEAR(step_at, 100.0, 70.0 * 0.007 + 1e-6);  // within the tick in which it was crossed

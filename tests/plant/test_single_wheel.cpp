@@ -82,8 +82,8 @@ TEST(SingleWheel, ConstantTorqueStopMatchesFineReference) {
         max_dv = std::max(max_dv, std::fabs(p.speed_mps() - y[0]));
         max_dw = std::max(max_dw, std::fabs(p.wheel(0).omega_rad_s - y[1]));
     }
-    std::printf("constant-torque stop vs 1 us RK4: max speed error %.3g m/s, max wheel speed error %.3g rad/s\n", max_dv,
-                max_dw);
+    std::printf("constant-torque stop vs 1 us RK4: max speed error %.3g m/s, max wheel speed error %.3g rad/s\n",
+                max_dv, max_dw);
     RecordProperty("max_speed_error_mps", std::to_string(max_dv));
     RecordProperty("max_wheel_speed_error_rad_s", std::to_string(max_dw));
     EXPECT_LT(y[0], 2.5);

@@ -39,7 +39,8 @@ TEST(Speedometer, EdgeCountAndTimeExactAtConstantSpeed) {
         ASSERT_EQ(e.edge_count, static_cast<uint32_t>(std::floor(t_end_s / period_s + 1e-9)));
         if (e.edge_count > 0) {
             const double exact_us = e.edge_count * period_s * 1e6;
-            ASSERT_NEAR(static_cast<double>(e.last_edge_time_us), std::floor(exact_us), exact_us - std::floor(exact_us) < 1e-6 ? 1.0 : 0.0);
+            ASSERT_NEAR(static_cast<double>(e.last_edge_time_us), std::floor(exact_us),
+                        exact_us - std::floor(exact_us) < 1e-6 ? 1.0 : 0.0);
         }
     }
 }
@@ -128,7 +129,7 @@ TEST(Speedometer, NoiseIsSeededAndSpikesAddEdges) {
     EXPECT_EQ(a.edges().edge_count, clean.edges().edge_count);
 
     Speedometer sp(3U), ref(3U);
-    sp.set_fault(WheelFaults::Speedometer::kSpikes, 5.0, 0.0);  // 5 bursts per second
+    sp.set_fault(WheelFaults::Speedometer::kSpikes, 5.0, 0.0);    // 5 bursts per second
     for (int k = 0; k < static_cast<int>(10.0e9 / kH_ns); ++k) {  // 10 s
         d.step(sp, k);
         d.step(ref, k);
