@@ -14,7 +14,7 @@ constexpr double kSpikeBurstSpacing_ns = 10e3;  // ... 10 us apart
 Speedometer::Speedometer(uint32_t seed) : rng_(seed) {}
 
 void Speedometer::set_fault(Mode mode, double level, double now_ns) {
-    const bool spikes_start = mode == Mode::kSpikes && mode_ != Mode::kSpikes;
+    const bool spikes_start = mode == Mode::kSpikes && (mode_ != Mode::kSpikes || level != level_);
     mode_ = mode;
     level_ = level;
     if (spikes_start) {

@@ -117,6 +117,43 @@ TEST(SingleWheel, LockedWheelStaysAtZeroAndNeverTurnsBackwards) {
     EXPECT_NEAR(p.wheel(0).slip, 0.0, 0.01);
 }
 
+TEST(SingleWheel, FaultsReachTheChainThroughThePlant) {
+    auto p = make_plant(dry_config());
+    p->set_valve_command(0, 10.0e6);
+    for (int i = 0; i < 200; ++i) p->advance(kTick);
+    const double p_settled = p->wheel(0).pressure_Pa;
+    EXPECT_NEAR(p_settled, 10.0e6, 1e3);
+    EXPECT_NEAR(p->pressure_transducer_Pa(0), 10.0e6, 25.0e6 / 4095.0);
+    EXPECT_DOUBLE_EQ(p->wheel(0).torque_Nm, params::kBrakeGain_NmPerPa * p_settled);
+
+    WheelFaults f;
+    f.valve = WheelFaults::Valve::kStuck;
+    f.transducer = WheelFaults::Transducer::kFailedHigh;
+    f.brake_gain_factor = 0.5;
+    f.speedometer = WheelFaults::Speedometer::kOpen;
+    p->set_faults(0, f);
+    const uint32_t edges = p->tooth_edges(0).edge_count;
+    p->set_valve_command(0, 0.0);
+    for (int i = 0; i < 100; ++i) p->advance(kTick);
+    EXPECT_EQ(p->wheel(0).pressure_Pa, p_settled);  // frozen spool
+    EXPECT_EQ(p->pressure_transducer_Pa(0), 25.0e6);
+    EXPECT_DOUBLE_EQ(p->wheel(0).torque_Nm, 0.5 * params::kBrakeGain_NmPerPa * p_settled);
+    EXPECT_EQ(p->tooth_edges(0).edge_count, edges);
+
+    f = WheelFaults{};
+    f.valve = WheelFaults::Valve::kSlow;
+    f.valve_slow_factor = 4.0;
+    p->set_faults(0, f);
+    p->advance(kTick);
+    EXPECT_GT(p->tooth_edges(0).edge_count, edges);
+    for (int i = 0; i < 14; ++i) p->advance(kTick);
+    // Release from rest at w0 = 30 / 4 rad/s, xi = 0.6 (eq. 11), 0.105 s after the fault: p = p0 (1 - step(t)).
+    const double t = 15 * kTick;
+    const double w0 = 7.5, s = 0.6 * w0, wd = w0 * 0.8;
+    const double step = 1.0 - std::exp(-s * t) * (std::cos(wd * t) + s / wd * std::sin(wd * t));
+    EXPECT_NEAR(p->wheel(0).pressure_Pa, p_settled * (1.0 - step), 1e-3 * p_settled);
+}
+
 TEST(SingleWheel, IdenticalRunsAreBitwiseIdentical) {
     auto run = []() {
         PlantConfig c = dry_config();
