@@ -36,6 +36,42 @@ TEST(SingleWheel, FreeRollingKeepsZeroSlipAndConstantSpeedWithoutDrag) {
     EXPECT_NEAR(p.wheel(0).omega_rad_s, 70.0 / 0.55, 1e-9);
     EXPECT_NEAR(p.distance_m(), 70.0 * 14.0, 1e-6);
     EXPECT_NEAR(p.time_s(), 14.0, 1e-12);
+    // Tooth edges through the plant: edge k at k 2 pi / (N w).
+    const double period_s = 2.0 * params::kPi / (params::kTeethPerRev * 70.0 / 0.55);
+    const double edges = std::floor(14.0 / period_s);
+    EXPECT_EQ(p.tooth_edges(0).edge_count, static_cast<uint32_t>(edges));
+    EXPECT_NEAR(p.tooth_edges(0).last_edge_time_us, std::floor(edges * period_s * 1e6), 1.0);
+}
+
+TEST(SingleWheel, PeakHoldStopMatchesDirectIntegrationOfMuMax) {
+    // Peak hold: m dv/dt = -m g mu_max(v) - k_d v^2; reference by RK4 in v with 10 us steps.
+    PlantConfig c = dry_config();
+    SingleWheelModel p(c, params::kSingleWheelDrag_Ns2pm2);
+    p.mark_brake_onset();
+    p.set_peak_hold(true);
+    const FrictionCurve& dry = friction_curve(RunwayCondition::kDry);
+    const auto accel = [&](double v) {
+        return -params::kGravity_mps2 * dry.peak(v).mu - params::kSingleWheelDrag_Ns2pm2 * v * v / kMass_kg;
+    };
+    double v = 70.0, x = 0.0, max_dv = 0.0;
+    const double h = 1e-5;
+    for (int tick = 0; tick < 3000 && v >= 10.0; ++tick) {
+        for (int i = 0; i < 700; ++i) {
+            const double k1 = accel(v), k2 = accel(v + 0.5 * h * k1), k3 = accel(v + 0.5 * h * k2);
+            const double k4 = accel(v + h * k3);
+            x += h * (v + h * (k1 + k2 + k3) / 6.0);
+            v += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
+        }
+        p.advance(kTick);
+        // mu_max(v) is ramped linearly over each 3.5 ms step from a predicted end speed: ~1e-6 m/s per step.
+        max_dv = std::max(max_dv, std::fabs(p.speed_mps() - v));
+        ASSERT_NEAR(p.wheel(0).slip, dry.peak(v).slip, 1e-9);
+    }
+    EXPECT_LT(v, 10.0);
+    std::printf("peak-hold single wheel: %.2f m (reference %.2f m), max speed error %.2g m/s\n",
+                p.distance_since_onset_m(), x, max_dv);
+    EXPECT_LT(max_dv, 1e-4);
+    EXPECT_NEAR(p.distance_since_onset_m(), x, 1e-2);
 }
 
 // Fine reference: the same equations (eq. 1-4, eq. 11 valve, drag), classic RK4 with a 1 us step.
