@@ -12,32 +12,6 @@ namespace {
 // bound as v -> 0, so the wheel integrator must stay stable for h * p >> 1 (RK4 fails for h * p > 2.8).
 const double kRosGamma = 1.0 + 1.0 / std::sqrt(2.0);
 constexpr double kTeethPerRad = params::kTeethPerRev / (2.0 * params::kPi);
-
-ServoValve::Mode valve_mode(WheelFaults::Valve v) {
-    switch (v) {
-        case WheelFaults::Valve::kStuck:
-            return ServoValve::Mode::kStuck;
-        case WheelFaults::Valve::kSlow:
-            return ServoValve::Mode::kSlow;
-        case WheelFaults::Valve::kOk:
-        default:
-            return ServoValve::Mode::kOk;
-    }
-}
-
-PressureTransducer::Mode transducer_mode(WheelFaults::Transducer t) {
-    switch (t) {
-        case WheelFaults::Transducer::kFailedLow:
-            return PressureTransducer::Mode::kFailedLow;
-        case WheelFaults::Transducer::kFailedHigh:
-            return PressureTransducer::Mode::kFailedHigh;
-        case WheelFaults::Transducer::kStuck:
-            return PressureTransducer::Mode::kStuck;
-        case WheelFaults::Transducer::kOk:
-        default:
-            return PressureTransducer::Mode::kOk;
-    }
-}
 }  // namespace
 
 BrakedWheel::BrakedWheel(uint32_t seed) : speedometer_(seed) {}
@@ -54,9 +28,9 @@ void BrakedWheel::reset(double v_mps, double r_m, double fz_N, const Runway& run
 }
 
 void BrakedWheel::set_faults(const WheelFaults& faults, double config_gain_factor, double now_ns) {
-    valve_.set_fault(valve_mode(faults.valve), faults.valve_slow_factor);
+    valve_.set_fault(faults.valve, faults.valve_slow_factor);
     brake_.set_gain_factors(config_gain_factor, faults.brake_gain_factor);
-    transducer_.set_fault(transducer_mode(faults.transducer));
+    transducer_.set_fault(faults.transducer);
     speedometer_.set_fault(faults.speedometer, faults.speedometer_level, now_ns);
 }
 
@@ -79,6 +53,7 @@ void BrakedWheel::begin_step(const WheelStepInputs& in, const Runway& runway, in
     runway_ = &runway;
     in_ = in;
     h_ = h_s;
+    n_ = n;
     t0_ns_ = t0_ns;
     step_s_ = h_s * n;
     valve_.set_step(h_s);
@@ -103,6 +78,14 @@ BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, double tor
         e.slip = curve_->peak(0.0).slip;
         e.mu = s * curve_->shape_peak();
         e.fx_N = fz * e.mu;
+    } else if (!coupled && v < params::kCreepSpeed_mps) {
+        // Creep (aircraft below 3 m/s): the wheel rolls with the axle and passes the brake torque to the ground,
+        // F_x = T_b / r, unless T_b exceeds the sliding grip r F_z mu(1): then it is locked and slides.
+        const double mu_lock = s * curve_->shape(1.0);
+        const bool locked = torque_Nm >= r * fz * mu_lock;
+        e.slip = locked ? 1.0 : 0.0;
+        e.fx_N = locked ? fz * mu_lock : torque_Nm / r;
+        e.mu = fz > 0.0 ? e.fx_N / fz : 0.0;
     } else {
         const double inv_vm = 1.0 / std::max(v, params::kSlipSpeedFloor_mps);
         e.slip = (v - r * omega) * inv_vm;  // eq. 4, regularised
@@ -167,8 +150,8 @@ void BrakedWheel::substep(int k) {
     double v1 = in_.mass_kg > 0.0 ? v_ + h_ * (1.5 * k1v + 0.5 * k2v) : in_.v0_mps + in_.dv_mps2 * t1;
     v1 = std::max(v1, 0.0);  // ground friction cannot push the mass backwards
     double w1 = omega_ + h_ * (1.5 * k1w + 0.5 * k2w);
-    if (peak_hold_) {
-        w1 = v1 * (1.0 - e0.slip) / (in_.r0_m + in_.dr_mps * t1);
+    if (peak_hold_ || (in_.mass_kg <= 0.0 && v_ < params::kCreepSpeed_mps)) {
+        w1 = v1 * (1.0 - e0.slip) / (in_.r0_m + in_.dr_mps * t1);  // kinematic: peak hold or creep
     }
     w1 = std::max(w1, 0.0);  // a friction brake stops the wheel, it never drives it backwards
 
@@ -189,8 +172,7 @@ void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
 double BrakedWheel::end_step() {
     const double torque = brake_.torque_Nm(valve_.pressure_Pa());
     const Eval e = eval(step_s_, omega_, v_, torque);
-    const int n = static_cast<int>(std::lround(step_s_ / h_));
-    const double mean_fx = (fx_sum_ + 0.5 * (e.fx_N - fx_first_)) / n;  // trapezoid rule over the sub-steps
+    const double mean_fx = (fx_sum_ + 0.5 * (e.fx_N - fx_first_)) / n_;  // trapezoid rule over the sub-steps
     const double r = in_.r0_m + in_.dr_mps * step_s_;
     const FrictionPeak pk = curve_->peak(v_);
     truth_.omega_rad_s = omega_;

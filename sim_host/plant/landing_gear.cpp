@@ -11,7 +11,9 @@ namespace {
 constexpr double kBottomingStiffness_Npm = 50.0e6;  // [est] metal-to-metal stop, 50x the strut stiffness
 
 // x^1.25 = x sqrt(sqrt(x)): the polytropic law without pow() in the hot path.
-double pow_polytropic(double x) { return x * std::sqrt(std::sqrt(x)); }
+double pow_polytropic(double x) {
+    return x * std::sqrt(std::sqrt(x));
+}
 static_assert(params::kPolytropicExponent == 1.25, "pow_polytropic assumes n = 1.25");
 }  // namespace
 
@@ -28,13 +30,6 @@ double AirSpring::force_N(double stroke_m) const {
 
 double AirSpring::stiffness_Npm(double stroke_m) const {
     return params::kPolytropicExponent * force_N(stroke_m) / (length_m - stroke_m);
-}
-
-double AirSpring::stroke_for_force_m(double force_N) const {
-    if (force_N <= preload_N) {
-        return 0.0;
-    }
-    return length_m * (1.0 - std::pow(preload_N / force_N, 1.0 / params::kPolytropicExponent));
 }
 
 GearForce gear_force(const GearParams& g, double compression_m, double stroke_m) {

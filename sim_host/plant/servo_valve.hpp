@@ -3,11 +3,13 @@
 #ifndef SIM_PLANT_SERVO_VALVE_HPP
 #define SIM_PLANT_SERVO_VALVE_HPP
 
+#include "plant/plant.hpp"
+
 namespace sim {
 
 class ServoValve {
 public:
-    enum class Mode { kOk, kStuck, kSlow };
+    using Mode = WheelFaults::Valve;  // kOk, kStuck (output frozen), kSlow (omega0 / slow factor)
 
     ServoValve();
     // Sub-step length; recomputes the transition matrix only when it or the fault changes.
@@ -26,7 +28,7 @@ private:
     void update_matrix();
 
     Mode mode_ = Mode::kOk;
-    double omega0_;   // current natural frequency (nominal / slow factor when slow)
+    double omega0_;  // current natural frequency (nominal / slow factor when slow)
     double h_s_ = 0.0;
     double phi_[2][2] = {{1.0, 0.0}, {0.0, 1.0}};  // e^(A h)
     double cmd_Pa_ = 0.0;

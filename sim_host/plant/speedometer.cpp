@@ -7,14 +7,14 @@
 namespace sim {
 
 namespace {
-constexpr int kSpikeBurstEdges = 3;          // [est] one EMI burst = 3 spurious edges ...
+constexpr int kSpikeBurstEdges = 3;             // [est] one EMI burst = 3 spurious edges ...
 constexpr double kSpikeBurstSpacing_ns = 10e3;  // ... 10 us apart
 }  // namespace
 
 Speedometer::Speedometer(uint32_t seed) : rng_(seed) {}
 
 void Speedometer::set_fault(Mode mode, double level, double now_ns) {
-    const bool spikes_start = mode == Mode::kSpikes && mode_ != Mode::kSpikes;
+    const bool spikes_start = mode == Mode::kSpikes && (mode_ != Mode::kSpikes || level != level_);
     mode_ = mode;
     level_ = level;
     if (spikes_start) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "plant/aircraft_model.hpp"
 #include "plant/aircraft_params.hpp"
@@ -76,8 +77,8 @@ TEST(Aircraft, StaticStrutAndTyreDeflectionMatchHandCalculation) {
         const Airframe::State& x = p.airframe().state();
         const double main_stroke = hand_stroke(hand.main_gear_N, design.main_gear_N, params::kMainStaticStroke_m,
                                                params::kMainStrutStiffness_Npm);
-        const double nose_stroke = hand_stroke(hand.nose_N, design.nose_N, params::kNoseStaticStroke_m,
-                                               params::kNoseStrutStiffness_Npm);
+        const double nose_stroke =
+            hand_stroke(hand.nose_N, design.nose_N, params::kNoseStaticStroke_m, params::kNoseStrutStiffness_Npm);
         EXPECT_NEAR(x[Airframe::kStrokeLeft], main_stroke, 1e-3 * main_stroke);
         EXPECT_NEAR(x[Airframe::kStrokeRight], main_stroke, 1e-3 * main_stroke);
         EXPECT_NEAR(x[Airframe::kStrokeNose], nose_stroke, 1e-3 * nose_stroke);
@@ -101,8 +102,7 @@ TEST(Aircraft, FreeRollStaysLevelAndSymmetric) {
     EXPECT_NEAR(x[Airframe::kTheta], 0.0, 2e-3);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(p.wheel(i).slip, 0.0, 1e-4);
     EXPECT_LT(p.speed_mps(), 70.0);
-    for (Airframe::Index k : {Airframe::kY, Airframe::kPsi, Airframe::kV, Airframe::kR, Airframe::kPhi,
-                              Airframe::kP}) {
+    for (Airframe::Index k : {Airframe::kY, Airframe::kPsi, Airframe::kV, Airframe::kR, Airframe::kPhi, Airframe::kP}) {
         EXPECT_EQ(x[k], 0.0) << k;
     }
 }
@@ -112,7 +112,7 @@ struct StopResult {
     double min_pitch_rad;
     double max_nose_load_N;
     double min_main_load_N;
-    double mains_step_m;   // CG distance since onset at which the main wheels' available mu dropped
+    double mains_step_m;  // CG distance since onset at which the main wheels' available mu dropped
     bool symmetric;
 };
 
@@ -132,7 +132,8 @@ StopResult peak_hold_stop(const std::vector<RunwaySegment>& runway) {
         r.min_pitch_rad = std::min(r.min_pitch_rad, p.pitch_rad());
         r.max_nose_load_N = std::max(r.max_nose_load_N, p.airframe().gear(Airframe::kNose).normal_N);
         r.min_main_load_N = std::min(r.min_main_load_N, p.wheel(0).normal_load_N);
-        if (r.mains_step_m < 0.0 && p.wheel(0).mu_peak < 0.8 * last_mu) r.mains_step_m = p.distance_since_onset_m();
+        if (r.mains_step_m < 0.0 && p.wheel(0).mu_peak < 0.8 * last_mu)
+            r.mains_step_m = p.distance_since_onset_m();
         last_mu = p.wheel(0).mu_peak;
         r.symmetric = r.symmetric && x[Airframe::kV] == 0.0 && x[Airframe::kR] == 0.0 && x[Airframe::kPhi] == 0.0 &&
                       p.wheel(0).omega_rad_s == p.wheel(3).omega_rad_s;
@@ -145,30 +146,32 @@ StopResult peak_hold_stop(const std::vector<RunwaySegment>& runway) {
     return r;
 }
 
-TEST(AircraftCalibration, DryPeakHoldStopMatchesTable1Minimum) {
-    const StopResult r = peak_hold_stop(kDry);
-    std::printf("dry peak-hold 70->10 m/s: %.1f m (paper minimum 535 m)\n", r.distance_m);
-    RecordProperty("dry_peak_hold_m", std::to_string(r.distance_m));
-    EXPECT_NEAR(r.distance_m, 535.0, 0.05 * 535.0);
+// Peak-hold stop from brake onset at 70 m/s to 10 m/s, checked against a Table 1 minimum distance (+-5 %).
+StopResult expect_table1_stop(const std::vector<RunwaySegment>& runway, double table1_m, const char* name) {
+    const StopResult r = peak_hold_stop(runway);
+    std::printf("%s peak-hold 70->10 m/s: %.1f m (paper minimum %.0f m)\n", name, r.distance_m, table1_m);
+    ::testing::Test::RecordProperty(std::string(name) + "_peak_hold_m", std::to_string(r.distance_m));
+    EXPECT_NEAR(r.distance_m, table1_m, 0.05 * table1_m);
     EXPECT_TRUE(r.symmetric);
+    return r;
+}
+
+TEST(AircraftCalibration, DryPeakHoldStopMatchesTable1Minimum) {
+    const StopResult r = expect_table1_stop(kDry, 535.0, "dry");
     // Braking pitches nose-down and transfers load from the mains to the nose.
     const HandLoads s = hand_loads(kMass_kg);
     EXPECT_LT(r.min_pitch_rad, -0.002);
     EXPECT_GT(r.max_nose_load_N, 1.5 * s.nose_N);
-    EXPECT_LT(r.min_main_load_N, 0.5 * s.main_gear_N);
+    EXPECT_LT(r.min_main_load_N, 0.5 * s.main_gear_N);  // below the static load of one main wheel
 }
 
 TEST(AircraftCalibration, DryThenVeryWetPeakHoldStopMatchesTable1Minimum) {
-    const StopResult r = peak_hold_stop(kDryThenVeryWet);
-    std::printf("dry(220 m)->very wet peak-hold 70->10 m/s: %.1f m (paper minimum 1000 m)\n", r.distance_m);
-    RecordProperty("hetero_peak_hold_m", std::to_string(r.distance_m));
-    EXPECT_NEAR(r.distance_m, 1000.0, 0.05 * 1000.0);
-    EXPECT_TRUE(r.symmetric);
+    const StopResult r = expect_table1_stop(kDryThenVeryWet, 1000.0, "dry_then_very_wet");
     // The mains (1.3 m aft of the CG) meet the mu step when the CG is 1.3 m past it.
     EXPECT_NEAR(r.mains_step_m, 220.0 - params::kMainGearX_m, 0.3);
 }
 
-TEST(Aircraft, RightBrakingYawsRightAndStaysInsideFrictionCircle) {
+TEST(Aircraft, RightBrakingYawsRightAndSlipsTheRightWheels) {
     AircraftModel p(aircraft_config(kDry));
     p.mark_brake_onset();
     for (int i = 0; i < 300; ++i) {
@@ -181,6 +184,47 @@ TEST(Aircraft, RightBrakingYawsRightAndStaysInsideFrictionCircle) {
     EXPECT_GT(x[Airframe::kPsi], 0.0);
     EXPECT_NE(x[Airframe::kV], 0.0);
     EXPECT_GT(p.wheel(3).slip, p.wheel(0).slip);
+}
+
+TEST(Aircraft, StopsAndStaysStoppedWithBrakesOn) {
+    // 60 s with a constant 12 MPa (36 kNm, below the dry locking torque) on all wheels: the aircraft stops,
+    // nothing goes negative or non-finite. (Locked wheels on the very wet part would still slide after 60 s.)
+    AircraftModel p(aircraft_config(kDry));
+    p.mark_brake_onset();
+    for (int w = 0; w < 4; ++w) p.set_valve_command(w, 12.0e6);
+    for (int i = 0; i < 8572; ++i) {
+        p.advance(kTick);
+        for (int w = 0; w < 4; ++w) {
+            ASSERT_GE(p.wheel(w).omega_rad_s, 0.0);
+            ASSERT_TRUE(std::isfinite(p.wheel(w).slip));
+        }
+        ASSERT_GE(p.speed_mps(), 0.0);
+        ASSERT_TRUE(std::isfinite(p.pitch_rad()));
+    }
+    EXPECT_LT(p.speed_mps(), 0.05);
+    EXPECT_LT(p.wheel(0).omega_rad_s, 0.1);
+    EXPECT_NEAR(p.pitch_rad(), 0.0, 0.01);
+    const double d = p.distance_m();
+    for (int i = 0; i < 500; ++i) p.advance(kTick);
+    EXPECT_NEAR(p.distance_m(), d, 0.05);
+}
+
+TEST(Aircraft, LowSpeedBrakePulsesStayStable) {
+    // 6 m/s on a very wet runway, the brakes banged between 0 and 20 MPa every 0.5 s: locks, spin-ups and the
+    // hand-over to creep below 3 m/s must not excite the airframe.
+    AircraftModel p(aircraft_config({RunwaySegment{0.0, RunwayCondition::kVeryWet}}, 6.0));
+    p.mark_brake_onset();
+    double max_rate = 0.0;
+    for (int i = 0; i < 3000; ++i) {
+        const double cmd = (i / 71) % 2 == 0 ? 0.0 : params::kPressureMax_Pa;
+        for (int w = 0; w < 4; ++w) p.set_valve_command(w, cmd);
+        p.advance(kTick);
+        max_rate = std::max(max_rate, std::fabs(p.airframe().state()[Airframe::kQ]));
+        for (int w = 0; w < 4; ++w) ASSERT_GE(p.wheel(w).omega_rad_s, 0.0);
+        ASSERT_TRUE(std::isfinite(p.speed_mps()));
+    }
+    EXPECT_LT(max_rate, 0.1);  // rad/s
+    EXPECT_LT(p.speed_mps(), 0.05);
 }
 
 double controlled_run_checksum(uint32_t seed) {

@@ -36,6 +36,42 @@ TEST(SingleWheel, FreeRollingKeepsZeroSlipAndConstantSpeedWithoutDrag) {
     EXPECT_NEAR(p.wheel(0).omega_rad_s, 70.0 / 0.55, 1e-9);
     EXPECT_NEAR(p.distance_m(), 70.0 * 14.0, 1e-6);
     EXPECT_NEAR(p.time_s(), 14.0, 1e-12);
+    // Tooth edges through the plant: edge k at k 2 pi / (N w).
+    const double period_s = 2.0 * params::kPi / (params::kTeethPerRev * 70.0 / 0.55);
+    const double edges = std::floor(14.0 / period_s);
+    EXPECT_EQ(p.tooth_edges(0).edge_count, static_cast<uint32_t>(edges));
+    EXPECT_NEAR(p.tooth_edges(0).last_edge_time_us, std::floor(edges * period_s * 1e6), 1.0);
+}
+
+TEST(SingleWheel, PeakHoldStopMatchesDirectIntegrationOfMuMax) {
+    // Peak hold: m dv/dt = -m g mu_max(v) - k_d v^2; reference by RK4 in v with 10 us steps.
+    PlantConfig c = dry_config();
+    SingleWheelModel p(c, params::kSingleWheelDrag_Ns2pm2);
+    p.mark_brake_onset();
+    p.set_peak_hold(true);
+    const FrictionCurve& dry = friction_curve(RunwayCondition::kDry);
+    const auto accel = [&](double v) {
+        return -params::kGravity_mps2 * dry.peak(v).mu - params::kSingleWheelDrag_Ns2pm2 * v * v / kMass_kg;
+    };
+    double v = 70.0, x = 0.0, max_dv = 0.0;
+    const double h = 1e-5;
+    for (int tick = 0; tick < 3000 && v >= 10.0; ++tick) {
+        for (int i = 0; i < 700; ++i) {
+            const double k1 = accel(v), k2 = accel(v + 0.5 * h * k1), k3 = accel(v + 0.5 * h * k2);
+            const double k4 = accel(v + h * k3);
+            x += h * (v + h * (k1 + k2 + k3) / 6.0);
+            v += h * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
+        }
+        p.advance(kTick);
+        // mu_max(v) is ramped linearly over each 3.5 ms step from a predicted end speed: ~1e-6 m/s per step.
+        max_dv = std::max(max_dv, std::fabs(p.speed_mps() - v));
+        ASSERT_NEAR(p.wheel(0).slip, dry.peak(v).slip, 1e-9);
+    }
+    EXPECT_LT(v, 10.0);
+    std::printf("peak-hold single wheel: %.2f m (reference %.2f m), max speed error %.2g m/s\n",
+                p.distance_since_onset_m(), x, max_dv);
+    EXPECT_LT(max_dv, 1e-4);
+    EXPECT_NEAR(p.distance_since_onset_m(), x, 1e-2);
 }
 
 // Fine reference: the same equations (eq. 1-4, eq. 11 valve, drag), classic RK4 with a 1 us step.
@@ -82,8 +118,8 @@ TEST(SingleWheel, ConstantTorqueStopMatchesFineReference) {
         max_dv = std::max(max_dv, std::fabs(p.speed_mps() - y[0]));
         max_dw = std::max(max_dw, std::fabs(p.wheel(0).omega_rad_s - y[1]));
     }
-    std::printf("constant-torque stop vs 1 us RK4: max speed error %.3g m/s, max wheel speed error %.3g rad/s\n", max_dv,
-                max_dw);
+    std::printf("constant-torque stop vs 1 us RK4: max speed error %.3g m/s, max wheel speed error %.3g rad/s\n",
+                max_dv, max_dw);
     RecordProperty("max_speed_error_mps", std::to_string(max_dv));
     RecordProperty("max_wheel_speed_error_rad_s", std::to_string(max_dw));
     EXPECT_LT(y[0], 2.5);
@@ -115,6 +151,43 @@ TEST(SingleWheel, LockedWheelStaysAtZeroAndNeverTurnsBackwards) {
     p.set_valve_command(0, 0.0);
     for (int i = 0; i < 100; ++i) p.advance(kTick);
     EXPECT_NEAR(p.wheel(0).slip, 0.0, 0.01);
+}
+
+TEST(SingleWheel, FaultsReachTheChainThroughThePlant) {
+    auto p = make_plant(dry_config());
+    p->set_valve_command(0, 10.0e6);
+    for (int i = 0; i < 200; ++i) p->advance(kTick);
+    const double p_settled = p->wheel(0).pressure_Pa;
+    EXPECT_NEAR(p_settled, 10.0e6, 1e3);
+    EXPECT_NEAR(p->pressure_transducer_Pa(0), 10.0e6, 25.0e6 / 4095.0);
+    EXPECT_DOUBLE_EQ(p->wheel(0).torque_Nm, params::kBrakeGain_NmPerPa * p_settled);
+
+    WheelFaults f;
+    f.valve = WheelFaults::Valve::kStuck;
+    f.transducer = WheelFaults::Transducer::kFailedHigh;
+    f.brake_gain_factor = 0.5;
+    f.speedometer = WheelFaults::Speedometer::kOpen;
+    p->set_faults(0, f);
+    const uint32_t edges = p->tooth_edges(0).edge_count;
+    p->set_valve_command(0, 0.0);
+    for (int i = 0; i < 100; ++i) p->advance(kTick);
+    EXPECT_EQ(p->wheel(0).pressure_Pa, p_settled);  // frozen spool
+    EXPECT_EQ(p->pressure_transducer_Pa(0), 25.0e6);
+    EXPECT_DOUBLE_EQ(p->wheel(0).torque_Nm, 0.5 * params::kBrakeGain_NmPerPa * p_settled);
+    EXPECT_EQ(p->tooth_edges(0).edge_count, edges);
+
+    f = WheelFaults{};
+    f.valve = WheelFaults::Valve::kSlow;
+    f.valve_slow_factor = 4.0;
+    p->set_faults(0, f);
+    p->advance(kTick);
+    EXPECT_GT(p->tooth_edges(0).edge_count, edges);
+    for (int i = 0; i < 14; ++i) p->advance(kTick);
+    // Release from rest at w0 = 30 / 4 rad/s, xi = 0.6 (eq. 11), 0.105 s after the fault: p = p0 (1 - step(t)).
+    const double t = 15 * kTick;
+    const double w0 = 7.5, s = 0.6 * w0, wd = w0 * 0.8;
+    const double step = 1.0 - std::exp(-s * t) * (std::cos(wd * t) + s / wd * std::sin(wd * t));
+    EXPECT_NEAR(p->wheel(0).pressure_Pa, p_settled * (1.0 - step), 1e-3 * p_settled);
 }
 
 TEST(SingleWheel, IdenticalRunsAreBitwiseIdentical) {
