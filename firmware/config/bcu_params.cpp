@@ -10,7 +10,7 @@ BcuParams default_params() {
     p.wheel_inertia_kgm2 = 40.0f;
     p.rolling_radius_m = 0.55f;
     p.wheel_speed_max_rad_s = 250.0f;
-    p.brake_gain_Nm_per_Pa = 3.0e-3f;
+    p.brake_gain_Nm_per_Pa = 4.5e-3f;
     p.pressure_max_Pa = 20.0e6f;
     p.servo_omega0_rad_s = 30.0f;
     p.servo_zeta = 0.6f;
@@ -33,7 +33,7 @@ BcuParams default_params() {
     p.setpoint_creep_per_s = 0.01f;
     p.setpoint_backoff = 0.7f;
     p.setpoint_min = 0.005f;
-    p.setpoint_max = 0.12f;
+    p.setpoint_max = 0.10f;
     p.setpoint_ceiling_ratio = 0.95f;
     p.setpoint_ceiling_relax_per_s = 0.005f;
     p.setpoint_tau_s = 0.3f;

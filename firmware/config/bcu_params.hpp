@@ -18,7 +18,7 @@ struct BcuParams {
     Real rolling_radius_m;            // 0.55: nominal effective rolling radius r (data sheet tyre, gamma fit radius)
     Real wheel_speed_max_rad_s;       // 250: ~137 m/s at r; above this a speed reading is implausible
     // --- Brake chain ---
-    Real brake_gain_Nm_per_Pa;        // 3.0e-3: nominal K_b, 60 kNm at 20 MPa (data sheet max torque 50-70 kNm)
+    Real brake_gain_Nm_per_Pa;        // 4.5e-3: nominal K_b, 90 kNm at 20 MPa (above the plant's ~82 kNm dry peak grip)
     Real pressure_max_Pa;             // 20.0e6: servo-valve command range upper limit (~2900 psi normal circuit)
     Real servo_omega0_rad_s;          // 30: eq. 11 natural frequency (internal valve model)
     Real servo_zeta;                  // 0.6: eq. 11 damping
@@ -48,7 +48,8 @@ struct BcuParams {
     Real setpoint_creep_per_s;        // creep rate towards the peak while the PI holds the wheel
     Real setpoint_backoff;            // lambda_c multiplied by this at each skid
     Real setpoint_min;                // floor (ice peak ~0.015)
-    Real setpoint_max;                // ceiling (dry peak ~0.10 plus margin)
+    Real setpoint_max;                // ceiling 0.10: beyond the peak the PI holds the slip at high speed, and the
+                                      // instability that signals a skid arrives only at low speed, too late
     Real setpoint_ceiling_ratio;      // after a skid at lambda_s the creep stops at ratio * lambda_s ...
     Real setpoint_ceiling_relax_per_s;// ... and that ceiling relaxes upward at this rate
     Real antiskid_cutout_mps;         // 10: below this, open-loop pedal braking (paper section 5.2)

@@ -42,8 +42,8 @@ public:
     Real hysteresis() const;
 
 private:
-    SlipSetpointConfig c_{0.07f, 0.3f, 0.01f, 0.7f, 0.005f, 0.12f, 0.03f, 1.0f, 0.95f, 0.005f};
-    Real ceiling_{0.12f};
+    SlipSetpointConfig c_{0.07f, 0.3f, 0.01f, 0.7f, 0.005f, 0.10f, 0.03f, 1.0f, 0.95f, 0.005f};
+    Real ceiling_{0.10f};
     Real dt_s_{0.007f};
     Real approach_per_tick_{0.023f};   // dt / tau
     Real target_{0.07f};               // the creeping / backed-off setpoint

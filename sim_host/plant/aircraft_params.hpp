@@ -28,7 +28,10 @@ constexpr double kSlipSpeedFloor_mps = 0.1;  // eq. 4 denominator regularisation
 // ---------------------------------------------------------------- wheel, tyre and brake (one braked wheel)
 constexpr double kWheelInertia_kgm2 = 40.0;    // [ds 2] J = 25-45 kg m^2 per main wheel (wheel + tyre + brake)
 constexpr double kRollingRadius_m = 0.55;      // [ds 1] r of the paper's gamma fit; effective radius at static load
-constexpr double kBrakeGain_NmPerPa = 3.0e-3;  // K_b: 60 kNm at 20 MPa, [ds 2] max brake torque 50-70 kNm
+constexpr double kBrakeGain_NmPerPa = 4.5e-3;  // K_b: 90 kNm at 20 MPa. [ds 2] estimates 50-70 kNm, "must exceed
+                                                 // the dry peak grip"; with the calibrated dry mu(v) (0.93 at 10 m/s)
+                                                 // the peak grip reaches ~82 kNm (single wheel, 160 kN): a brake that
+                                                 // cannot reach the peak would cap e% by capacity, not by control
 constexpr double kTeethPerRev = 100.0;         // [paper] N = 100 (eq. 12)
 
 // ---------------------------------------------------------------- servo-valve (eq. 11) and pressure limits

@@ -76,9 +76,9 @@ TEST(ServoValve, StuckFreezesOutputAndLimitsClamp) {
 TEST(Brake, TorqueIsGainTimesPressure) {
     Brake brake;
     brake.set_gain_factors(1.0, 1.0);
-    EXPECT_DOUBLE_EQ(brake.torque_Nm(params::kPressureMax_Pa), 60.0e3);  // 60 kNm at 20 MPa
+    EXPECT_DOUBLE_EQ(brake.torque_Nm(params::kPressureMax_Pa), 90.0e3);  // 90 kNm at 20 MPa
     brake.set_gain_factors(0.8, 0.5);
-    EXPECT_DOUBLE_EQ(brake.torque_Nm(10.0e6), 3.0e-3 * 0.4 * 10.0e6);
+    EXPECT_DOUBLE_EQ(brake.torque_Nm(10.0e6), 4.5e-3 * 0.4 * 10.0e6);
 }
 
 TEST(PressureTransducer, QuantisesTo12BitsAndHonoursFaults) {

@@ -92,7 +92,7 @@ struct Reference {
 };
 
 TEST(SingleWheel, ConstantTorqueStopMatchesFineReference) {
-    const double cmd = 10.0e6;  // 30 kNm: below the peak grip moment, slip settles at ~0.04-0.02
+    const double cmd = 30.0e3 / params::kBrakeGain_NmPerPa;  // 30 kNm: below the peak grip moment, slip ~0.04-0.02
     PlantConfig c = dry_config();
     SingleWheelModel p(c, params::kSingleWheelDrag_Ns2pm2);
     p.set_valve_command(0, cmd);
