@@ -20,6 +20,12 @@ add_library(bcu_firmware STATIC
   control/ndi_release.cpp
   control/law_switch.cpp
   supervisor/slip_setpoint.cpp
+  supervisor/mode_machine.cpp
+  supervisor/autobrake.cpp
+  supervisor/wheel_monitor.cpp
+  supervisor/protections.cpp
+  supervisor/power_up_test.cpp
+  supervisor/supervisor.cpp
   core/bcu_core.cpp
 )
 target_include_directories(bcu_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -30,6 +30,21 @@ BcuParams default_params() {
     p.slip_setpoint = 0.07f;
     p.setpoint_ramp_s = 0.3f;
     p.antiskid_cutout_mps = 10.0f;
+    p.touchdown_spinup_mps = 36.0f;
+    p.touchdown_delay_s = 0.7f;
+    p.touchdown_ground_s = 3.0f;
+    p.autobrake_lo_mps2 = 1.7f;
+    p.autobrake_med_mps2 = 3.0f;
+    p.autobrake_lo_delay_s = 4.0f;
+    p.autobrake_med_delay_s = 2.0f;
+    p.autobrake_disarm_pedal_01 = 0.15f;
+    p.alternate_pressure_max_Pa = 7.0e6f;
+    p.locked_wheel_ratio = 0.3f;
+    p.locked_wheel_min_mps = 12.86f;
+    p.ref_decel_max_mps2 = 6.0f;
+    p.ref_hold_decel_mps2 = 1.7f;
+    p.fade_rate_Nm_s = 60000.0f;
+    p.tick_budget_cycles = 1176000U;
     return p;
 }
 
@@ -47,6 +62,16 @@ bool params_valid(const BcuParams& p) {
     ok = ok && (p.hysteresis_slip > 0.0f) && (p.slip_setpoint > 0.0f);
     ok = ok && ((p.slip_setpoint + p.hysteresis_slip) < 0.5f);
     ok = ok && (p.gross_weight_min_kg > 0.0f) && (p.gross_weight_min_kg < p.gross_weight_max_kg);
+    ok = ok && (p.antiskid_cutout_mps > 0.0f) && (p.antiskid_cutout_mps < 30.0f);
+    ok = ok && (p.touchdown_spinup_mps > 0.0f) && (p.touchdown_delay_s >= 0.0f) && (p.touchdown_ground_s > 0.0f);
+    ok = ok && (p.autobrake_lo_mps2 > 0.0f) && (p.autobrake_med_mps2 > p.autobrake_lo_mps2);
+    ok = ok && (p.autobrake_med_mps2 < 10.0f) && (p.autobrake_lo_delay_s >= 0.0f) && (p.autobrake_med_delay_s >= 0.0f);
+    ok = ok && (p.autobrake_disarm_pedal_01 > 0.0f) && (p.autobrake_disarm_pedal_01 < 1.0f);
+    ok = ok && (p.alternate_pressure_max_Pa > 0.0f) && (p.alternate_pressure_max_Pa <= p.pressure_max_Pa);
+    ok = ok && (p.locked_wheel_ratio > 0.0f) && (p.locked_wheel_ratio < 0.6f) && (p.locked_wheel_min_mps >= 0.0f);
+    ok = ok && (p.ref_decel_max_mps2 >= 1.0f) && (p.ref_hold_decel_mps2 > 0.0f);
+    ok = ok && (p.ref_hold_decel_mps2 <= p.ref_decel_max_mps2) && (p.fade_rate_Nm_s > 0.0f);
+    ok = ok && (p.tick_budget_cycles > 0U);
     return ok;
 }
 

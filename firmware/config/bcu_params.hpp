@@ -43,7 +43,23 @@ struct BcuParams {
     // --- Setpoint ---
     Real slip_setpoint;               // configured slip setpoint lambda_c
     Real setpoint_ramp_s;             // setpoint ramp from 0 at brake onset (prototype finding 1)
-    Real antiskid_cutout_mps;         // 10: below this, open-loop pedal braking (paper section 5.2)
+    Real antiskid_cutout_mps;         // 10: below this, open-loop pedal braking (paper section 5.2; REQUIREMENTS.md R-06)
+    // --- Supervisor: modes, autobrake, protections, monitors (supervisor/REQUIREMENTS.md) ---
+    Real touchdown_spinup_mps;        // 36.0: 70 kt spin-up of the touchdown protection (737NG, data sheet 4)
+    Real touchdown_delay_s;           // 0.7: brakes released until this long after spin-up to 70 kt (737NG)
+    Real touchdown_ground_s;          // 3.0: ... or this long with weight on wheels (737NG)
+    Real autobrake_lo_mps2;           // 1.7: autobrake LO deceleration target (A320)
+    Real autobrake_med_mps2;          // 3.0: autobrake MED deceleration target (A320)
+    Real autobrake_lo_delay_s;        // 4.0: LO activation delay after touchdown (A320)
+    Real autobrake_med_delay_s;       // 2.0: MED activation delay after touchdown (A320)
+    Real autobrake_disarm_pedal_01;   // 0.15: pedal input above this disarms the autobrake [est]
+    Real alternate_pressure_max_Pa;   // 7.0e6: ~1000 psi pressure limit of pilot-metered reversion (A320 alternate)
+    Real locked_wheel_ratio;          // 0.3: slower wheel of a pair below 30 % of its partner is released (737NG)
+    Real locked_wheel_min_mps;        // 12.86: 25 kt, locked-wheel protection inactive below (737NG)
+    Real ref_decel_max_mps2;          // 6.0: reference speed never falls faster (dry peak ~4.5 m/s^2 + margin) [est]
+    Real ref_hold_decel_mps2;         // 1.7: reference deceleration during a collective skid (A320 figure)
+    Real fade_rate_Nm_s;              // 60000: torque slew when a wheel reverts to metered braking (no step)
+    uint32_t tick_budget_cycles;      // 1176000: 7 ms at 168 MHz; last_tick_cycles above it is an overrun
 };
 
 BcuParams default_params();

@@ -22,19 +22,15 @@ bool BcuCore::configure(const BcuParams& p) {
         w.control.configure(pi, ndi, p_.hysteresis_slip);
         w.torque_cmd_Nm = 0.0f;
         w.slip_hat = 0.0f;
+        w.omega_rad_s = 0.0f;
         w.law = ActiveLaw::kOff;
+        w.mode = WheelMode::kOff;
     }
     speed_.configure(p_.tick_s, p_.rolling_radius_m, p_.kd_window_s, p_.speed_est_min_mps);
     setpoint_.configure(p_.slip_setpoint, p_.setpoint_ramp_s, p_.tick_s);
+    // An invalid table fails the power-up test (the defaults then run in the degraded mode).
+    supervisor_.configure(p_, ok, torque_max_Nm_);
     return ok;
-}
-
-Real BcuCore::fastest_wheel_speed_mps() const {
-    Real fastest_rad_s = 0.0f;
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        fastest_rad_s = max_of(fastest_rad_s, wheel_[i].speedometer.speed_rad_s());
-    }
-    return fastest_rad_s * p_.rolling_radius_m;
 }
 
 void BcuCore::start_braking() {
@@ -46,30 +42,8 @@ void BcuCore::start_braking() {
     }
 }
 
-void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
-    if (n_wheels_ == 0U) {
-        const uint8_t pins = in.program_pins_wheels;
-        n_wheels_ = ((pins >= 1U) && (pins <= kMaxWheels)) ? pins : p_.braked_wheels;
-    }
-    const bool weight_ok = is_finite(in.gross_weight_kg) && (in.gross_weight_kg >= p_.gross_weight_min_kg) &&
-                           (in.gross_weight_kg <= p_.gross_weight_max_kg);
-    mass_kg_ = weight_ok ? in.gross_weight_kg : p_.gross_weight_default_kg;
-
-    // Sensing and grip-moment observation (eq. 41), driven by the measured brake pressure times the nominal
-    // brake gain: the applied torque, not the command, which the servo-valve lags (prototype finding 3).
-    Real sum_psi_Nm = 0.0f;
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        WheelChannel& w = wheel_[i];
-        const WheelInput& wi = in.wheel[i];
-        const Real omega = w.speedometer.update(wi.tooth_count, wi.last_edge_time_us, in.time_us);
-        const Real p_Pa = clamp(finite_or(wi.pressure_Pa, 0.0f), 0.0f, p_.pressure_max_Pa * 1.25f);
-        w.observer.update(p_Pa * p_.brake_gain_Nm_per_Pa, omega);
-        sum_psi_Nm += w.observer.psi_hat_Nm();
-    }
-
+void BcuCore::estimate_speed(const bool brake_request, const Real sum_psi_Nm, const Real fastest_mps) {
     // Aircraft speed (eqs. 43-46).
-    const bool brake_request = in.brake_enable && in.weight_on_wheels;
-    const Real fastest_mps = fastest_wheel_speed_mps();
     if (brake_request && !braking_) {
         start_braking();
     } else if (!brake_request && braking_) {
@@ -82,34 +56,107 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     } else {
         speed_.update_free_rolling(fastest_mps);
     }
-    const Real v_hat = speed_.speed_mps();
+    if (!is_finite(speed_.speed_mps())) {
+        speed_.reset();
+        supervisor_.report_non_finite();
+    }
+}
+
+void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v_ref_mps, const Real lambda_c) {
+    WheelChannel& w = wheel_[i];
+    const WheelMode previous = w.mode;
+    w.mode = plan.mode;
+    switch (plan.mode) {
+        case WheelMode::kAntiskid: {
+            if (previous != WheelMode::kAntiskid) {
+                w.control.engage(w.torque_cmd_Nm);   // bumpless hand-over from the torque commanded now
+            }
+            const SlipControlInput ci{lambda_c, w.slip_hat, v_ref_mps, w.observer.psi_hat_Nm(), plan.demand_Nm};
+            w.torque_cmd_Nm = w.control.update(ci);
+            w.law = w.control.law();
+            break;
+        }
+        case WheelMode::kOpenLoop:
+            // Below the cut-out the slip dynamics is too fast to control (section 2.1): open-loop demand.
+            w.torque_cmd_Nm = plan.demand_Nm;
+            w.law = ActiveLaw::kOpenLoop;
+            break;
+        case WheelMode::kMetered: {
+            // Antiskid inoperative: pilot-metered demand with the alternate limit, faded in (no torque step).
+            const Real up = p_.fade_rate_Nm_s * p_.tick_s;
+            const Real step = clamp(plan.demand_Nm - w.torque_cmd_Nm, -4.0f * up, up);
+            w.torque_cmd_Nm = clamp(w.torque_cmd_Nm + step, 0.0f, torque_max_Nm_);
+            w.law = ActiveLaw::kOpenLoop;
+            break;
+        }
+        case WheelMode::kReleased:
+        case WheelMode::kOff:
+        default:
+            w.torque_cmd_Nm = 0.0f;
+            w.law = ActiveLaw::kOff;
+            break;
+    }
+    if (!is_finite(w.torque_cmd_Nm)) {
+        w.control.engage(0.0f);
+        w.torque_cmd_Nm = 0.0f;
+        supervisor_.report_non_finite();
+    }
+}
+
+void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
+    if (n_wheels_ == 0U) {
+        const uint8_t pins = in.program_pins_wheels;
+        n_wheels_ = ((pins >= 1U) && (pins <= kMaxWheels)) ? pins : p_.braked_wheels;
+    }
+    const bool weight_ok = is_finite(in.gross_weight_kg) && (in.gross_weight_kg >= p_.gross_weight_min_kg) &&
+                           (in.gross_weight_kg <= p_.gross_weight_max_kg);
+    mass_kg_ = weight_ok ? in.gross_weight_kg : p_.gross_weight_default_kg;
+
+    // Sensing, input monitors and grip-moment observation (eq. 41). The observer is driven by the measured
+    // brake pressure times the nominal brake gain (the applied torque, prototype finding 3), or by the
+    // monitor's valve model once the transducer is distrusted.
+    Real sum_psi_Nm = 0.0f;
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        WheelChannel& w = wheel_[i];
+        const WheelInput& wi = in.wheel[i];
+        const Real omega_raw = w.speedometer.update(wi.tooth_count, wi.last_edge_time_us, in.time_us);
+        const WheelCheck c = supervisor_.check_wheel(
+            i, WheelSample{omega_raw, wi.tooth_count, wi.last_edge_time_us, w.speedometer.has_reference(),
+                           wi.pressure_Pa, 0.0f, p_.rolling_radius_m});
+        w.omega_rad_s = c.omega_rad_s;
+        const Real torque_Nm = c.pressure_Pa * p_.brake_gain_Nm_per_Pa;
+        w.observer.update(torque_Nm, c.omega_rad_s);
+        if (!is_finite(w.observer.psi_hat_Nm()) || !is_finite(w.observer.omega_hat_rad_s())) {
+            w.observer.reset(c.omega_rad_s, 0.0f);
+            supervisor_.report_non_finite();
+        }
+        // A wheel whose antiskid is inoperative has no trusted speed: its brake torque stands in for its grip.
+        sum_psi_Nm += supervisor_.wheel_antiskid_ok(i) ? w.observer.psi_hat_Nm() : torque_Nm;
+    }
+
+    const bool brake_request = supervisor_.update_modes(in, n_wheels_, mass_kg_, wheel_[0].observer.phi());
+    estimate_speed(brake_request, sum_psi_Nm, supervisor_.fastest_valid_mps());
+
+    WheelState state[kMaxWheels]{};
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        state[i] = WheelState{wheel_[i].omega_rad_s, wheel_[i].torque_cmd_Nm};
+    }
+    WheelPlan plan[kMaxWheels]{};
+    const Real v_ref = supervisor_.plan_wheels(speed_.speed_mps(), state, plan);
     const Real lambda_c = braking_ ? setpoint_.update() : 0.0f;
 
     // Control per wheel.
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
-        const Real wheel_mps = w.speedometer.speed_rad_s() * p_.rolling_radius_m;
-        w.slip_hat = slip_estimate(wheel_mps, v_hat, p_.speed_est_min_mps);   // eq. 45
-        const Real pedal = clamp(finite_or(in.pedal_01[i], 0.0f), 0.0f, 1.0f);
-        const Real demand_01 = in.brake_enable ? 1.0f : pedal;
-        const Real demand_Nm = demand_01 * torque_max_Nm_;
-        if (!braking_) {
-            w.torque_cmd_Nm = 0.0f;
-            w.law = ActiveLaw::kOff;
-        } else if (v_hat < p_.antiskid_cutout_mps) {
-            // Below the cut-out the slip dynamics is too fast to control (section 2.1): open-loop demand.
-            w.torque_cmd_Nm = demand_Nm;
-            w.law = ActiveLaw::kOpenLoop;
-        } else {
-            const SlipControlInput ci{lambda_c, w.slip_hat, v_hat, w.observer.psi_hat_Nm(), demand_Nm};
-            w.torque_cmd_Nm = w.control.update(ci);
-            w.law = w.control.law();
-        }
+        w.slip_hat = slip_estimate(w.omega_rad_s * p_.rolling_radius_m, v_ref, p_.speed_est_min_mps);   // eq. 45
+        control_wheel(i, plan[i], v_ref, lambda_c);
     }
     write_output(out);
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        out.wheel[i].slip_setpoint = (i < n_wheels_) ? lambda_c : 0.0f;
+        out.wheel[i].slip_setpoint = ((i < n_wheels_) && braking_) ? lambda_c : 0.0f;
+        supervisor_.command_written(i, out.valve_cmd_Pa[i]);
     }
+    supervisor_.report(out);
 }
 
 void BcuCore::write_output(BcuOutput& out) const {
@@ -120,13 +167,15 @@ void BcuCore::write_output(BcuOutput& out) const {
         const Real torque = used ? clamp(w.torque_cmd_Nm, 0.0f, torque_max_Nm_) : 0.0f;
         // The one place a command leaves the core: finite and within [0, p_max] whatever happened upstream.
         out.valve_cmd_Pa[i] = clamp(torque / p_.brake_gain_Nm_per_Pa, 0.0f, p_.pressure_max_Pa);
-        d.omega_meas_rad_s = used ? w.speedometer.speed_rad_s() : 0.0f;
+        d.omega_meas_rad_s = used ? w.omega_rad_s : 0.0f;
         d.omega_hat_rad_s = used ? w.observer.omega_hat_rad_s() : 0.0f;
         d.psi_hat_Nm = used ? w.observer.psi_hat_Nm() : 0.0f;
         d.slip_hat = used ? w.slip_hat : 0.0f;
         d.slip_setpoint = 0.0f;
         d.torque_cmd_Nm = torque;
         d.law = used ? w.law : ActiveLaw::kOff;
+        d.mode = used ? static_cast<uint8_t>(w.mode) : 0U;
+        d.faults = 0U;
     }
     out.v_hat_mps = speed_.speed_mps();
     out.drag_over_mass_1_m = speed_.drag_over_mass_1_m();

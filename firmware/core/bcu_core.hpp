@@ -1,5 +1,6 @@
 // The BCU core: one 7 ms tick for up to four braked wheels, from a plain input record to a plain output
-// record. Per tick the data flows one way: sensing -> estimation -> setpoint -> control -> valve command.
+// record. Per tick the data flows one way: sensing (+ input monitors) -> supervisor modes and demand ->
+// estimation -> supervisor reference guard and protections -> setpoint -> control -> valve command.
 // It never sees the HAL; the application layer (app/) does the I/O.
 #ifndef BCU_CORE_BCU_CORE_HPP
 #define BCU_CORE_BCU_CORE_HPP
@@ -13,6 +14,7 @@
 #include "estimation/grip_observer.hpp"
 #include "sensing/wheel_speed_estimator.hpp"
 #include "supervisor/slip_setpoint.hpp"
+#include "supervisor/supervisor.hpp"
 
 namespace bcu {
 
@@ -22,7 +24,9 @@ struct WheelChannel {
     LawSwitch control;
     Real torque_cmd_Nm;
     Real slip_hat;
+    Real omega_rad_s;      // validated by the supervisor's input monitor
     ActiveLaw law;
+    WheelMode mode;
 };
 
 class BcuCore {
@@ -35,13 +39,15 @@ public:
 
 private:
     void start_braking();
-    Real fastest_wheel_speed_mps() const;
+    void estimate_speed(bool brake_request, Real sum_psi_Nm, Real fastest_mps);
+    void control_wheel(uint8_t i, const WheelPlan& plan, Real v_ref_mps, Real lambda_c);
     void write_output(BcuOutput& out) const;
 
     BcuParams p_{};
     WheelChannel wheel_[kMaxWheels]{};
     AircraftSpeedEstimator speed_{};
     SlipSetpoint setpoint_{};
+    Supervisor supervisor_{};
     uint8_t n_wheels_{0U};
     bool braking_{false};
     Real torque_max_Nm_{0.0f};

@@ -41,6 +41,8 @@ struct WheelDiag {
     Real slip_setpoint;
     Real torque_cmd_Nm;
     ActiveLaw law;
+    uint8_t mode;                 // WheelMode (supervisor/supervisor_types.hpp)
+    uint8_t faults;               // latched wheel fault bits (fault::kSpeedLoss ...)
 };
 
 struct BcuOutput {
@@ -49,7 +51,11 @@ struct BcuOutput {
     Real v_hat_mps;                 // aircraft-speed estimate (eq. 44)
     Real drag_over_mass_1_m;        // eq. 46 estimate k_d / m
     uint32_t alerts;                // crew-alert bit field
-    uint32_t faults;                // latched fault bit field
+    uint32_t faults;                // latched fault bit field (supervisor/FAULTS.md)
+    uint8_t mode;                   // BrakeMode (supervisor/supervisor_types.hpp)
+    uint8_t autobrake_state;        // AutobrakeState
+    Real v_ref_mps;                 // guarded reference speed used for the slip (supervisor)
+    uint32_t overruns;              // tick overruns counted since power-up
 };
 
 }  // namespace bcu

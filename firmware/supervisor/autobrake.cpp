@@ -1,0 +1,130 @@
+#include "supervisor/autobrake.hpp"
+
+namespace bcu {
+
+namespace {
+
+constexpr uint32_t kGuardSelectorOff = 1U << 0U;
+constexpr uint32_t kGuardSelectorOn = 1U << 1U;
+constexpr uint32_t kGuardPedal = 1U << 2U;          // pedal override
+constexpr uint32_t kGuardUnitDegraded = 1U << 3U;   // no antiskid: autobrake not available
+constexpr uint32_t kGuardActivate = 1U << 4U;       // arming rule of the selected level met
+constexpr uint32_t kGuardLevelChanged = 1U << 5U;   // selector moved to another level while armed/active
+constexpr uint32_t kGuardLiftOff = 1U << 6U;
+
+struct Transition {
+    AutobrakeState from;
+    uint32_t guard;
+    AutobrakeState to;
+};
+
+constexpr Transition kTable[] = {
+    {AutobrakeState::kArmed, kGuardSelectorOff, AutobrakeState::kOff},
+    {AutobrakeState::kActive, kGuardSelectorOff, AutobrakeState::kOff},
+    {AutobrakeState::kDisarmed, kGuardSelectorOff, AutobrakeState::kOff},
+    {AutobrakeState::kOff, kGuardSelectorOn, AutobrakeState::kArmed},
+    {AutobrakeState::kArmed, kGuardPedal | kGuardUnitDegraded | kGuardLevelChanged, AutobrakeState::kDisarmed},
+    {AutobrakeState::kActive, kGuardPedal | kGuardUnitDegraded | kGuardLevelChanged | kGuardLiftOff,
+     AutobrakeState::kDisarmed},
+    {AutobrakeState::kArmed, kGuardActivate, AutobrakeState::kActive},
+};
+constexpr uint32_t kTableRows = static_cast<uint32_t>(sizeof(kTable) / sizeof(kTable[0]));
+
+bool is_landing_level(const AutobrakeSelect s) {
+    return (s == AutobrakeSelect::kLo) || (s == AutobrakeSelect::kMed) || (s == AutobrakeSelect::kMax);
+}
+
+bool is_valid_level(const AutobrakeSelect s) { return is_landing_level(s) || (s == AutobrakeSelect::kRto); }
+
+}  // namespace
+
+void Autobrake::configure(const AutobrakeConfig& c) {
+    c_ = c;
+    c_.tick_s = clamp(c.tick_s, 1.0e-4f, 0.1f);
+    c_.decel_filter_s = clamp(c.decel_filter_s, c_.tick_s, 10.0f);
+    reset();
+}
+
+void Autobrake::reset() {
+    state_ = AutobrakeState::kOff;
+    level_ = AutobrakeSelect::kOff;
+    v_prev_mps_ = 0.0f;
+    have_prev_ = false;
+    decel_mps2_ = 0.0f;
+    target_ramp_mps2_ = 0.0f;
+    integral_Nm_ = 0.0f;
+}
+
+uint32_t Autobrake::evaluate_guards(const AutobrakeInputs& in) const {
+    const bool on_ground = (in.mode == BrakeMode::kGround) || (in.mode == BrakeMode::kLowSpeed);
+    const bool selected = is_valid_level(in.selector);
+    bool activate = false;
+    if (in.mode == BrakeMode::kGround) {
+        if (level_ == AutobrakeSelect::kRto) {
+            activate = in.rto_trigger;
+        } else if (level_ == AutobrakeSelect::kLo) {
+            activate = in.time_in_mode_s >= c_.lo_delay_s;
+        } else if (level_ == AutobrakeSelect::kMed) {
+            activate = in.time_in_mode_s >= c_.med_delay_s;
+        } else {
+            activate = level_ == AutobrakeSelect::kMax;
+        }
+    }
+    uint32_t g = 0U;
+    g |= selected ? kGuardSelectorOn : kGuardSelectorOff;
+    g |= (in.pedal_max_01 > c_.disarm_pedal_01) ? kGuardPedal : 0U;
+    g |= (in.mode == BrakeMode::kDegraded) ? kGuardUnitDegraded : 0U;
+    g |= activate ? kGuardActivate : 0U;
+    g |= (selected && (in.selector != level_)) ? kGuardLevelChanged : 0U;
+    g |= ((state_ == AutobrakeState::kActive) && !on_ground) ? kGuardLiftOff : 0U;
+    return g;
+}
+
+Real Autobrake::control(const AutobrakeInputs& in) {
+    // Measured deceleration: first-order filtered backward difference of the reference speed.
+    const Real v = clamp(in.v_ref_mps, 0.0f, 150.0f);
+    const Real raw = have_prev_ ? ((v_prev_mps_ - v) / c_.tick_s) : 0.0f;
+    v_prev_mps_ = v;
+    have_prev_ = true;
+    const Real a = c_.tick_s / c_.decel_filter_s;
+    decel_mps2_ = clamp(decel_mps2_ + (a * (clamp(raw, -50.0f, 50.0f) - decel_mps2_)), -50.0f, 50.0f);
+    if (state_ != AutobrakeState::kActive) {
+        target_ramp_mps2_ = 0.0f;
+        integral_Nm_ = 0.0f;
+        return 0.0f;
+    }
+    if ((level_ == AutobrakeSelect::kMax) || (level_ == AutobrakeSelect::kRto)) {
+        return in.torque_max_Nm;   // full demand: the antiskid limits it
+    }
+    const Real target = (level_ == AutobrakeSelect::kLo) ? c_.lo_decel_mps2 : c_.med_decel_mps2;
+    target_ramp_mps2_ = min_of(target_ramp_mps2_ + (c_.jerk_mps3 * c_.tick_s), target);
+    // Torque per wheel that gives a deceleration a: a m r / n (drag and brake-gain errors left to the integral).
+    const Real n = static_cast<Real>((in.wheels < 1U) ? 1U : in.wheels);
+    const Real nm_per_mps2 = clamp(in.mass_kg, 100.0f, 1.0e6f) * clamp(in.radius_m, 0.1f, 2.0f) / n;
+    const Real err = target_ramp_mps2_ - decel_mps2_;
+    integral_Nm_ = clamp(integral_Nm_ + (nm_per_mps2 * c_.decel_ki_1_s * err * c_.tick_s), -in.torque_max_Nm,
+                         in.torque_max_Nm);
+    const Real u = (nm_per_mps2 * (target_ramp_mps2_ + (c_.decel_kp * err))) + integral_Nm_;
+    return clamp(u, 0.0f, in.torque_max_Nm);
+}
+
+Real Autobrake::update(const AutobrakeInputs& in) {
+    const uint32_t guards = evaluate_guards(in);
+    for (uint32_t k = 0U; k < kTableRows; ++k) {
+        const Transition& t = kTable[k];
+        if ((t.from == state_) && ((guards & t.guard) != 0U)) {
+            state_ = t.to;
+            if (state_ == AutobrakeState::kArmed) {
+                level_ = in.selector;
+            } else if (state_ == AutobrakeState::kOff) {
+                level_ = AutobrakeSelect::kOff;
+            } else {
+                // level kept while active or disarmed
+            }
+            break;
+        }
+    }
+    return control(in);
+}
+
+}  // namespace bcu

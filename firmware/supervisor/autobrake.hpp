@@ -1,0 +1,71 @@
+// Autobrake: arming state machine (table-driven) and the deceleration controller that turns a deceleration
+// target into a per-wheel torque demand from the reference-speed derivative (BCU signals only).
+// Data sheet section 4 (A320): LO 1.7 m/s^2 after 4 s, MED 3 m/s^2 after 2 s, MAX / RTO full demand. Any pedal
+// input above a threshold disarms it; the antiskid keeps priority because the autobrake only sets the demand
+// that the slip controller limits (CS 25.735).
+#ifndef BCU_SUPERVISOR_AUTOBRAKE_HPP
+#define BCU_SUPERVISOR_AUTOBRAKE_HPP
+
+#include <cstdint>
+
+#include "common/real.hpp"
+#include "core/bcu_io.hpp"
+#include "supervisor/supervisor_types.hpp"
+
+namespace bcu {
+
+struct AutobrakeConfig {
+    Real tick_s;
+    Real lo_decel_mps2;
+    Real med_decel_mps2;
+    Real lo_delay_s;
+    Real med_delay_s;
+    Real disarm_pedal_01;   // pedal above this disarms
+    Real jerk_mps3;         // deceleration target ramp at activation
+    Real decel_kp;          // deceleration loop proportional gain [1]
+    Real decel_ki_1_s;      // deceleration loop integral gain [1/s]
+    Real decel_filter_s;    // time constant of the measured deceleration
+};
+
+struct AutobrakeInputs {
+    AutobrakeSelect selector;
+    BrakeMode mode;
+    Real time_in_mode_s;
+    Real pedal_max_01;      // largest pedal input (already range-checked)
+    bool rto_trigger;       // brake_enable: RTO trigger
+    Real v_ref_mps;         // reference speed this tick
+    Real mass_kg;
+    Real radius_m;
+    uint8_t wheels;
+    Real torque_max_Nm;
+};
+
+class Autobrake {
+public:
+    Autobrake() = default;
+    void configure(const AutobrakeConfig& c);
+    void reset();
+    // Returns the per-wheel torque demand of the autobrake (0 unless active).
+    Real update(const AutobrakeInputs& in);
+    AutobrakeState state() const { return state_; }
+    AutobrakeSelect level() const { return level_; }
+    Real decel_mps2() const { return decel_mps2_; }
+    Real target_mps2() const { return target_ramp_mps2_; }
+
+private:
+    uint32_t evaluate_guards(const AutobrakeInputs& in) const;
+    Real control(const AutobrakeInputs& in);
+
+    AutobrakeConfig c_{0.007f, 1.7f, 3.0f, 4.0f, 2.0f, 0.15f, 3.0f, 1.0f, 1.0f, 0.1f};
+    AutobrakeState state_{AutobrakeState::kOff};
+    AutobrakeSelect level_{AutobrakeSelect::kOff};
+    Real v_prev_mps_{0.0f};
+    bool have_prev_{false};
+    Real decel_mps2_{0.0f};
+    Real target_ramp_mps2_{0.0f};
+    Real integral_Nm_{0.0f};
+};
+
+}  // namespace bcu
+
+#endif  // BCU_SUPERVISOR_AUTOBRAKE_HPP

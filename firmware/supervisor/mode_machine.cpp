@@ -1,0 +1,105 @@
+#include "supervisor/mode_machine.hpp"
+
+namespace bcu {
+
+namespace {
+
+// Guard bits evaluated once per tick.
+constexpr uint32_t kGuardUnitFault = 1U << 0U;
+constexpr uint32_t kGuardTestPassGround = 1U << 1U;
+constexpr uint32_t kGuardTestPassAir = 1U << 2U;
+constexpr uint32_t kGuardTouchdownSeen = 1U << 3U;   // weight on wheels or a wheel spinning
+constexpr uint32_t kGuardTouchdownDone = 1U << 4U;   // spin-up delay or ground delay expired
+constexpr uint32_t kGuardLiftOff = 1U << 5U;         // weight off wheels for the lift-off delay
+constexpr uint32_t kGuardBounce = 1U << 6U;          // lift-off and no wheel spinning
+constexpr uint32_t kGuardBelowCutout = 1U << 7U;
+constexpr uint32_t kGuardAboveCutout = 1U << 8U;     // above cut-out + hysteresis
+
+struct Transition {
+    BrakeMode from;
+    uint32_t guard;
+    BrakeMode to;
+};
+
+// Rows are scanned in order; the first match wins, so a unit fault always takes priority.
+// kDegraded has no outgoing row: the reversion is latched until the next power-up.
+constexpr Transition kTable[] = {
+    {BrakeMode::kPowerUpTest, kGuardUnitFault, BrakeMode::kDegraded},
+    {BrakeMode::kPowerUpTest, kGuardTestPassGround, BrakeMode::kGround},
+    {BrakeMode::kPowerUpTest, kGuardTestPassAir, BrakeMode::kAir},
+    {BrakeMode::kAir, kGuardUnitFault, BrakeMode::kDegraded},
+    {BrakeMode::kAir, kGuardTouchdownSeen, BrakeMode::kTouchdown},
+    {BrakeMode::kTouchdown, kGuardUnitFault, BrakeMode::kDegraded},
+    {BrakeMode::kTouchdown, kGuardTouchdownDone, BrakeMode::kGround},
+    {BrakeMode::kTouchdown, kGuardBounce, BrakeMode::kAir},
+    {BrakeMode::kGround, kGuardUnitFault, BrakeMode::kDegraded},
+    {BrakeMode::kGround, kGuardLiftOff, BrakeMode::kAir},
+    {BrakeMode::kGround, kGuardBelowCutout, BrakeMode::kLowSpeed},
+    {BrakeMode::kLowSpeed, kGuardUnitFault, BrakeMode::kDegraded},
+    {BrakeMode::kLowSpeed, kGuardLiftOff, BrakeMode::kAir},
+    {BrakeMode::kLowSpeed, kGuardAboveCutout, BrakeMode::kGround},
+};
+constexpr uint32_t kTableRows = static_cast<uint32_t>(sizeof(kTable) / sizeof(kTable[0]));
+
+Real count_up(const bool condition, const Real timer_s, const Real dt_s) {
+    return condition ? min_of(timer_s + dt_s, 1.0e4f) : 0.0f;
+}
+
+}  // namespace
+
+void ModeMachine::configure(const ModeConfig& c) {
+    c_ = c;
+    c_.tick_s = clamp(c.tick_s, 1.0e-4f, 0.1f);
+    reset();
+}
+
+void ModeMachine::reset() {
+    mode_ = BrakeMode::kPowerUpTest;
+    entered_ = false;
+    time_in_mode_s_ = 0.0f;
+    wow_s_ = 0.0f;
+    no_wow_s_ = 0.0f;
+    spun_up_s_ = 0.0f;
+}
+
+uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
+    const Real fastest = finite_or(in.fastest_wheel_mps, 0.0f);
+    const Real v_ref = finite_or(in.v_ref_mps, 0.0f);
+    wow_s_ = count_up(in.weight_on_wheels, wow_s_, c_.tick_s);
+    no_wow_s_ = count_up(!in.weight_on_wheels, no_wow_s_, c_.tick_s);
+    spun_up_s_ = count_up(fastest >= c_.spinup_full_mps, spun_up_s_, c_.tick_s);
+    const bool spinning = fastest >= c_.spinup_detect_mps;
+    const bool lift_off = no_wow_s_ >= c_.liftoff_delay_s;
+
+    uint32_t g = 0U;
+    g |= in.unit_fault ? kGuardUnitFault : 0U;
+    g |= (in.test_done && in.weight_on_wheels) ? kGuardTestPassGround : 0U;
+    g |= (in.test_done && !in.weight_on_wheels) ? kGuardTestPassAir : 0U;
+    g |= (in.weight_on_wheels || spinning) ? kGuardTouchdownSeen : 0U;
+    g |= ((spun_up_s_ >= c_.spinup_delay_s) || (wow_s_ >= c_.ground_delay_s)) ? kGuardTouchdownDone : 0U;
+    g |= lift_off ? kGuardLiftOff : 0U;
+    g |= (lift_off && !spinning) ? kGuardBounce : 0U;
+    g |= (v_ref < c_.cutout_mps) ? kGuardBelowCutout : 0U;
+    g |= (v_ref > (c_.cutout_mps + c_.cutout_hyst_mps)) ? kGuardAboveCutout : 0U;
+    return g;
+}
+
+BrakeMode ModeMachine::update(const ModeInputs& in) {
+    const uint32_t guards = evaluate_guards(in);
+    entered_ = false;
+    for (uint32_t k = 0U; k < kTableRows; ++k) {
+        const Transition& t = kTable[k];
+        if ((t.from == mode_) && ((guards & t.guard) != 0U)) {
+            mode_ = t.to;
+            entered_ = true;
+            time_in_mode_s_ = 0.0f;
+            break;
+        }
+    }
+    if (!entered_) {
+        time_in_mode_s_ = min_of(time_in_mode_s_ + c_.tick_s, 1.0e4f);
+    }
+    return mode_;
+}
+
+}  // namespace bcu

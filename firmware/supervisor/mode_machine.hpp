@@ -1,0 +1,58 @@
+// Unit braking-mode state machine, table-driven: each tick the guards are evaluated into one bit set, then the
+// first transition row whose source is the current mode and whose guard is set is taken (at most one per tick).
+// Touchdown protection (737NG, data sheet section 4): brakes released in the air and after touchdown until
+// the wheels have been spun up above 70 kt for 0.7 s, or weight has been on wheels for 3 s.
+#ifndef BCU_SUPERVISOR_MODE_MACHINE_HPP
+#define BCU_SUPERVISOR_MODE_MACHINE_HPP
+
+#include <cstdint>
+
+#include "common/real.hpp"
+#include "supervisor/supervisor_types.hpp"
+
+namespace bcu {
+
+struct ModeInputs {
+    bool test_done;          // power-up built-in test finished
+    bool unit_fault;         // a unit-level fault is latched (BIT failed, overrun, no reference)
+    bool weight_on_wheels;
+    Real fastest_wheel_mps;  // fastest valid wheel, r * omega
+    Real v_ref_mps;          // reference speed (previous tick)
+};
+
+struct ModeConfig {
+    Real tick_s;
+    Real spinup_detect_mps;  // a wheel above this is spinning (touchdown seen)
+    Real spinup_full_mps;    // 70 kt: spin-up complete
+    Real spinup_delay_s;     // 0.7 s after spin-up to 70 kt
+    Real ground_delay_s;     // or 3 s with weight on wheels
+    Real liftoff_delay_s;    // weight off wheels this long = airborne
+    Real cutout_mps;         // antiskid low-speed cut-out
+    Real cutout_hyst_mps;    // re-enable above cut-out + this
+};
+
+class ModeMachine {
+public:
+    ModeMachine() = default;
+    void configure(const ModeConfig& c);
+    void reset();
+    BrakeMode update(const ModeInputs& in);
+    BrakeMode mode() const { return mode_; }
+    bool entered_this_tick() const { return entered_; }
+    Real time_in_mode_s() const { return time_in_mode_s_; }
+
+private:
+    uint32_t evaluate_guards(const ModeInputs& in);
+
+    ModeConfig c_{0.007f, 5.0f, 36.0f, 0.7f, 3.0f, 0.5f, 10.0f, 2.0f};
+    BrakeMode mode_{BrakeMode::kPowerUpTest};
+    bool entered_{false};
+    Real time_in_mode_s_{0.0f};
+    Real wow_s_{0.0f};        // continuous weight on wheels
+    Real no_wow_s_{0.0f};     // continuous weight off wheels
+    Real spun_up_s_{0.0f};    // continuous fastest wheel above 70 kt
+};
+
+}  // namespace bcu
+
+#endif  // BCU_SUPERVISOR_MODE_MACHINE_HPP

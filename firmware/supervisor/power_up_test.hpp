@@ -1,0 +1,44 @@
+// Power-up built-in test, run over the first ticks before any braking is allowed: parameter table valid,
+// observer discretisation sane (finite, stable), a RAM pattern over the test's own scratch words, and every
+// pressure transducer plausible at rest (valves commanded to zero during the test).
+#ifndef BCU_SUPERVISOR_POWER_UP_TEST_HPP
+#define BCU_SUPERVISOR_POWER_UP_TEST_HPP
+
+#include <cstdint>
+
+#include "common/real.hpp"
+#include "core/bcu_io.hpp"
+#include "estimation/grip_observer.hpp"
+
+namespace bcu {
+
+class PowerUpTest {
+public:
+    static constexpr uint8_t kTestTicks = 10U;   // 70 ms
+
+    PowerUpTest() = default;
+    void reset(bool params_ok);
+    // One test tick. phi: the observer's discretised transition matrix; pressures of the used wheels.
+    void update(const Mat2& phi, const Real pressure_Pa[kMaxWheels], uint8_t wheels);
+    bool done() const { return ticks_ >= kTestTicks; }
+    bool unit_failed() const { return unit_failed_; }
+    // Wheels whose transducer was implausible at rest (bit i = wheel i).
+    uint8_t transducer_failed() const { return transducer_failed_; }
+
+private:
+    bool ram_pattern_ok();
+
+    uint8_t ticks_{0U};
+    bool params_ok_{false};
+    bool unit_failed_{false};
+    uint8_t bad_samples_[kMaxWheels]{};
+    uint8_t transducer_failed_{0U};
+    uint32_t scratch_[4]{};
+};
+
+// A 2x2 discrete transition matrix is usable when finite and Schur stable: |det| < 1 and |trace| < 1 + det.
+bool discrete_matrix_stable(const Mat2& phi);
+
+}  // namespace bcu
+
+#endif  // BCU_SUPERVISOR_POWER_UP_TEST_HPP

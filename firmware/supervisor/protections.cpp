@@ -1,0 +1,128 @@
+#include "supervisor/protections.hpp"
+
+namespace bcu {
+
+namespace {
+constexpr Real kSpeedMax_mps = 150.0f;
+constexpr Real kTrustedTau_s = 0.3f;           // filter of the trusted deceleration
+constexpr Real kHoldDecelMin_mps2 = 0.3f;      // a rolling aircraft always decelerates at least by its drag
+constexpr Real kLockedReapplyRatio = 0.6f;     // locked-wheel release ends above 60 % of the partner
+constexpr uint8_t kSpindownTicks = 2U;         // 14 ms deep slip before the spin-down release
+constexpr Real kSpinUpProgress_rad_s = 5.0f;   // a released wheel that gained this much is spinning up
+}  // namespace
+
+void ReferenceGuard::configure(const Real tick_s, const Real decel_max_mps2, const Real hold_decel_max_mps2) {
+    tick_s_ = clamp(tick_s, 1.0e-4f, 0.1f);
+    decel_max_mps2_ = clamp(decel_max_mps2, 1.0f, 20.0f);
+    hold_decel_max_mps2_ = clamp(hold_decel_max_mps2, kHoldDecelMin_mps2, decel_max_mps2_);
+    reset();
+}
+
+void ReferenceGuard::reset() {
+    v_ref_mps_ = 0.0f;
+    decel_trusted_mps2_ = 0.0f;
+    holding_ = false;
+}
+
+Real ReferenceGuard::update(const Real v_est_mps, const Real fastest_valid_mps, const bool collective_skid,
+                            const bool braking) {
+    const Real v_est = clamp(finite_or(v_est_mps, 0.0f), 0.0f, kSpeedMax_mps);
+    const Real fastest = clamp(finite_or(fastest_valid_mps, 0.0f), 0.0f, kSpeedMax_mps);
+    const Real prev = v_ref_mps_;
+    Real v = v_est;
+    if (!braking) {
+        holding_ = false;
+    } else {
+        holding_ = collective_skid;
+        if (holding_) {
+            // Every wheel is skidding: the estimate has lost its reference. Continue at the last trusted
+            // deceleration, bounded to the A320's 1.7 m/s^2 (a skid lowers the friction, so the true deceleration
+            // is not larger; erring low over-estimates the slip, which releases: the safe side).
+            v = prev - (clamp(decel_trusted_mps2_, kHoldDecelMin_mps2, hold_decel_max_mps2_) * tick_s_);
+        } else {
+            v = max_of(v_est, prev - (decel_max_mps2_ * tick_s_));
+        }
+        // During braking the aircraft does not accelerate faster than a wheel can show it.
+        v = min_of(v, max_of(prev, fastest));
+    }
+    v = clamp(max_of(v, fastest), 0.0f, kSpeedMax_mps);
+    if (braking && !holding_) {
+        const Real decel = clamp((prev - v) / tick_s_, 0.0f, decel_max_mps2_);
+        decel_trusted_mps2_ += (tick_s_ / kTrustedTau_s) * (decel - decel_trusted_mps2_);
+    }
+    v_ref_mps_ = v;
+    return v_ref_mps_;
+}
+
+void WheelProtection::configure(const ProtectionConfig& c) {
+    c_ = c;
+    c_.tick_s = clamp(c.tick_s, 1.0e-4f, 0.1f);
+    reset();
+}
+
+void WheelProtection::reset() {
+    locked_ = false;
+    spindown_ = false;
+    spindown_ticks_ = 0U;
+    released_s_ = 0.0f;
+    omega_min_rad_s_ = 0.0f;
+    no_spin_up_ = false;
+}
+
+bool WheelProtection::update(const ProtectionInputs& in) {
+    const Real v_ref = finite_or(in.v_ref_mps, 0.0f);
+    const Real omega = finite_or(in.omega_rad_s, 0.0f);
+    const Real partner = finite_or(in.partner_omega_rad_s, -1.0f);
+    const Real slip = finite_or(in.slip, 0.0f);
+    if (!in.antiskid_active) {
+        locked_ = false;
+        spindown_ = false;
+        spindown_ticks_ = 0U;
+    } else {
+        // Locked wheel of a pair (above 25 kt only).
+        const bool pair_ok = (partner > 0.0f) && (v_ref >= c_.locked_min_mps);
+        if (!pair_ok) {
+            locked_ = false;
+        } else if (omega < (c_.locked_ratio * partner)) {
+            locked_ = true;
+        } else if (omega > (kLockedReapplyRatio * partner)) {
+            locked_ = false;
+        } else {
+            // hysteresis band: keep
+        }
+        // Spin-down: far below the reference for two ticks; re-applied once spun back up.
+        spindown_ticks_ = (slip > c_.spindown_slip)
+                              ? static_cast<uint8_t>(min_of(static_cast<Real>(spindown_ticks_ + 1U), 100.0f))
+                              : 0U;
+        if (spindown_ticks_ >= kSpindownTicks) {
+            spindown_ = true;
+        } else if (slip < c_.spinup_slip) {
+            spindown_ = false;
+        } else {
+            // keep
+        }
+    }
+    const bool release = locked_ || spindown_;
+    // a wheel held off (by a protection or by the slip law) that does not spin up is a failure.
+    const bool held_off = in.antiskid_active && (v_ref > c_.cutout_mps) && (slip > c_.spindown_slip) &&
+                          (release || in.starved);
+    if (!held_off) {
+        released_s_ = 0.0f;
+        omega_min_rad_s_ = omega;
+    } else {
+        released_s_ = min_of(released_s_ + c_.tick_s, 1.0e4f);
+        omega_min_rad_s_ = min_of(omega_min_rad_s_, omega);
+        if ((released_s_ >= c_.recovery_s) && (omega < (omega_min_rad_s_ + kSpinUpProgress_rad_s))) {
+            no_spin_up_ = true;
+        } else if ((omega - omega_min_rad_s_) >= kSpinUpProgress_rad_s) {
+            // spinning up: restart the recovery window from here
+            released_s_ = 0.0f;
+            omega_min_rad_s_ = omega;
+        } else {
+            // waiting
+        }
+    }
+    return release;
+}
+
+}  // namespace bcu

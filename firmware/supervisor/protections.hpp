@@ -1,0 +1,83 @@
+// Wheel protections and the reference-speed guard.
+// - ReferenceGuard: the reference speed used for slip may not collapse when every wheel skids together (ice):
+//   it never falls faster than a bounded deceleration, and during a collective skid it follows the last trusted
+//   deceleration (A320 practice: fastest wheel with the deceleration limited). It never falls below the
+//   fastest valid wheel.
+// - Locked-wheel protection (737NG): on a pair (0-1, 2-3) the slower wheel is released when it turns at less
+//   than 30 % of its partner, above 25 kt.
+// - Spin-down / hydroplaning protection: a wheel far below the reference is released and re-applied only after
+//   it has spun back up.
+// - No-spin-up monitor: a wheel that stays released without spinning up is declared failed.
+#ifndef BCU_SUPERVISOR_PROTECTIONS_HPP
+#define BCU_SUPERVISOR_PROTECTIONS_HPP
+
+#include <cstdint>
+
+#include "common/real.hpp"
+
+namespace bcu {
+
+class ReferenceGuard {
+public:
+    ReferenceGuard() = default;
+    void configure(Real tick_s, Real decel_max_mps2, Real hold_decel_max_mps2);
+    void reset();
+    // v_est: estimator output; fastest_valid_mps: fastest wheel with a valid sensor; collective_skid: every
+    // valid braked wheel deep in slip; braking: brakes applied.
+    Real update(Real v_est_mps, Real fastest_valid_mps, bool collective_skid, bool braking);
+    Real speed_mps() const { return v_ref_mps_; }
+    Real trusted_decel_mps2() const { return decel_trusted_mps2_; }
+    bool holding() const { return holding_; }
+
+private:
+    Real tick_s_{0.007f};
+    Real decel_max_mps2_{6.0f};
+    Real hold_decel_max_mps2_{1.7f};
+    Real v_ref_mps_{0.0f};
+    Real decel_trusted_mps2_{0.0f};
+    bool holding_{false};
+};
+
+struct ProtectionConfig {
+    Real tick_s;
+    Real locked_ratio;          // 0.3: slower wheel below this fraction of its partner -> released
+    Real locked_min_mps;        // 25 kt: locked-wheel protection inactive below
+    Real spindown_slip;         // wheel slip above this (against the reference) -> released
+    Real spinup_slip;           // re-applied when slip is back below this
+    Real recovery_s;            // released without spinning up this long -> failed
+    Real cutout_mps;
+};
+
+struct ProtectionInputs {
+    Real omega_rad_s;           // this wheel, validated
+    Real partner_omega_rad_s;   // pair partner (negative when there is none or its sensor is invalid)
+    Real slip;                  // against the reference speed
+    Real v_ref_mps;
+    bool antiskid_active;       // the wheel is under antiskid this tick
+    bool starved;               // demand present but the command is (near) zero
+};
+
+class WheelProtection {
+public:
+    WheelProtection() = default;
+    void configure(const ProtectionConfig& c);
+    void reset();
+    // Returns true while the wheel must be held released.
+    bool update(const ProtectionInputs& in);
+    bool locked_release() const { return locked_; }
+    bool spindown_release() const { return spindown_; }
+    bool no_spin_up() const { return no_spin_up_; }
+
+private:
+    ProtectionConfig c_{0.007f, 0.3f, 12.86f, 0.5f, 0.2f, 0.5f, 10.0f};
+    bool locked_{false};
+    bool spindown_{false};
+    uint8_t spindown_ticks_{0U};
+    Real released_s_{0.0f};
+    Real omega_min_rad_s_{0.0f};
+    bool no_spin_up_{false};
+};
+
+}  // namespace bcu
+
+#endif  // BCU_SUPERVISOR_PROTECTIONS_HPP

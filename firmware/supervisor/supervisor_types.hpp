@@ -1,0 +1,68 @@
+// Supervisor vocabulary: unit modes, per-wheel braking modes, fault and crew-alert bit assignments.
+// Bit assignments are part of the BcuOutput interface (see FAULTS.md): change them only with the fault table.
+#ifndef BCU_SUPERVISOR_SUPERVISOR_TYPES_HPP
+#define BCU_SUPERVISOR_SUPERVISOR_TYPES_HPP
+
+#include <cstdint>
+
+namespace bcu {
+
+// Unit-level braking mode (table-driven state machine, supervisor/mode_machine.*).
+enum class BrakeMode : uint8_t {
+    kPowerUpTest = 0U,  // built-in test running: no brake torque
+    kAir = 1U,          // airborne: brakes released whatever the pedals (touchdown protection)
+    kTouchdown = 2U,    // on ground or spinning up: brakes released until the touchdown delay expires
+    kGround = 3U,       // normal braking: pedal or autobrake demand, antiskid limiting every wheel
+    kLowSpeed = 4U,     // below the antiskid cut-out: open-loop pedal / autobrake demand
+    kDegraded = 5U      // unit reverted: pilot-metered pressure with the alternate limit, no antiskid
+};
+
+// What a wheel's channel does this tick.
+enum class WheelMode : uint8_t {
+    kOff = 0U,        // no brake (air, touchdown, power-up test, no demand)
+    kAntiskid = 1U,   // demand limited by the slip controller
+    kReleased = 2U,   // protection release (locked wheel, spin-down): zero torque until spin-up
+    kOpenLoop = 3U,   // low speed: demand passed through (no antiskid release below the cut-out)
+    kMetered = 4U     // antiskid inoperative on this wheel: pilot-metered pressure with a limit, faded in
+};
+
+enum class AutobrakeState : uint8_t { kOff = 0U, kArmed = 1U, kActive = 2U, kDisarmed = 3U };
+
+// Latched fault bits, BcuOutput::faults. Per wheel i: bit (kWheelFaultBits * i + k).
+namespace fault {
+constexpr uint32_t kWheelFaultBits = 6U;
+constexpr uint32_t kSpeedLoss = 1U << 0U;       // open circuit / stuck counter / implausible drop
+constexpr uint32_t kSpeedErratic = 1U << 1U;    // noise, missing teeth
+constexpr uint32_t kSpeedSpikes = 1U << 2U;     // repeated impossible upward jumps
+constexpr uint32_t kTransducer = 1U << 3U;      // pressure reading out of range / non-finite
+constexpr uint32_t kBrakeChain = 1U << 4U;      // valve command vs pressure disagreement (valve or transducer)
+constexpr uint32_t kNoSpinUp = 1U << 5U;        // released wheel that does not spin up
+constexpr uint32_t kWheelMask = (1U << kWheelFaultBits) - 1U;
+// Unit bits (above the 4 x 6 wheel bits).
+constexpr uint32_t kBitFailed = 1U << 24U;      // power-up built-in test failed
+constexpr uint32_t kOverrun = 1U << 25U;        // more than 3 consecutive tick overruns
+constexpr uint32_t kNonFinite = 1U << 26U;      // a non-finite internal state was found (and reset)
+constexpr uint32_t kWeightInvalid = 1U << 27U;  // gross weight invalid: default used
+constexpr uint32_t kInputInvalid = 1U << 28U;   // a crew input (pedal) was non-finite or out of range
+constexpr uint32_t kNoReference = 1U << 29U;    // no valid wheel speed left: unit reverted
+inline uint32_t wheel_bits(const uint32_t wheel_faults, const uint8_t wheel) {
+    return (wheel_faults & kWheelMask) << (kWheelFaultBits * wheel);
+}
+}  // namespace fault
+
+// Crew-alert bits, BcuOutput::alerts (what a cockpit display shows). Every fault bit maps to one of these.
+namespace alert {
+constexpr uint32_t kAntiskidWheel0 = 1U << 0U;  // ... bit i: antiskid inoperative on wheel i (ANTI SKID Wi)
+constexpr uint32_t kAntiskidSystem = 1U << 4U;  // unit reverted: no antiskid, pressure limited (BRAKES ALTN)
+constexpr uint32_t kAutobrakeOff = 1U << 5U;    // autobrake disarmed (pedal, fault, mode change)
+constexpr uint32_t kBrakeChain = 1U << 6U;      // a valve / pressure transducer fault (BRAKE PRESS)
+constexpr uint32_t kSensor = 1U << 7U;          // a wheel-speed sensor fault (WHEEL TACHO)
+constexpr uint32_t kBitFail = 1U << 8U;         // power-up test failed (BRAKES FAULT)
+constexpr uint32_t kOverrun = 1U << 9U;         // computing overrun reversion (BCU FAULT)
+constexpr uint32_t kAdvisory = 1U << 10U;       // non-latched advisory: invalid weight, input or internal reset
+constexpr uint32_t kReleaseActive = 1U << 11U;  // a protection release is holding a wheel off (status, not fault)
+}  // namespace alert
+
+}  // namespace bcu
+
+#endif  // BCU_SUPERVISOR_SUPERVISOR_TYPES_HPP

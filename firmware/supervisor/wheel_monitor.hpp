@@ -1,0 +1,88 @@
+// Per-wheel input monitors, run every tick before the estimation: wheel-speed range / rate / staleness checks,
+// pressure-transducer range, and the brake-chain check of the pressure against a model of the servo-valve
+// (eq. 11) driven by the BCU's own command. Each rule, its latency and its reaction are in FAULTS.md.
+#ifndef BCU_SUPERVISOR_WHEEL_MONITOR_HPP
+#define BCU_SUPERVISOR_WHEEL_MONITOR_HPP
+
+#include <cstdint>
+
+#include "common/real.hpp"
+#include "estimation/grip_observer.hpp"
+
+namespace bcu {
+
+struct WheelMonitorConfig {
+    Real tick_s;
+    Real pressure_max_Pa;
+    Real servo_omega0_rad_s;
+    Real servo_zeta;
+    Real speed_max_rad_s;
+};
+
+struct WheelSample {
+    Real omega_raw_rad_s;       // speedometer output this tick
+    uint32_t edge_count;        // raw capture registers
+    uint32_t last_edge_time_us;
+    bool has_reference;         // speedometer has seen its first edge
+    Real pressure_raw_Pa;       // transducer, unchecked
+    Real v_ref_mps;             // reference speed of the previous tick
+    Real radius_m;
+};
+
+struct WheelCheck {
+    Real omega_rad_s;           // validated speed (a rejected sample holds the previous value)
+    Real pressure_Pa;           // pressure for the observer: measured, or the valve model once it is distrusted
+    bool sample_rejected;
+};
+
+class WheelMonitor {
+public:
+    WheelMonitor() = default;
+    void configure(const WheelMonitorConfig& c);
+    void reset();
+    WheelCheck check(const WheelSample& s);
+    // The valve command written this tick drives the servo model used by next tick's brake-chain check.
+    void command_written(Real valve_cmd_Pa);
+    uint32_t faults() const { return faults_; }
+    bool speed_valid() const { return (faults_ & kSpeedFaults) == 0U; }
+    void latch(uint32_t fault_bits) { faults_ |= fault_bits; }
+    Real model_pressure_Pa() const { return p_model_Pa_; }
+    uint32_t spike_count() const { return spikes_total_; }
+
+    static constexpr uint32_t kSpeedFaults = 0x07U;   // loss | erratic | spikes
+
+private:
+    void check_speed(const WheelSample& s, WheelCheck& out);
+    Real check_pressure(Real p_raw_Pa);
+
+    WheelMonitorConfig c_{0.007f, 20.0e6f, 30.0f, 0.6f, 250.0f};
+    Mat2 servo_phi_{1.0f, 0.0f, 0.0f, 1.0f};
+    Mat2 servo_gamma_{0.0f, 0.0f, 0.0f, 0.0f};
+    uint32_t faults_{0U};
+    // speed
+    uint32_t prev_count_{0U};
+    uint32_t prev_edge_us_{0U};
+    uint8_t warmup_{0U};
+    uint8_t stuck_ticks_{0U};
+    uint8_t drop_ticks_{0U};
+    uint8_t reject_run_{0U};
+    Real omega_valid_{0.0f};
+    Real omega_1_{0.0f};        // previous two validated samples (second difference)
+    Real omega_2_{0.0f};
+    Real erratic_f_{0.0f};      // filtered |second difference|
+    uint8_t erratic_ticks_{0U};
+    Real spike_score_{0.0f};
+    uint32_t spikes_total_{0U};
+    // pressure
+    uint8_t range_ticks_{0U};
+    Real p_model_Pa_{0.0f};
+    Real dp_model_Pa_s_{0.0f};
+    Real cmd_Pa_{0.0f};
+    Real residual_f_Pa_{0.0f};
+    uint8_t chain_ticks_{0U};
+    Real p_last_good_Pa_{0.0f};
+};
+
+}  // namespace bcu
+
+#endif  // BCU_SUPERVISOR_WHEEL_MONITOR_HPP
