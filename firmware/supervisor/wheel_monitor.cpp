@@ -8,6 +8,8 @@ namespace {
 // Largest physically possible wheel acceleration: (T_max + Psi_max) / J = (60 + 45) kNm / 40 kg m^2 ~ 2600
 // rad/s^2; 3000 rad/s^2 with margin. A tick-to-tick change beyond it is not a wheel, it is the sensor.
 constexpr Real kOmegaRateMax_rad_s2 = 3000.0f;
+// Spin-up is driven by the grip moment alone: Psi_max / J <= 0.6 x 200 kN x 0.55 m / 40 kg m^2 ~ 1650 rad/s^2.
+constexpr Real kOmegaRiseMax_rad_s2 = 1700.0f;
 constexpr Real kOmegaMonitorMin_rad_s = 10.0f;  // below ~5.5 m/s the tooth estimate is too coarse to judge
 constexpr uint8_t kWarmupTicks = 3U;            // ticks after the first edge before the rate checks run
 constexpr uint8_t kStuckTicks = 3U;             // capture time moving, count frozen: 21 ms
@@ -15,7 +17,7 @@ constexpr uint8_t kDropTicks = 3U;              // implausible drop held: 21 ms
 constexpr uint8_t kRejectRunMax = 4U;           // consecutive rejected samples before re-synchronising
 constexpr Real kOverspeedRatio = 1.15f;         // a wheel cannot turn faster than the aircraft rolls (+ radius)
 constexpr Real kOverspeedMargin_mps = 2.0f;
-constexpr Real kSpikeScoreLatch = 3.0f;         // 3 rejected samples ...
+constexpr Real kSpikeScoreLatch = 2.0f;         // 2 rejected samples ...
 constexpr Real kSpikeDecay_1_s = 1.0f;          // ... within about one second
 constexpr Real kErraticTau_s = 0.05f;
 constexpr Real kErraticAbs_rad_s = 2.0f;        // threshold on the filtered |second difference|
@@ -25,8 +27,10 @@ constexpr Real kRangeLow_Pa = -1.0e6f;          // transducer range window
 constexpr Real kRangeHighRatio = 1.2f;          // x p_max (a failed-high transducer reads full scale, 25 MPa)
 constexpr uint8_t kRangeTicks = 2U;             // 14 ms
 constexpr Real kChainTau_s = 0.02f;             // residual filter
-constexpr Real kChainAbs_Pa = 3.0e6f;           // |p - p_model| threshold ...
-constexpr Real kChainRel = 0.25f;               // ... plus 25 % of the model pressure
+constexpr Real kChainAbs_Pa = 1.0e6f;           // |p - p_model| threshold ...
+constexpr Real kChainRel = 0.10f;               // ... plus 10 % of the model pressure
+constexpr uint8_t kFrozenTicks = 10U;           // reading bit-identical for 70 ms ...
+constexpr Real kFrozenModelMove_Pa = 0.5e6f;    // ... while the model moved by more than 0.5 MPa (82 LSB)
 constexpr uint8_t kChainTicks = 6U;             // 42 ms of disagreement
 }  // namespace
 
@@ -64,6 +68,8 @@ void WheelMonitor::reset() {
     residual_f_Pa_ = 0.0f;
     chain_ticks_ = 0U;
     p_last_good_Pa_ = 0.0f;
+    frozen_ticks_ = 0U;
+    p_model_at_freeze_Pa_ = 0.0f;
 }
 
 void WheelMonitor::check_speed(const WheelSample& s, WheelCheck& out) {
@@ -94,7 +100,7 @@ void WheelMonitor::check_speed(const WheelSample& s, WheelCheck& out) {
     // Implausible drop (open circuit, connector): the reading falls faster than any wheel can and stays down.
     const bool drop = watch && ((omega_valid_ - raw) > step_max);
     // Implausible rise or over-speed (spurious edges): the sample is rejected, the previous one held.
-    const bool rise = watch && ((raw - omega_valid_) > step_max);
+    const bool rise = watch && ((raw - omega_valid_) > (kOmegaRiseMax_rad_s2 * c_.tick_s));
     const bool over = (v_ref_rad_s > kOmegaMonitorMin_rad_s) &&
                       (raw > ((kOverspeedRatio * v_ref_rad_s) + (kOverspeedMargin_mps / s.radius_m)));
     drop_ticks_ = drop ? static_cast<uint8_t>(drop_ticks_ + 1U) : 0U;
@@ -147,6 +153,16 @@ Real WheelMonitor::check_pressure(const Real p_raw_Pa) {
         faults_ |= fault::kTransducer;
     }
     const Real p = in_range ? clamp(p_raw_Pa, 0.0f, c_.pressure_max_Pa) : p_last_good_Pa_;
+    // Frozen transducer: a live 12-bit reading of a modulated pressure does not stay bit-identical.
+    if (in_range && (p == p_last_good_Pa_) && (frozen_ticks_ > 0U)) {
+        frozen_ticks_ = static_cast<uint8_t>(min_of(static_cast<Real>(frozen_ticks_ + 1U), 200.0f));
+    } else {
+        frozen_ticks_ = 1U;
+        p_model_at_freeze_Pa_ = p_model_Pa_;
+    }
+    if ((frozen_ticks_ >= kFrozenTicks) && (abs_of(p_model_Pa_ - p_model_at_freeze_Pa_) > kFrozenModelMove_Pa)) {
+        faults_ |= fault::kTransducer;
+    }
     p_last_good_Pa_ = p;
 
     // Brake chain: measured pressure against the model of what the command should have produced.

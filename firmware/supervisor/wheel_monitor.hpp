@@ -81,6 +81,8 @@ private:
     Real residual_f_Pa_{0.0f};
     uint8_t chain_ticks_{0U};
     Real p_last_good_Pa_{0.0f};
+    uint8_t frozen_ticks_{0U};
+    Real p_model_at_freeze_Pa_{0.0f};
 };
 
 }  // namespace bcu

@@ -14,7 +14,7 @@ void init() { host::bus() = host::Bus{}; }
 void wait_for_tick() {}
 uint32_t tick_count() { return host::bus().in.tick; }
 uint32_t timer_us() { return host::bus().in.timer_us; }
-uint32_t cycle_counter() { return 0U; }
+uint32_t cycle_counter() { return host::bus().cycles; }
 
 ToothCapture wheel_capture(const uint8_t wheel) {
     return (wheel < kWheelChannels) ? host::bus().in.wheel[wheel] : ToothCapture{0U, 0U};

@@ -11,6 +11,7 @@ namespace host {
 struct Bus {
     SensorFrame in;
     CommandFrame out;
+    uint32_t cycles;   // simulated cycle counter: the runner advances it by in.last_tick_cycles per tick
 };
 
 Bus& bus();

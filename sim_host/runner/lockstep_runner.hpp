@@ -26,11 +26,15 @@ struct TraceWheel {
     float omega_true_rad_s, omega_meas_rad_s, slip_true, slip_hat, setpoint, torque_cmd_Nm, torque_applied_Nm;
     float psi_true_Nm, psi_hat_Nm, mu, mu_peak, normal_load_N;
     uint8_t law;
+    uint8_t mode, faults;   // supervisor wheel mode and latched wheel fault bits
 };
 
 struct TraceRow {
     double time_s;
     double v_true_mps, v_hat_mps, distance_m;
+    double v_ref_mps;
+    uint32_t alerts, faults;     // crew-alert and latched fault bit fields of the BCU output
+    uint8_t mode;                // BCU unit mode
     TraceWheel wheel[kMaxBrakedWheels];
 };
 
@@ -50,7 +54,20 @@ struct RunResult {
     int wheels = 0;
     std::vector<WheelMetrics> wheel;
     std::vector<TraceRow> trace;
+    // Fault injection (scenario [faults]): when the first fault was applied, and when the BCU first latched a
+    // fault bit and raised a crew alert after it (-1 = never).
+    int faults_applied = 0;
+    double fault_time_s = -1.0;
+    double detect_time_s = -1.0;
+    double alert_time_s = -1.0;
+    uint32_t final_faults = 0;
+    uint32_t final_alerts = 0;
+    uint32_t alerts_seen = 0;           // OR of every tick's alerts
+    uint8_t final_mode = 0;
 };
+
+// Nominal last_tick_cycles reported to the firmware when no overrun is injected (0 = not measured).
+constexpr uint32_t kNominalTickCycles = 0U;
 
 // Host firmware in this process, through the host HAL backend.
 FirmwareStep make_host_firmware_step();

@@ -61,6 +61,13 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const std::map<
     o << "  \"braking_time_s\": " << r.braking_time_s << ",\n";
     o << "  \"sim_time_s\": " << r.sim_time_s << ",\n";
     o << "  \"ticks\": " << r.ticks << ",\n";
+    o << "  \"faults_applied\": " << r.faults_applied << ",\n";
+    o << "  \"fault_time_s\": " << r.fault_time_s << ",\n";
+    o << "  \"fault_detect_time_s\": " << r.detect_time_s << ",\n";
+    o << "  \"fault_alert_time_s\": " << r.alert_time_s << ",\n";
+    o << "  \"final_faults\": " << r.final_faults << ",\n";
+    o << "  \"final_alerts\": " << r.final_alerts << ",\n";
+    o << "  \"final_mode\": " << static_cast<int>(r.final_mode) << ",\n";
     for (const auto& kv : extra) {
         o << "  \"" << json_escape(kv.first) << "\": " << kv.second << ",\n";
     }
@@ -78,22 +85,24 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const std::map<
 std::string trace_csv(const RunResult& r) {
     std::ostringstream o;
     o << std::setprecision(7);
-    o << "time_s,v_true_mps,v_hat_mps,distance_m";
+    o << "time_s,v_true_mps,v_hat_mps,distance_m,v_ref_mps,mode,alerts,faults";
     for (int i = 0; i < r.wheels; ++i) {
         const std::string p = "w" + std::to_string(i) + "_";
         o << ',' << p << "omega_true_rad_s," << p << "omega_meas_rad_s," << p << "slip_true," << p << "slip_hat,"
           << p << "slip_setpoint," << p << "torque_cmd_Nm," << p << "torque_applied_Nm," << p << "psi_true_Nm,"
-          << p << "psi_hat_Nm," << p << "mu," << p << "mu_peak," << p << "fz_N," << p << "law";
+          << p << "psi_hat_Nm," << p << "mu," << p << "mu_peak," << p << "fz_N," << p << "law," << p << "mode,"
+          << p << "faults";
     }
     o << '\n';
     for (const TraceRow& row : r.trace) {
-        o << row.time_s << ',' << row.v_true_mps << ',' << row.v_hat_mps << ',' << row.distance_m;
+        o << row.time_s << ',' << row.v_true_mps << ',' << row.v_hat_mps << ',' << row.distance_m << ','
+          << row.v_ref_mps << ',' << static_cast<int>(row.mode) << ',' << row.alerts << ',' << row.faults;
         for (int i = 0; i < r.wheels; ++i) {
             const TraceWheel& w = row.wheel[i];
             o << ',' << w.omega_true_rad_s << ',' << w.omega_meas_rad_s << ',' << w.slip_true << ',' << w.slip_hat
               << ',' << w.setpoint << ',' << w.torque_cmd_Nm << ',' << w.torque_applied_Nm << ',' << w.psi_true_Nm
               << ',' << w.psi_hat_Nm << ',' << w.mu << ',' << w.mu_peak << ',' << w.normal_load_N << ','
-              << static_cast<int>(w.law);
+              << static_cast<int>(w.law) << ',' << static_cast<int>(w.mode) << ',' << static_cast<int>(w.faults);
         }
         o << '\n';
     }
@@ -114,6 +123,13 @@ std::string human_summary(const Scenario& sc, const RunResult& r) {
     o << "  speed-estimate err " << r.max_speed_error_pct << " % max\n";
     o << "  final speed        " << r.final_speed_mps << " m/s after " << r.sim_time_s << " s (" << r.ticks
       << " ticks)" << (r.reached_v_end ? "" : "  [v_end NOT reached]") << "\n";
+    if (r.faults_applied > 0) {
+        o << std::setprecision(3) << "  fault injected     t = " << r.fault_time_s << " s; detected after "
+          << ((r.detect_time_s >= 0.0) ? (r.detect_time_s - r.fault_time_s) * 1000.0 : -1.0) << " ms, alert after "
+          << ((r.alert_time_s >= 0.0) ? (r.alert_time_s - r.fault_time_s) * 1000.0 : -1.0)
+          << " ms; faults 0x" << std::hex << r.final_faults << " alerts 0x" << r.final_alerts << std::dec
+          << " mode " << static_cast<int>(r.final_mode) << "\n";
+    }
     return o.str();
 }
 

@@ -33,11 +33,66 @@ const std::vector<ScenarioKey>& scenario_keys() {
          "'<start_m> <condition>': condition dry|wet|very_wet|snow|ice from start_m after brake onset "
          "(repeatable, increasing start_m; the first starts at 0)"},
         {"brake", "gain_factor", "number", false, false, "1.0", "brake gain / nominal (carbon brake variation), 0.3..2"},
+        {"crew", "brake_enable", "enum", false, false, "true",
+         "true | false: RTO / maximum-braking trigger from brake onset (false: pedals or autobrake only)"},
+        {"crew", "pedal_01", "number", false, false, "0", "pedal demand on both pedals from brake onset, 0..1"},
+        {"crew", "autobrake", "enum", false, false, "off", "autobrake selector: off | lo | med | max | rto"},
+        {"crew", "touchdown_s", "number", false, false, "0",
+         "weight on wheels from this time [s], 0..10 (0: on ground from the start)"},
+        {"faults", "inject", "fault", false, true, "",
+         "'<when> <wheel|all> <class> [level]': when = <t>s (time since start) or <x>m (distance since brake "
+         "onset); class sensor_open | sensor_stuck | sensor_noise <edge jitter std s> | sensor_spikes <rate 1/s> | "
+         "missing_teeth <fraction> | valve_stuck | valve_slow <omega0 divisor> | transducer_low | "
+         "transducer_high | transducer_stuck | brake_gain <factor> | tick_overrun <cycles> | clear (repeatable)"},
     };
     return keys;
 }
 
+const char* fault_kind_name(FaultEvent::Kind k) {
+    switch (k) {
+        case FaultEvent::Kind::kSensorOpen: return "sensor_open";
+        case FaultEvent::Kind::kSensorStuck: return "sensor_stuck";
+        case FaultEvent::Kind::kSensorNoise: return "sensor_noise";
+        case FaultEvent::Kind::kSensorSpikes: return "sensor_spikes";
+        case FaultEvent::Kind::kMissingTeeth: return "missing_teeth";
+        case FaultEvent::Kind::kValveStuck: return "valve_stuck";
+        case FaultEvent::Kind::kValveSlow: return "valve_slow";
+        case FaultEvent::Kind::kTransducerLow: return "transducer_low";
+        case FaultEvent::Kind::kTransducerHigh: return "transducer_high";
+        case FaultEvent::Kind::kTransducerStuck: return "transducer_stuck";
+        case FaultEvent::Kind::kBrakeGain: return "brake_gain";
+        case FaultEvent::Kind::kTickOverrun: return "tick_overrun";
+        case FaultEvent::Kind::kClear: return "clear";
+    }
+    return "clear";
+}
+
 namespace {
+
+struct FaultClassInfo {
+    FaultEvent::Kind kind;
+    bool needs_level;
+    double lo, hi;   // level range
+};
+
+bool fault_class(const std::string& name, FaultClassInfo& out) {
+    static const FaultClassInfo table[] = {
+        {FaultEvent::Kind::kSensorOpen, false, 0, 0},      {FaultEvent::Kind::kSensorStuck, false, 0, 0},
+        {FaultEvent::Kind::kSensorNoise, true, 1e-7, 1e-2}, {FaultEvent::Kind::kSensorSpikes, true, 0.01, 1000},
+        {FaultEvent::Kind::kMissingTeeth, true, 0.01, 0.9}, {FaultEvent::Kind::kValveStuck, false, 0, 0},
+        {FaultEvent::Kind::kValveSlow, true, 1.0, 100},     {FaultEvent::Kind::kTransducerLow, false, 0, 0},
+        {FaultEvent::Kind::kTransducerHigh, false, 0, 0},   {FaultEvent::Kind::kTransducerStuck, false, 0, 0},
+        {FaultEvent::Kind::kBrakeGain, true, 0.1, 3.0},     {FaultEvent::Kind::kTickOverrun, true, 1, 4294967295.0},
+        {FaultEvent::Kind::kClear, false, 0, 0},
+    };
+    for (const FaultClassInfo& f : table) {
+        if (name == fault_kind_name(f.kind)) {
+            out = f;
+            return true;
+        }
+    }
+    return false;
+}
 
 struct Ctx {
     const std::string& path;
@@ -82,7 +137,8 @@ bool parse_scenario_text(const std::string& path, const std::string& text, Scena
         const bool known = std::any_of(keys.begin(), keys.end(), [&](const ScenarioKey& k) { return s.name == k.section; });
         if (!known) {
             return c.fail(s.line, "unknown section [" + s.name +
-                                      "]; expected one of [scenario] [maneuver] [aircraft] [runway] [brake]");
+                                      "]; expected one of [scenario] [maneuver] [aircraft] [runway] [brake] "
+                                      "[crew] [faults]");
         }
     }
     std::map<std::string, int> seen;
@@ -160,6 +216,67 @@ bool parse_scenario_text(const std::string& path, const std::string& text, Scena
             if (!number_in(c, e, 0.0, 100000.0, s.plant.thrust_N)) return false;
         } else if (id == "brake.gain_factor") {
             if (!number_in(c, e, 0.3, 2.0, s.plant.brake_gain_factor)) return false;
+        } else if (id == "crew.brake_enable") {
+            if (e.value != "true" && e.value != "false") {
+                return c.fail(e.line, "expected crew.brake_enable = true | false, got '" + e.value + "'");
+            }
+            s.crew.brake_enable = e.value == "true";
+        } else if (id == "crew.pedal_01") {
+            if (!number_in(c, e, 0.0, 1.0, s.crew.pedal_01)) return false;
+        } else if (id == "crew.touchdown_s") {
+            if (!number_in(c, e, 0.0, 10.0, s.crew.touchdown_s)) return false;
+        } else if (id == "crew.autobrake") {
+            static const char* const names[] = {"off", "lo", "med", "max", "rto"};
+            int sel = -1;
+            for (int k = 0; k < 5; ++k) {
+                if (e.value == names[k]) sel = k;
+            }
+            if (sel < 0) {
+                return c.fail(e.line, "expected crew.autobrake = off | lo | med | max | rto, got '" + e.value + "'");
+            }
+            s.crew.autobrake = sel;
+        } else if (id == "faults.inject") {
+            std::istringstream ss(e.value);
+            std::string when_s, wheel_s, class_s, level_s, extra;
+            ss >> when_s >> wheel_s >> class_s >> level_s >> extra;
+            const std::string form = "expected faults.inject = <t>s|<x>m <wheel|all> <class> [level], got '";
+            FaultEvent f;
+            f.line = e.line;
+            double when = 0.0;
+            if (when_s.size() < 2 || !to_number(when_s.substr(0, when_s.size() - 1), when) || when < 0.0 ||
+                when > 1.0e5 || (when_s.back() != 's' && when_s.back() != 'm')) {
+                return c.fail(e.line, form + e.value + "' (when: a number followed by s or m)");
+            }
+            (when_s.back() == 's' ? f.at_s : f.at_m) = when;
+            double wheel = 0.0;
+            if (wheel_s == "all") {
+                f.wheel = -1;
+            } else if (to_number(wheel_s, wheel) && wheel >= 0.0 && wheel < kMaxBrakedWheels &&
+                       wheel == std::floor(wheel)) {
+                f.wheel = static_cast<int>(wheel);
+            } else {
+                return c.fail(e.line, form + e.value + "' (wheel: 0.." + std::to_string(kMaxBrakedWheels - 1) +
+                                          " or all)");
+            }
+            FaultClassInfo info{};
+            if (!fault_class(class_s, info)) {
+                return c.fail(e.line, form + e.value + "' (unknown fault class '" + class_s + "', see bcu_sim --keys)");
+            }
+            f.kind = info.kind;
+            if (info.needs_level) {
+                if (!to_number(level_s, f.level) || f.level < info.lo || f.level > info.hi) {
+                    std::ostringstream m;
+                    m << "expected a level in [" << info.lo << ", " << info.hi << "] for fault class " << class_s
+                      << ", got '" << level_s << "'";
+                    return c.fail(e.line, m.str());
+                }
+            } else if (!level_s.empty()) {
+                return c.fail(e.line, "expected no level for fault class " + class_s + ", got '" + level_s + "'");
+            }
+            if (!extra.empty()) {
+                return c.fail(e.line, form + e.value + "' (unexpected '" + extra + "')");
+            }
+            s.faults.push_back(f);
         } else if (id == "runway.segment") {
             std::istringstream ss(e.value);
             std::string start_s;

@@ -10,6 +10,30 @@
 
 namespace sim {
 
+// One injected fault: from a time after the start or a distance after brake onset, on one wheel or all.
+struct FaultEvent {
+    enum class Kind {
+        kSensorOpen, kSensorStuck, kSensorNoise, kSensorSpikes, kMissingTeeth, kValveStuck, kValveSlow,
+        kTransducerLow, kTransducerHigh, kTransducerStuck, kBrakeGain, kTickOverrun, kClear
+    };
+    Kind kind = Kind::kClear;
+    double at_s = -1.0;        // trigger time [s] since the start of the run (< 0: not time-triggered)
+    double at_m = -1.0;        // trigger distance [m] since brake onset (< 0: not distance-triggered)
+    int wheel = -1;            // braked wheel index, -1 = every wheel
+    double level = 0.0;        // class-dependent level (see bcu_sim --keys)
+    int line = 0;              // scenario line, for reports
+};
+
+// Crew inputs after brake onset (before it every input is released).
+struct CrewInputs {
+    bool brake_enable = true;          // RTO / maximum-braking trigger discrete
+    double pedal_01 = 0.0;             // both pedals
+    int autobrake = 0;                 // hal::AutobrakeSelector value (0 off, 1 lo, 2 med, 3 max, 4 rto)
+    double touchdown_s = 0.0;          // weight on wheels from this time [s] (0 = on ground from the start)
+};
+
+const char* fault_kind_name(FaultEvent::Kind k);
+
 struct Scenario {
     std::string name;
     std::string description;
@@ -19,6 +43,8 @@ struct Scenario {
     double brake_onset_s = 0.5;       // free roll before braking: eq. 46 needs the free-rolling deceleration
     double max_time_s = 180.0;        // safety stop of the simulation
     double gross_weight_bus_kg = 0.0; // gross weight on the bus the BCU reads (0 = use plant mass)
+    CrewInputs crew;
+    std::vector<FaultEvent> faults;   // in file order
 };
 
 struct ScenarioKey {
