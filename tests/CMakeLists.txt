@@ -7,6 +7,7 @@ add_executable(firmware_tests
   firmware/test_slip_control.cpp
   firmware/test_speed_estimator.cpp
   firmware/test_bcu_core.cpp
+  supervisor/test_supervisor.cpp
 )
 target_link_libraries(firmware_tests PRIVATE bcu_firmware GTest::gtest_main)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS firmware)
@@ -23,3 +24,9 @@ gtest_discover_tests(sim_tests PROPERTIES LABELS sim)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plant/CMakeLists.txt)
   add_subdirectory(plant)
 endif()
+
+# Fuzz entry point (R-01, R-02). Without libFuzzer: a fixed pseudo-random budget as a CTest entry.
+add_executable(fuzz_bcu_core_replay fuzz/fuzz_bcu_core.cpp fuzz/fuzz_replay_main.cpp)
+target_link_libraries(fuzz_bcu_core_replay PRIVATE bcu_firmware)
+add_test(NAME fuzz.bcu_core_fixed_budget COMMAND fuzz_bcu_core_replay 300 1)
+set_tests_properties(fuzz.bcu_core_fixed_budget PROPERTIES LABELS fuzz TIMEOUT 300)

@@ -42,8 +42,6 @@ Real ReferenceGuard::update(const Real v_est_mps, const Real fastest_valid_mps, 
         } else {
             v = max_of(v_est, prev - (decel_max_mps2_ * tick_s_));
         }
-        // During braking the aircraft does not accelerate faster than a wheel can show it.
-        v = min_of(v, max_of(prev, fastest));
     }
     v = clamp(max_of(v, fastest), 0.0f, kSpeedMax_mps);
     if (braking && !holding_) {

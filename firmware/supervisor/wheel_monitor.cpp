@@ -12,6 +12,7 @@ constexpr Real kOmegaRateMax_rad_s2 = 3000.0f;
 constexpr Real kOmegaRiseMax_rad_s2 = 1700.0f;
 constexpr Real kOmegaMonitorMin_rad_s = 10.0f;  // below ~5.5 m/s the tooth estimate is too coarse to judge
 constexpr uint8_t kWarmupTicks = 3U;            // ticks after the first edge before the rate checks run
+constexpr uint8_t kSettleTicks = 30U;           // 0.21 s above the monitor speed (touchdown spin-up is over)
 constexpr uint8_t kStuckTicks = 3U;             // capture time moving, count frozen: 21 ms
 constexpr uint8_t kDropTicks = 3U;              // implausible drop held: 21 ms
 constexpr uint8_t kRejectRunMax = 4U;           // consecutive rejected samples before re-synchronising
@@ -19,10 +20,10 @@ constexpr Real kOverspeedRatio = 1.15f;         // a wheel cannot turn faster th
 constexpr Real kOverspeedMargin_mps = 2.0f;
 constexpr Real kSpikeScoreLatch = 2.0f;         // 2 rejected samples ...
 constexpr Real kSpikeDecay_1_s = 1.0f;          // ... within about one second
-constexpr Real kErraticTau_s = 0.05f;
-constexpr Real kErraticAbs_rad_s = 2.0f;        // threshold on the filtered |second difference|
-constexpr Real kErraticRel = 0.02f;             // ... plus 2 % of the speed
-constexpr uint8_t kErraticTicks = 3U;
+constexpr Real kErraticTau_s = 0.1f;
+constexpr Real kErraticAbs_rad_s = 3.0f;        // threshold on the filtered |second difference|
+constexpr Real kErraticRel = 0.03f;             // ... plus 3 % of the speed
+constexpr uint8_t kErraticTicks = 5U;
 constexpr Real kRangeLow_Pa = -1.0e6f;          // transducer range window
 constexpr Real kRangeHighRatio = 1.2f;          // x p_max (a failed-high transducer reads full scale, 25 MPa)
 constexpr uint8_t kRangeTicks = 2U;             // 14 ms
@@ -51,6 +52,7 @@ void WheelMonitor::reset() {
     prev_count_ = 0U;
     prev_edge_us_ = 0U;
     warmup_ = 0U;
+    settle_ticks_ = 0U;
     stuck_ticks_ = 0U;
     drop_ticks_ = 0U;
     reject_run_ = 0U;
@@ -96,12 +98,17 @@ void WheelMonitor::check_speed(const WheelSample& s, WheelCheck& out) {
 
     const Real step_max = kOmegaRateMax_rad_s2 * c_.tick_s;
     const Real v_ref_rad_s = clamp(finite_or(s.v_ref_mps, 0.0f), 0.0f, 150.0f) / clamp(s.radius_m, 0.1f, 2.0f);
-    const bool watch = omega_valid_ >= kOmegaMonitorMin_rad_s;
+    // Rate and erratic checks run once the wheel has turned steadily above the monitor speed for 0.21 s, so a
+    // touchdown spin-up (and the tooth estimator's lag through it) is not taken for a sensor fault.
+    settle_ticks_ = (omega_valid_ >= kOmegaMonitorMin_rad_s)
+                        ? static_cast<uint8_t>(min_of(static_cast<Real>(settle_ticks_ + 1U), 200.0f))
+                        : 0U;
+    const bool watch = settle_ticks_ >= kSettleTicks;
     // Implausible drop (open circuit, connector): the reading falls faster than any wheel can and stays down.
     const bool drop = watch && ((omega_valid_ - raw) > step_max);
     // Implausible rise or over-speed (spurious edges): the sample is rejected, the previous one held.
     const bool rise = watch && ((raw - omega_valid_) > (kOmegaRiseMax_rad_s2 * c_.tick_s));
-    const bool over = (v_ref_rad_s > kOmegaMonitorMin_rad_s) &&
+    const bool over = watch && (v_ref_rad_s > kOmegaMonitorMin_rad_s) &&
                       (raw > ((kOverspeedRatio * v_ref_rad_s) + (kOverspeedMargin_mps / s.radius_m)));
     drop_ticks_ = drop ? static_cast<uint8_t>(drop_ticks_ + 1U) : 0U;
     if (drop_ticks_ >= kDropTicks) {
@@ -160,7 +167,8 @@ Real WheelMonitor::check_pressure(const Real p_raw_Pa) {
         frozen_ticks_ = 1U;
         p_model_at_freeze_Pa_ = p_model_Pa_;
     }
-    if ((frozen_ticks_ >= kFrozenTicks) && (abs_of(p_model_Pa_ - p_model_at_freeze_Pa_) > kFrozenModelMove_Pa)) {
+    if ((frozen_ticks_ >= kFrozenTicks) && (abs_of(p_model_Pa_ - p_model_at_freeze_Pa_) > kFrozenModelMove_Pa) &&
+        (abs_of(p_model_Pa_ - p) > kFrozenModelMove_Pa)) {
         faults_ |= fault::kTransducer;
     }
     p_last_good_Pa_ = p;

@@ -63,6 +63,7 @@ private:
     uint32_t prev_count_{0U};
     uint32_t prev_edge_us_{0U};
     uint8_t warmup_{0U};
+    uint8_t settle_ticks_{0U};
     uint8_t stuck_ticks_{0U};
     uint8_t drop_ticks_{0U};
     uint8_t reject_run_{0U};
