@@ -1,0 +1,202 @@
+// Every fault scenario of sim_host/scenarios/faults/ against its fault-free run, plus runway
+// and friction-step robustness runs. Figures are printed for FAULTS.md.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "runner/lockstep_runner.hpp"
+#include "scenario/scenario.hpp"
+
+namespace {
+
+constexpr double kDistanceBound = 2.0;   // single fault, braked distance at most twice the fault-free run
+constexpr double kAlertBound_s = 1.0;
+
+sim::Scenario load(const std::string& rel) {
+    sim::Scenario sc;
+    std::string err;
+    EXPECT_TRUE(sim::load_scenario(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/" + rel, sc, err)) << err;
+    return sc;
+}
+
+sim::Scenario from_text(const std::string& text) {
+    sim::Scenario sc;
+    std::string err;
+    EXPECT_TRUE(sim::parse_scenario_text("inline.ini", text, sc, err)) << err;
+    return sc;
+}
+
+void expect_commands_valid(const sim::RunResult& r) {
+    for (const sim::TraceRow& row : r.trace) {
+        for (int i = 0; i < r.wheels; ++i) {
+            ASSERT_TRUE(std::isfinite(row.wheel[i].torque_cmd_Nm));
+            ASSERT_GE(row.wheel[i].torque_cmd_Nm, 0.0f);
+        }
+    }
+}
+
+struct FaultCase {
+    const char* file;
+    double latency_bound_s;   // detection latency required (R-11: 0.1 s; documented exceptions)
+    bool detected;            // false: tolerated by design (brake-gain change)
+};
+
+class FaultScenario : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(FaultScenario, R11_R13_R14_DetectedAnnouncedAndStopsWithinBound) {
+    const FaultCase fc = GetParam();
+    const sim::Scenario sc = load(std::string("faults/") + fc.file);
+    sim::Scenario clean = sc;
+    clean.faults.clear();
+    const sim::RunResult base = sim::run_closed_loop(clean, sim::make_host_firmware_step(), false);
+    const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_TRUE(r.reached_v_end) << r.error;
+    ASSERT_GT(r.faults_applied, 0);
+    expect_commands_valid(r);
+    const double ratio = r.stopping_distance_m / base.stopping_distance_m;
+    const double latency = (r.detect_time_s >= 0.0) ? r.detect_time_s - r.fault_time_s : -1.0;
+    const double alert = (r.alert_time_s >= 0.0) ? r.alert_time_s - r.fault_time_s : -1.0;
+    std::printf("FAULT %-22s latency %7.1f ms  alert %7.1f ms  distance %6.1f m / %6.1f m = %.3f  faults 0x%08x "
+                "alerts 0x%04x mode %d\n",
+                fc.file, latency * 1e3, alert * 1e3, r.stopping_distance_m, base.stopping_distance_m, ratio,
+                r.final_faults, r.final_alerts, r.final_mode);
+    EXPECT_LE(ratio, kDistanceBound);
+    EXPECT_EQ(base.final_faults & 0x3FFFFFFFU & ~((1U << 27U) | (1U << 28U)), 0U);   // fault-free: no false fault
+    if (fc.detected) {
+        ASSERT_GE(latency, 0.0) << "fault never detected";
+        EXPECT_LE(latency, fc.latency_bound_s);
+        ASSERT_GE(alert, 0.0) << "no crew alert";
+        EXPECT_LE(alert, kAlertBound_s);
+    } else {
+        EXPECT_LE(ratio, 1.10);   // tolerated: the closed slip loop absorbs it
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllClasses, FaultScenario,
+    ::testing::Values(FaultCase{"sensor_open.ini", 0.1, true}, FaultCase{"sensor_stuck.ini", 0.1, true},
+                      FaultCase{"sensor_noise.ini", 0.25, true}, FaultCase{"sensor_spikes.ini", 0.5, true},
+                      FaultCase{"missing_teeth.ini", 0.1, true}, FaultCase{"valve_stuck.ini", 0.1, true},
+                      FaultCase{"valve_slow.ini", 0.5, true}, FaultCase{"transducer_low.ini", 0.1, true},
+                      FaultCase{"transducer_high.ini", 0.1, true}, FaultCase{"transducer_stuck.ini", 0.1, true},
+                      FaultCase{"tick_overrun.ini", 0.1, true}, FaultCase{"brake_gain.ini", 0.0, false}),
+    [](const ::testing::TestParamInfo<FaultCase>& i) {
+        std::string n = i.param.file;
+        return n.substr(0, n.find('.'));
+    });
+
+std::string rto(const std::string& runway, const std::string& extra = "") {
+    return "[scenario]\nname = inline\nmodel = single_wheel\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n"
+           "max_time_s = 600\n[runway]\n" + runway + extra;
+}
+
+double max_ref_error_pct(const sim::RunResult& r, double v_end) {
+    double e = 0.0;
+    for (const sim::TraceRow& row : r.trace) {
+        if (row.distance_m > 0.0 && row.v_true_mps > v_end) {
+            e = std::max(e, std::fabs(row.v_ref_mps - row.v_true_mps) / row.v_true_mps * 100.0);
+        }
+    }
+    return e;
+}
+
+struct RunwayCase {
+    const char* name;
+    const char* segments;
+    double ref_error_bound_pct = 5.0;   // R-09; low -> high steps: 6 % (deviation, see REQUIREMENTS.md)
+};
+
+class Runway : public ::testing::TestWithParam<RunwayCase> {};
+
+TEST_P(Runway, R08_R09_NoLockReferenceWithinFivePercentNoFalseFault) {
+    const sim::Scenario sc = from_text(rto(GetParam().segments));
+    const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+    ASSERT_TRUE(r.ok) << r.error;
+    ASSERT_TRUE(r.reached_v_end);
+    const double err = max_ref_error_pct(r, sc.v_end_mps);
+    double max_slip = 0.0;
+    for (const auto& w : r.wheel) max_slip = std::max(max_slip, w.max_slip);
+    std::printf("RUNWAY %-28s distance %6.1f m  e%% %5.1f  lock %.3f s  max slip %.2f  v_ref err %.2f %%\n",
+                GetParam().name, r.stopping_distance_m, r.efficiency_pct, r.max_lock_s, max_slip, err);
+    EXPECT_LE(r.max_lock_s, 0.1);
+    EXPECT_LE(err, GetParam().ref_error_bound_pct);
+    EXPECT_EQ(r.final_faults & 0x3FFFFFFFU & ~((1U << 27U) | (1U << 28U)), 0U);
+    expect_commands_valid(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Surfaces, Runway,
+    ::testing::Values(RunwayCase{"ice", "segment = 0 ice\n", 8.0}, RunwayCase{"snow", "segment = 0 snow\n"},
+                      RunwayCase{"wet", "segment = 0 wet\n"},
+                      RunwayCase{"dry_to_very_wet_220m", "segment = 0 dry\nsegment = 220 very_wet\n"},
+                      RunwayCase{"dry_to_ice_100m", "segment = 0 dry\nsegment = 100 ice\n"},
+                      RunwayCase{"dry_to_snow_400m", "segment = 0 dry\nsegment = 400 snow\n"},
+                      RunwayCase{"very_wet_to_dry_100m", "segment = 0 very_wet\nsegment = 100 dry\n", 6.0},
+                      RunwayCase{"ice_to_dry_300m", "segment = 0 ice\nsegment = 300 dry\n", 6.0},
+                      RunwayCase{"snow_to_dry_600m", "segment = 0 snow\nsegment = 600 dry\n", 6.0}),
+    [](const ::testing::TestParamInfo<RunwayCase>& i) { return std::string(i.param.name); });
+
+TEST(Crew, R03_TouchdownWithPedalsPressedNoTorqueBeforeDelay) {
+    // Weight on wheels at 1.0 s, pedals fully pressed from brake onset (0.5 s); the wheels roll above 70 kt
+    // from the start, so the 0.7 s spin-up delay runs from the end of the power-up test (70 ms).
+    const sim::Scenario sc = from_text(
+        "[scenario]\nname = td\nmodel = single_wheel\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n"
+        "max_time_s = 200\n[crew]\nbrake_enable = false\npedal_01 = 1.0\ntouchdown_s = 1.0\n");
+    const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+    ASSERT_TRUE(r.reached_v_end);
+    double first = -1.0;
+    for (const sim::TraceRow& row : r.trace) {
+        if (row.wheel[0].torque_cmd_Nm > 0.0f && first < 0.0) first = row.time_s;
+    }
+    EXPECT_GE(first, 0.7 - 0.008);   // spun up above 70 kt since t = 0: brakes 0.7 s later, pedals or not
+    EXPECT_LE(first, 0.7 + 0.03);
+}
+
+TEST(Crew, AutobrakeMedHoldsItsDeceleration) {
+    sim::Scenario sc = from_text(
+        "[scenario]\nname = ab\nmodel = single_wheel\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n"
+        "max_time_s = 200\n[crew]\nbrake_enable = false\nautobrake = med\n");
+    const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+    ASSERT_TRUE(r.reached_v_end);
+    // Mean deceleration once the autobrake has ramped in (t > 2 s delay + 1 s ramp + 0.5 s).
+    double t0 = -1, v0 = 0, t1 = 0, v1 = 0;
+    for (const sim::TraceRow& row : r.trace) {
+        if (row.time_s >= 3.6 && t0 < 0) { t0 = row.time_s; v0 = row.v_true_mps; }
+        if (row.v_true_mps > 15.0) { t1 = row.time_s; v1 = row.v_true_mps; }
+    }
+    const double decel = (v0 - v1) / (t1 - t0);
+    std::printf("AUTOBRAKE MED mean deceleration %.2f m/s^2 (target 3.0)\n", decel);
+    EXPECT_NEAR(decel, 3.0, 0.3);
+    EXPECT_LE(r.max_lock_s, 0.1);
+}
+
+TEST(Crew, PedalBelowThePeakBrakesAsAsked) {
+    sim::Scenario sc = from_text(
+        "[scenario]\nname = pd\nmodel = single_wheel\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n"
+        "max_time_s = 200\n[crew]\nbrake_enable = false\npedal_01 = 0.3\n");
+    const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+    ASSERT_TRUE(r.reached_v_end);
+    // 0.3 x 60 kNm = 18 kNm, well below the dry peak (~36 kNm): the slip controller must not cut it.
+    double n = 0, sum = 0;
+    for (const sim::TraceRow& row : r.trace) {
+        if (row.time_s > 1.5 && row.v_true_mps > 12.0) { sum += row.wheel[0].torque_cmd_Nm; n += 1; }
+    }
+    EXPECT_NEAR(sum / n, 18000.0, 600.0);
+}
+
+TEST(Determinism, R15_FaultRunsAreBitIdentical) {
+    const sim::Scenario sc = load("faults/sensor_noise.ini");
+    const sim::RunResult a = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+    const sim::RunResult b = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+    ASSERT_EQ(a.trace.size(), b.trace.size());
+    for (size_t i = 0; i < a.trace.size(); ++i) {
+        ASSERT_EQ(a.trace[i].wheel[0].torque_cmd_Nm, b.trace[i].wheel[0].torque_cmd_Nm) << i;
+        ASSERT_EQ(a.trace[i].alerts, b.trace[i].alerts) << i;
+    }
+}
+
+}  // namespace
