@@ -7,6 +7,7 @@ set(BCU_PLATFORM "host" CACHE STRING "HAL backend: host or cortex-m")
 option(BCU_BUILD_TESTS "Build the GoogleTest suite (host only)" ON)
 option(BCU_SANITIZE "Build with ASan and UBSan (host only)" OFF)
 option(BCU_FUZZ "Build the libFuzzer harness tests/fuzz (needs clang; see tools/fuzz.sh)" OFF)
+option(BCU_COVERAGE "Build with --coverage for branch coverage (host only, tools/coverage.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,6 +19,13 @@ if(BCU_SANITIZE)
   add_link_options(-fsanitize=address,undefined,float-divide-by-zero)
 endif()
 
+if(BCU_COVERAGE)
+  add_compile_options(--coverage -fno-inline)
+  add_link_options(--coverage)
+endif()
+
+# Tests on every platform: host unit/PIL tests, and the image gates + QEMU smoke tests of a cross build.
+enable_testing()
 add_subdirectory(firmware)
 add_subdirectory(hal)
 

@@ -17,6 +17,7 @@ add_executable(sim_tests
   sim/test_metrics.cpp
   sim/test_closed_loop.cpp
   faults/test_fault_scenarios.cpp
+  sim/test_aircraft_rto.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim_core GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -31,3 +32,5 @@ add_executable(fuzz_bcu_core_replay fuzz/fuzz_bcu_core.cpp fuzz/fuzz_replay_main
 target_link_libraries(fuzz_bcu_core_replay PRIVATE bcu_firmware)
 add_test(NAME fuzz.bcu_core_fixed_budget COMMAND fuzz_bcu_core_replay 300 1)
 set_tests_properties(fuzz.bcu_core_fixed_budget PROPERTIES LABELS fuzz TIMEOUT 300)
+# Link codec and processor-in-the-loop tests (label pil).
+add_subdirectory(pil)

@@ -38,11 +38,19 @@ struct BcuParams {
     // --- NDI release (eqs. 37, 39) ---
     Real ndi_gamma_Nm_per_m;          // Gamma of K(v) = Gamma v [Nm / (m/s) / s]; see control/DESIGN.md
     Real ndi_transition_tau_s;        // time constant of the eq. 39 transition operator T(u(t_k), Psi_hat)
+    Real ndi_dump_slip;               // past this slip the NDI dumps the brake (control/ndi_release.hpp)
     // --- Switching (section 3.3) ---
-    Real hysteresis_slip;             // 0.03: h_lambda (paper)
-    // --- Setpoint ---
-    Real slip_setpoint;               // configured slip setpoint lambda_c
-    Real setpoint_ramp_s;             // setpoint ramp from 0 at brake onset (prototype finding 1)
+    Real hysteresis_slip;             // 0.03: h_lambda (paper), the value at large setpoints
+    Real hysteresis_ratio;            // h_lambda = min(hysteresis_slip, ratio * lambda_c)
+    // --- Setpoint (supervisor/slip_setpoint.hpp: creep and back off) ---
+    Real slip_setpoint;               // initial slip setpoint lambda_c0
+    Real setpoint_tau_s;              // time constant of the setpoint approach at brake onset (finding 1)
+    Real setpoint_creep_per_s;        // creep rate towards the peak while the PI holds the wheel
+    Real setpoint_backoff;            // lambda_c multiplied by this at each skid
+    Real setpoint_min;                // floor (ice peak ~0.015)
+    Real setpoint_max;                // ceiling (dry peak ~0.10 plus margin)
+    Real setpoint_ceiling_ratio;      // after a skid at lambda_s the creep stops at ratio * lambda_s ...
+    Real setpoint_ceiling_relax_per_s;// ... and that ceiling relaxes upward at this rate
     Real antiskid_cutout_mps;         // 10: below this, open-loop pedal braking (paper section 5.2; REQUIREMENTS.md R-06)
     // --- Supervisor: modes, autobrake, protections, monitors (supervisor/REQUIREMENTS.md) ---
     Real touchdown_spinup_mps;        // 36.0: 70 kt spin-up of the touchdown protection (737NG, data sheet 4)
@@ -56,7 +64,7 @@ struct BcuParams {
     Real alternate_pressure_max_Pa;   // 7.0e6: ~1000 psi pressure limit of pilot-metered reversion (A320 alternate)
     Real locked_wheel_ratio;          // 0.3: slower wheel of a pair below 30 % of its partner is released (737NG)
     Real locked_wheel_min_mps;        // 12.86: 25 kt, locked-wheel protection inactive below (737NG)
-    Real ref_decel_max_mps2;          // 6.0: reference speed never falls faster (dry peak ~4.5 m/s^2 + margin) [est]
+    Real ref_decel_max_mps2;          // 10.0: reference never falls faster (~1 g; plant reaches 6.4 m/s^2 at low speed) [est]
     Real ref_hold_decel_mps2;         // 1.7: reference deceleration during a collective skid (A320 figure)
     Real fade_rate_Nm_s;              // 60000: torque slew when a wheel reverts to metered braking (no step)
     uint32_t tick_budget_cycles;      // 1176000: 7 ms at 168 MHz; last_tick_cycles above it is an overrun

@@ -2,6 +2,15 @@
 
 namespace bcu {
 
+namespace {
+// Grip moments are trusted for the speed estimate only below this slip (a wheel past it is skidding toward lock),
+// and the trusted value is filtered over 50 ms (a few tooth-quantisation periods of J d omega / dt).
+constexpr Real kSkidSlip = 0.3f;
+constexpr Real kGripTrustTau_s = 0.05f;
+// Below this grip moment a wheel counts as free rolling (~4 % of a dry peak grip moment: slip < ~0.3 %).
+constexpr Real kFreeGrip_Nm = 1500.0f;
+}  // namespace
+
 bool BcuCore::configure(const BcuParams& p) {
     const bool ok = params_valid(p);
     p_ = ok ? p : default_params();
@@ -14,31 +23,55 @@ bool BcuCore::configure(const BcuParams& p) {
     pi.configure(p_.pi_alpha_1_s, p_.gamma0_Nm, p_.gamma1_Nm, p_.wheel_inertia_kgm2, p_.rolling_radius_m,
                  torque_max_Nm_, p_.tick_s);
     NdiRelease ndi{};
-    ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, torque_max_Nm_, p_.tick_s);
+    ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, p_.ndi_dump_slip, torque_max_Nm_, p_.tick_s);
+    const SlipSetpointConfig sp{p_.slip_setpoint,      p_.setpoint_tau_s,         p_.setpoint_creep_per_s,
+                                p_.setpoint_backoff,   p_.setpoint_min,           p_.setpoint_max,
+                                p_.hysteresis_slip,    p_.hysteresis_ratio,       p_.setpoint_ceiling_ratio,
+                                p_.setpoint_ceiling_relax_per_s};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         WheelChannel& w = wheel_[i];
         w.speedometer.configure(p_.teeth_per_rev, p_.wheel_speed_max_rad_s);
         w.observer.configure(p_.eso_l1_1_s, p_.eso_l2_over_j_1_s2, p_.wheel_inertia_kgm2, p_.tick_s);
-        w.control.configure(pi, ndi, p_.hysteresis_slip);
+        w.momentum.configure(p_.wheel_inertia_kgm2, p_.tick_s, 2.0f * torque_max_Nm_, kGripTrustTau_s);
+        w.control.configure(pi, ndi);
+        w.setpoint.configure(sp, p_.tick_s);
+        w.skid_pending = false;
         w.torque_cmd_Nm = 0.0f;
+        w.torque_applied_Nm = 0.0f;
         w.slip_hat = 0.0f;
+        w.lambda_c = 0.0f;
         w.omega_rad_s = 0.0f;
         w.law = ActiveLaw::kOff;
         w.mode = WheelMode::kOff;
     }
     speed_.configure(p_.tick_s, p_.rolling_radius_m, p_.kd_window_s, p_.speed_est_min_mps);
-    setpoint_.configure(p_.slip_setpoint, p_.setpoint_ramp_s, p_.tick_s);
     // An invalid table fails the power-up test (the defaults then run in the degraded mode).
     supervisor_.configure(p_, ok, torque_max_Nm_);
     return ok;
 }
 
+Real BcuCore::free_wheel_speed_mps() const {
+    // A wheel whose momentum balance shows (almost) no grip moment, not skidding, rolls at the aircraft speed.
+    Real fastest_free_rad_s = -1.0f;
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        const WheelChannel& w = wheel_[i];
+        const bool free = (abs_of(w.momentum.trusted_psi_Nm()) < kFreeGrip_Nm) &&
+                          (w.torque_applied_Nm < kFreeGrip_Nm) && (w.slip_hat < kSkidSlip) &&
+                          (w.omega_rad_s > 0.0f) && supervisor_.wheel_antiskid_ok(i);
+        if (free) {
+            fastest_free_rad_s = max_of(fastest_free_rad_s, w.omega_rad_s);
+        }
+    }
+    return (fastest_free_rad_s > 0.0f) ? (fastest_free_rad_s * p_.rolling_radius_m) : -1.0f;
+}
+
 void BcuCore::start_braking() {
     braking_ = true;
     speed_.start_braking();
-    setpoint_.start();
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         wheel_[i].control.engage(0.0f);
+        wheel_[i].setpoint.start();
+        wheel_[i].skid_pending = false;
     }
 }
 
@@ -52,7 +85,7 @@ void BcuCore::estimate_speed(const bool brake_request, const Real sum_psi_Nm, co
         // no transition
     }
     if (braking_) {
-        speed_.update_braking(sum_psi_Nm, mass_kg_, fastest_mps);
+        speed_.update_braking(sum_psi_Nm, mass_kg_, fastest_mps, free_wheel_speed_mps());
     } else {
         speed_.update_free_rolling(fastest_mps);
     }
@@ -62,18 +95,24 @@ void BcuCore::estimate_speed(const bool brake_request, const Real sum_psi_Nm, co
     }
 }
 
-void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v_ref_mps, const Real lambda_c) {
+void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v_ref_mps) {
     WheelChannel& w = wheel_[i];
     const WheelMode previous = w.mode;
     w.mode = plan.mode;
+    w.lambda_c = 0.0f;
     switch (plan.mode) {
         case WheelMode::kAntiskid: {
             if (previous != WheelMode::kAntiskid) {
                 w.control.engage(w.torque_cmd_Nm);   // bumpless hand-over from the torque commanded now
+                w.skid_pending = false;
             }
-            const SlipControlInput ci{lambda_c, w.slip_hat, v_ref_mps, w.observer.psi_hat_Nm(), plan.demand_Nm};
+            w.lambda_c = w.setpoint.update(w.skid_pending);
+            const SlipControlInput ci{w.lambda_c, w.slip_hat, v_ref_mps, w.observer.psi_hat_Nm(), plan.demand_Nm,
+                                      w.setpoint.hysteresis()};
+            const ActiveLaw before = w.control.law();
             w.torque_cmd_Nm = w.control.update(ci);
             w.law = w.control.law();
+            w.skid_pending = (before == ActiveLaw::kPiLaw) && (w.law == ActiveLaw::kNdiLaw);
             break;
         }
         case WheelMode::kOpenLoop:
@@ -125,13 +164,15 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
                            wi.pressure_Pa, 0.0f, p_.rolling_radius_m});
         w.omega_rad_s = c.omega_rad_s;
         const Real torque_Nm = c.pressure_Pa * p_.brake_gain_Nm_per_Pa;
+        w.torque_applied_Nm = torque_Nm;
         w.observer.update(torque_Nm, c.omega_rad_s);
         if (!is_finite(w.observer.psi_hat_Nm()) || !is_finite(w.observer.omega_hat_rad_s())) {
             w.observer.reset(c.omega_rad_s, 0.0f);
             supervisor_.report_non_finite();
         }
+        const Real psi_Nm = w.momentum.update(torque_Nm, c.omega_rad_s, w.slip_hat >= kSkidSlip);
         // A wheel whose antiskid is inoperative has no trusted speed: its brake torque stands in for its grip.
-        sum_psi_Nm += supervisor_.wheel_antiskid_ok(i) ? w.observer.psi_hat_Nm() : torque_Nm;
+        sum_psi_Nm += supervisor_.wheel_antiskid_ok(i) ? psi_Nm : torque_Nm;
     }
 
     const bool brake_request = supervisor_.update_modes(in, n_wheels_, mass_kg_, wheel_[0].observer.phi());
@@ -143,17 +184,15 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     }
     WheelPlan plan[kMaxWheels]{};
     const Real v_ref = supervisor_.plan_wheels(speed_.speed_mps(), state, plan);
-    const Real lambda_c = braking_ ? setpoint_.update() : 0.0f;
 
     // Control per wheel.
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         w.slip_hat = slip_estimate(w.omega_rad_s * p_.rolling_radius_m, v_ref, p_.speed_est_min_mps);   // eq. 45
-        control_wheel(i, plan[i], v_ref, lambda_c);
+        control_wheel(i, plan[i], v_ref);
     }
     write_output(out);
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        out.wheel[i].slip_setpoint = ((i < n_wheels_) && braking_) ? lambda_c : 0.0f;
         supervisor_.command_written(i, out.valve_cmd_Pa[i]);
     }
     supervisor_.report(out);
@@ -171,7 +210,7 @@ void BcuCore::write_output(BcuOutput& out) const {
         d.omega_hat_rad_s = used ? w.observer.omega_hat_rad_s() : 0.0f;
         d.psi_hat_Nm = used ? w.observer.psi_hat_Nm() : 0.0f;
         d.slip_hat = used ? w.slip_hat : 0.0f;
-        d.slip_setpoint = 0.0f;
+        d.slip_setpoint = used ? w.lambda_c : 0.0f;
         d.torque_cmd_Nm = torque;
         d.law = used ? w.law : ActiveLaw::kOff;
         d.mode = used ? static_cast<uint8_t>(w.mode) : 0U;

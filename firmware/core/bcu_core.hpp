@@ -11,6 +11,7 @@
 #include "control/law_switch.hpp"
 #include "core/bcu_io.hpp"
 #include "estimation/aircraft_speed_estimator.hpp"
+#include "estimation/grip_momentum.hpp"
 #include "estimation/grip_observer.hpp"
 #include "sensing/wheel_speed_estimator.hpp"
 #include "supervisor/slip_setpoint.hpp"
@@ -21,10 +22,15 @@ namespace bcu {
 struct WheelChannel {
     WheelSpeedEstimator speedometer;
     GripObserver observer;
+    GripMomentum momentum;
     LawSwitch control;
+    SlipSetpoint setpoint;
+    bool skid_pending;        // the switch entered NDI on the previous tick
     Real torque_cmd_Nm;
+    Real torque_applied_Nm;   // measured pressure x nominal brake gain
     Real slip_hat;
-    Real omega_rad_s;      // validated by the supervisor's input monitor
+    Real lambda_c;
+    Real omega_rad_s;         // validated by the supervisor's input monitor
     ActiveLaw law;
     WheelMode mode;
 };
@@ -39,14 +45,14 @@ public:
 
 private:
     void start_braking();
+    Real free_wheel_speed_mps() const;
     void estimate_speed(bool brake_request, Real sum_psi_Nm, Real fastest_mps);
-    void control_wheel(uint8_t i, const WheelPlan& plan, Real v_ref_mps, Real lambda_c);
+    void control_wheel(uint8_t i, const WheelPlan& plan, Real v_ref_mps);
     void write_output(BcuOutput& out) const;
 
     BcuParams p_{};
     WheelChannel wheel_[kMaxWheels]{};
     AircraftSpeedEstimator speed_{};
-    SlipSetpoint setpoint_{};
     Supervisor supervisor_{};
     uint8_t n_wheels_{0U};
     bool braking_{false};

@@ -7,7 +7,7 @@ constexpr Real kSpeedMax_mps = 150.0f;
 constexpr Real kTrustedTau_s = 0.3f;           // filter of the trusted deceleration
 constexpr Real kHoldDecelMin_mps2 = 0.3f;      // a rolling aircraft always decelerates at least by its drag
 constexpr Real kLockedReapplyRatio = 0.6f;     // locked-wheel release ends above 60 % of the partner
-constexpr uint8_t kSpindownTicks = 2U;         // 14 ms deep slip before the spin-down release
+constexpr uint8_t kSpindownTicks = 3U;         // 21 ms deep slip before the spin-down release
 constexpr Real kSpinUpProgress_rad_s = 5.0f;   // a released wheel that gained this much is spinning up
 }  // namespace
 

@@ -15,7 +15,7 @@ constexpr Real kDecelKp = 1.0f;
 constexpr Real kDecelKi_1_s = 1.0f;
 constexpr Real kDecelFilter_s = 0.1f;
 constexpr Real kRecovery_s = 0.5f;
-constexpr Real kSpindownSlip = 0.5f;
+constexpr Real kSpindownSlip = 0.8f;   // backstop far beyond the NDI region (slip > lambda_c + h)
 constexpr Real kSpinupSlip = 0.2f;
 
 Real pedal_checked(const Real x, bool& invalid) {
@@ -162,8 +162,9 @@ bool Supervisor::update_modes(const BcuInput& in, const uint8_t wheels, const Re
 Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWheels], WheelPlan plan[kMaxWheels]) {
     const BrakeMode mode = modes_.mode();
     const Real r = p_.rolling_radius_m;
-    const Real v_prev = max_of(guard_.speed_mps(), p_.speed_est_min_mps);
-    // Collective skid: every valid braked wheel deep in slip against the previous reference.
+    // Collective skid: every valid braked wheel deep in slip against the estimator's own speed (not the guarded
+    // reference, which the hold itself would keep high: no feedback from the guard into its trigger).
+    const Real v_prev = max_of(finite_or(v_est_mps, 0.0f), p_.speed_est_min_mps);
     uint8_t valid = 0U;
     uint8_t deep = 0U;
     for (uint8_t i = 0U; i < wheels_; ++i) {

@@ -69,7 +69,10 @@ struct RunResult {
 // Nominal last_tick_cycles reported to the firmware when no overrun is injected (0 = not measured).
 constexpr uint32_t kNominalTickCycles = 0U;
 
-// Host firmware in this process, through the host HAL backend.
+class FirmwareLink;
+// A FirmwareStep driving a firmware link (host or PIL); the link must outlive the step.
+FirmwareStep link_firmware_step(FirmwareLink& link);
+// Host firmware in this process, through the host HAL backend (a host link owned by the step).
 FirmwareStep make_host_firmware_step();
 
 RunResult run_closed_loop(const Scenario& sc, const FirmwareStep& firmware, bool keep_trace);

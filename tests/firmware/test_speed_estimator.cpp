@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "estimation/aircraft_speed_estimator.hpp"
+#include "estimation/grip_momentum.hpp"
 
 namespace {
 
@@ -31,11 +32,22 @@ TEST(AircraftSpeedEstimator, IntegratesEquation43FromV0) {
     }
     e.start_braking();
     EXPECT_FLOAT_EQ(e.speed_mps(), 70.0f);
-    // Four wheels at 36 kNm each on 64.5 t: decel = 4 * 36e3 / (0.55 * 64500) = 4.06 m/s^2, for 2 s.
+    // Four wheels at 36 kNm grip moment each on 64.5 t: decel = 4 * 36e3 / (0.55 * 64500) = 4.06 m/s^2, 2 s.
     for (int k = 0; k < 286; ++k) {
-        e.update_braking(4.0f * 36000.0f, 64500.0f, 0.0f);
+        e.update_braking(4.0f * 36000.0f, 64500.0f, 0.0f, -1.0f);
     }
     EXPECT_NEAR(e.speed_mps(), 70.0 - 4.0 * 36000.0 / (kR * 64500.0) * 286 * kDt, 0.01);
+}
+
+TEST(AircraftSpeedEstimator, DecelerationIsBoundedByWhatFrictionCanGive) {
+    bcu::AircraftSpeedEstimator e;
+    e.configure(kDt, kR, 0.07f, 1.0f);
+    e.update_free_rolling(50.0f);
+    e.start_braking();
+    for (int k = 0; k < 100; ++k) {   // 0.7 s of an absurd grip moment
+        e.update_braking(1.0e6f, 10000.0f, 0.0f, -1.0f);
+    }
+    EXPECT_NEAR(e.speed_mps(), 50.0f - 1.7f * 9.80665f * 0.7f, 0.05f);
 }
 
 TEST(AircraftSpeedEstimator, NeverBelowTheFastestWheel) {
@@ -43,8 +55,35 @@ TEST(AircraftSpeedEstimator, NeverBelowTheFastestWheel) {
     e.configure(kDt, kR, 0.07f, 1.0f);
     e.update_free_rolling(50.0f);
     e.start_braking();
-    e.update_braking(1.0e6f, 64500.0f, 49.9f);   // absurd grip moment would collapse the estimate
+    e.update_braking(1.0e6f, 64500.0f, 49.9f, -1.0f);   // absurd grip moment would collapse the estimate
     EXPECT_FLOAT_EQ(e.speed_mps(), 49.9f);
+}
+
+TEST(GripMomentum, MomentumBalanceOfEquation2) {
+    bcu::GripMomentum g;
+    g.configure(40.0f, kDt, 120000.0f, 0.05f);
+    g.start(100.0f);
+    // Wheel decelerating at 50 rad/s^2 under 30 kNm: Psi = T + J omega' = 30000 - 40 * 50 = 28 kNm.
+    float omega = 100.0f;
+    for (int k = 0; k < 50; ++k) {
+        omega -= 50.0f * kDt;
+        g.update(30000.0f, omega, false);
+    }
+    EXPECT_NEAR(g.psi_Nm(), 28000.0f, 5.0f);
+    EXPECT_NEAR(g.trusted_psi_Nm(), 28000.0f, 50.0f);
+}
+
+TEST(GripMomentum, ASkiddingWheelHoldsTheLastTrustedValue) {
+    bcu::GripMomentum g;
+    g.configure(40.0f, kDt, 120000.0f, 0.05f);
+    g.start(100.0f);
+    for (int k = 0; k < 50; ++k) {
+        g.update(30000.0f, 100.0f, false);
+    }
+    // Locked: omega 0 and full brake torque; the balance would claim 60 kNm of grip.
+    for (int k = 0; k < 20; ++k) {
+        EXPECT_NEAR(g.update(60000.0f, 0.0f, true), 30000.0f, 50.0f);
+    }
 }
 
 TEST(SlipEstimate, Equation45AndItsBounds) {

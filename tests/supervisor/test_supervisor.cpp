@@ -244,7 +244,7 @@ TEST(Supervisor, R06_CutoutJustifiedByToothResolution) {
 
 TEST(Supervisor, R09_ReferenceGuardBoundsCollapseDuringCollectiveSkid) {
     bcu::ReferenceGuard g;
-    g.configure(kDt, 6.0f, 1.7f);
+    g.configure(kDt, 10.0f, 1.7f);
     float v = 60.0f;
     for (int k = 0; k < 200; ++k) {   // 1.4 s of braking at 0.5 m/s^2, trusted
         v -= 0.5f * kDt;
