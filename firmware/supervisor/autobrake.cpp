@@ -1,5 +1,7 @@
 #include "supervisor/autobrake.hpp"
 
+#include "supervisor/transition_table.hpp"
+
 namespace bcu {
 
 namespace {
@@ -12,13 +14,7 @@ constexpr uint32_t kGuardActivate = 1U << 4U;       // arming rule of the select
 constexpr uint32_t kGuardLevelChanged = 1U << 5U;   // selector moved to another level while armed/active
 constexpr uint32_t kGuardLiftOff = 1U << 6U;
 
-struct Transition {
-    AutobrakeState from;
-    uint32_t guard;
-    AutobrakeState to;
-};
-
-constexpr Transition kTable[] = {
+constexpr Transition<AutobrakeState> kTable[] = {
     {AutobrakeState::kArmed, kGuardSelectorOff, AutobrakeState::kOff},
     {AutobrakeState::kActive, kGuardSelectorOff, AutobrakeState::kOff},
     {AutobrakeState::kDisarmed, kGuardSelectorOff, AutobrakeState::kOff},
@@ -28,7 +24,6 @@ constexpr Transition kTable[] = {
      AutobrakeState::kDisarmed},
     {AutobrakeState::kArmed, kGuardActivate, AutobrakeState::kActive},
 };
-constexpr uint32_t kTableRows = static_cast<uint32_t>(sizeof(kTable) / sizeof(kTable[0]));
 
 bool is_landing_level(const AutobrakeSelect s) {
     return (s == AutobrakeSelect::kLo) || (s == AutobrakeSelect::kMed) || (s == AutobrakeSelect::kMax);
@@ -110,18 +105,13 @@ Real Autobrake::control(const AutobrakeInputs& in) {
 
 Real Autobrake::update(const AutobrakeInputs& in) {
     const uint32_t guards = evaluate_guards(in);
-    for (uint32_t k = 0U; k < kTableRows; ++k) {
-        const Transition& t = kTable[k];
-        if ((t.from == state_) && ((guards & t.guard) != 0U)) {
-            state_ = t.to;
-            if (state_ == AutobrakeState::kArmed) {
-                level_ = in.selector;
-            } else if (state_ == AutobrakeState::kOff) {
-                level_ = AutobrakeSelect::kOff;
-            } else {
-                // level kept while active or disarmed
-            }
-            break;
+    if (take_transition(kTable, guards, state_)) {
+        if (state_ == AutobrakeState::kArmed) {
+            level_ = in.selector;
+        } else if (state_ == AutobrakeState::kOff) {
+            level_ = AutobrakeSelect::kOff;
+        } else {
+            // level kept while active or disarmed
         }
     }
     return control(in);

@@ -1,5 +1,7 @@
 #include "supervisor/mode_machine.hpp"
 
+#include "supervisor/transition_table.hpp"
+
 namespace bcu {
 
 namespace {
@@ -15,15 +17,9 @@ constexpr uint32_t kGuardBounce = 1U << 6U;          // lift-off and no wheel sp
 constexpr uint32_t kGuardBelowCutout = 1U << 7U;
 constexpr uint32_t kGuardAboveCutout = 1U << 8U;     // above cut-out + hysteresis
 
-struct Transition {
-    BrakeMode from;
-    uint32_t guard;
-    BrakeMode to;
-};
-
 // Rows are scanned in order; the first match wins, so a unit fault always takes priority.
 // kDegraded has no outgoing row: the reversion is latched until the next power-up.
-constexpr Transition kTable[] = {
+constexpr Transition<BrakeMode> kTable[] = {
     {BrakeMode::kPowerUpTest, kGuardUnitFault, BrakeMode::kDegraded},
     {BrakeMode::kPowerUpTest, kGuardTestPassGround, BrakeMode::kGround},
     {BrakeMode::kPowerUpTest, kGuardTestPassAir, BrakeMode::kAir},
@@ -39,7 +35,6 @@ constexpr Transition kTable[] = {
     {BrakeMode::kLowSpeed, kGuardLiftOff, BrakeMode::kAir},
     {BrakeMode::kLowSpeed, kGuardAboveCutout, BrakeMode::kGround},
 };
-constexpr uint32_t kTableRows = static_cast<uint32_t>(sizeof(kTable) / sizeof(kTable[0]));
 
 Real count_up(const bool condition, const Real timer_s, const Real dt_s) {
     return condition ? min_of(timer_s + dt_s, 1.0e4f) : 0.0f;
@@ -86,17 +81,10 @@ uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
 
 BrakeMode ModeMachine::update(const ModeInputs& in) {
     const uint32_t guards = evaluate_guards(in);
-    entered_ = false;
-    for (uint32_t k = 0U; k < kTableRows; ++k) {
-        const Transition& t = kTable[k];
-        if ((t.from == mode_) && ((guards & t.guard) != 0U)) {
-            mode_ = t.to;
-            entered_ = true;
-            time_in_mode_s_ = 0.0f;
-            break;
-        }
-    }
-    if (!entered_) {
+    entered_ = take_transition(kTable, guards, mode_);
+    if (entered_) {
+        time_in_mode_s_ = 0.0f;
+    } else {
         time_in_mode_s_ = min_of(time_in_mode_s_ + c_.tick_s, 1.0e4f);
     }
     return mode_;
