@@ -1,5 +1,6 @@
 // The BCU core: one 7 ms tick for up to four braked wheels, from a plain input record to a plain output
-// record. Per tick the data flows one way: sensing -> estimation -> setpoint -> control -> valve command.
+// record. Per tick the data flows one way: sensing (+ input monitors) -> supervisor modes and demand ->
+// estimation -> supervisor reference guard and protections -> setpoint -> control -> valve command.
 // It never sees the HAL; the application layer (app/) does the I/O.
 #ifndef BCU_CORE_BCU_CORE_HPP
 #define BCU_CORE_BCU_CORE_HPP
@@ -14,6 +15,7 @@
 #include "estimation/grip_observer.hpp"
 #include "sensing/wheel_speed_estimator.hpp"
 #include "supervisor/slip_setpoint.hpp"
+#include "supervisor/supervisor.hpp"
 
 namespace bcu {
 
@@ -29,7 +31,9 @@ struct WheelChannel {
     Real torque_applied_Nm;   // measured pressure x nominal brake gain
     Real slip_hat;
     Real lambda_c;
+    Real omega_rad_s;         // validated by the supervisor's input monitor
     ActiveLaw law;
+    WheelMode mode;
 };
 
 class BcuCore {
@@ -42,13 +46,15 @@ public:
 
 private:
     void start_braking();
-    Real fastest_wheel_speed_mps() const;
     Real free_wheel_speed_mps() const;
+    void estimate_speed(bool brake_request, Real sum_psi_Nm, Real fastest_mps);
+    void control_wheel(uint8_t i, const WheelPlan& plan, Real v_ref_mps);
     void write_output(BcuOutput& out) const;
 
     BcuParams p_{};
     WheelChannel wheel_[kMaxWheels]{};
     AircraftSpeedEstimator speed_{};
+    Supervisor supervisor_{};
     uint8_t n_wheels_{0U};
     bool braking_{false};
     Real torque_max_Nm_{0.0f};

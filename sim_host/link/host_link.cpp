@@ -11,6 +11,9 @@ public:
     HostFirmwareLink() { bcu::app_init(); }
     bool exchange(const hal::SensorFrame& in, bcu::BcuOutput& out) override {
         hal::host::bus().in = in;
+        // The simulated cycle counter advances by the frame's tick duration, so the application measures
+        // exactly the last_tick_cycles the runner reports (tick-overrun injection).
+        hal::host::bus().cycles += in.last_tick_cycles;
         bcu::app_step();
         out = bcu::app_last_output();
         return true;
