@@ -203,11 +203,17 @@ void encode_output(const uint32_t seq, const bcu::BcuOutput& out_rec, const Link
         w.f32(d.slip_setpoint);
         w.f32(d.torque_cmd_Nm);
         w.u8(static_cast<uint8_t>(d.law));
+        w.u8(d.mode);
+        w.u8(d.faults);
     }
     w.f32(out_rec.v_hat_mps);
     w.f32(out_rec.drag_over_mass_1_m);
     w.u32(out_rec.alerts);
     w.u32(out_rec.faults);
+    w.u8(out_rec.mode);
+    w.u8(out_rec.autobrake_state);
+    w.f32(out_rec.v_ref_mps);
+    w.u32(out_rec.overruns);
     w.u32(counters.frames_good);
     w.u32(counters.crc_errors);
     w.u32(counters.seq_errors);
@@ -238,11 +244,17 @@ DecodeStatus decode_output(const uint8_t* frame, uint32_t& seq, bcu::BcuOutput& 
         const uint8_t law = r.u8();
         ok = ok && (law <= static_cast<uint8_t>(bcu::ActiveLaw::kOpenLoop));
         d.law = ok ? static_cast<bcu::ActiveLaw>(law) : bcu::ActiveLaw::kOff;
+        d.mode = r.u8();
+        d.faults = r.u8();
     }
     o.v_hat_mps = r.f32();
     o.drag_over_mass_1_m = r.f32();
     o.alerts = r.u32();
     o.faults = r.u32();
+    o.mode = r.u8();
+    o.autobrake_state = r.u8();
+    o.v_ref_mps = r.f32();
+    o.overruns = r.u32();
     LinkCounters c{};
     c.frames_good = r.u32();
     c.crc_errors = r.u32();
