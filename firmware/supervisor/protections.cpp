@@ -79,11 +79,9 @@ bool WheelProtection::update(const ProtectionInputs& in) {
     } else {
         // Locked wheel of a pair (above 25 kt only).
         const bool pair_ok = (partner > 0.0f) && (v_ref >= c_.locked_min_mps);
-        if (!pair_ok) {
-            locked_ = false;
-        } else if (omega < (c_.locked_ratio * partner)) {
+        if (pair_ok && (omega < (c_.locked_ratio * partner))) {
             locked_ = true;
-        } else if (omega > (kLockedReapplyRatio * partner)) {
+        } else if (!pair_ok || (omega > (kLockedReapplyRatio * partner))) {
             locked_ = false;
         } else {
             // hysteresis band: keep
