@@ -52,6 +52,7 @@ void PowerUpTest::update(const Mat2& phi, const Real pressure_Pa[kMaxWheels], co
         unit_failed_ = !params_ok_ || !discrete_matrix_stable(phi) || !ram_pattern_ok();
     }
     const uint8_t n = (wheels > kMaxWheels) ? kMaxWheels : wheels;
+    // cppcheck-suppress knownConditionTrueFalse ; deviation D8 (CODING_RULES.md): n is a run-time value
     for (uint8_t i = 0U; i < n; ++i) {
         const Real p = pressure_Pa[i];
         const bool plausible = is_finite(p) && (p > -kRestPressureMax_Pa) && (p < kRestPressureMax_Pa);
@@ -61,6 +62,7 @@ void PowerUpTest::update(const Mat2& phi, const Real pressure_Pa[kMaxWheels], co
     }
     ticks_ = static_cast<uint8_t>(ticks_ + 1U);
     if (done()) {
+        // cppcheck-suppress knownConditionTrueFalse ; deviation D8 (CODING_RULES.md)
         for (uint8_t i = 0U; i < n; ++i) {
             if (bad_samples_[i] >= kBadSamplesToFail) {
                 transducer_failed_ = static_cast<uint8_t>(transducer_failed_ | (1U << i));

@@ -130,7 +130,7 @@ bool Supervisor::update_modes(const BcuInput& in, const uint8_t wheels, const Re
     }
     fastest_valid_mps_ = fastest_rad_s * p_.rolling_radius_m;
 
-    const BrakeMode mode = modes_.update(ModeInputs{bit_.done(), unit_faults_ != 0U, in.weight_on_wheels,
+    const BrakeMode unit_mode = modes_.update(ModeInputs{bit_.done(), unit_faults_ != 0U, in.weight_on_wheels,
                                                     fastest_valid_mps_, guard_.speed_mps()});
 
     bool input_invalid = false;
@@ -145,10 +145,10 @@ bool Supervisor::update_modes(const BcuInput& in, const uint8_t wheels, const Re
                            (in.gross_weight_kg <= p_.gross_weight_max_kg);
     status_faults_ |= weight_ok ? 0U : fault::kWeightInvalid;
 
-    const Real ab_Nm = autobrake_.update(AutobrakeInputs{in.autobrake, mode, modes_.time_in_mode_s(), pedal_max,
+    const Real ab_Nm = autobrake_.update(AutobrakeInputs{in.autobrake, unit_mode, modes_.time_in_mode_s(), pedal_max,
                                                          in.brake_enable, guard_.speed_mps(), mass_kg,
                                                          p_.rolling_radius_m, wheels_, torque_max_Nm_});
-    const bool allowed = brakes_allowed(mode) && (in.weight_on_wheels || (mode != BrakeMode::kDegraded));
+    const bool allowed = brakes_allowed(unit_mode) && (in.weight_on_wheels || (unit_mode != BrakeMode::kDegraded));
     braking_ = false;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const Real pilot_Nm = in.brake_enable ? torque_max_Nm_ : (pedal[i] * torque_max_Nm_);
@@ -160,7 +160,7 @@ bool Supervisor::update_modes(const BcuInput& in, const uint8_t wheels, const Re
 }
 
 Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWheels], WheelPlan plan[kMaxWheels]) {
-    const BrakeMode mode = modes_.mode();
+    const BrakeMode unit_mode = modes_.mode();
     const Real r = p_.rolling_radius_m;
     // Collective skid: every valid braked wheel deep in slip against the estimator's own speed (not the guarded
     // reference, which the hold itself would keep high: no feedback from the guard into its trigger).
@@ -174,7 +174,7 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
             deep = (slip > kCollectiveSkidSlip) ? static_cast<uint8_t>(deep + 1U) : deep;
         }
     }
-    const bool collective = (mode == BrakeMode::kGround) && (valid > 0U) && (deep == valid);
+    const bool collective = (unit_mode == BrakeMode::kGround) && (valid > 0U) && (deep == valid);
     const Real v_ref = guard_.update(v_est_mps, fastest_valid_mps_, collective, braking_);
     const Real v_div = max_of(v_ref, p_.speed_est_min_mps);
 
@@ -188,17 +188,17 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
             static_cast<void>(protect_[i].update(ProtectionInputs{0.0f, -1.0f, 0.0f, v_ref, false, false}));
             continue;
         }
-        const bool antiskid = (mode == BrakeMode::kGround) && wheel_antiskid_ok(i);
+        const bool antiskid = (unit_mode == BrakeMode::kGround) && wheel_antiskid_ok(i);
         const uint8_t partner = static_cast<uint8_t>(i ^ 1U);
         const bool partner_ok = (partner < wheels_) && monitor_[partner].speed_valid();
         const Real slip = clamp(1.0f - ((wheel[i].omega_rad_s * r) / v_div), 0.0f, 1.0f);
         const bool starved = wheel[i].torque_cmd_Nm < (0.05f * demand_Nm_[i]);
         const bool release = protect_[i].update(ProtectionInputs{
             wheel[i].omega_rad_s, partner_ok ? wheel[partner].omega_rad_s : -1.0f, slip, v_ref, antiskid, starved});
-        if (!wheel_antiskid_ok(i) || (mode == BrakeMode::kDegraded)) {
+        if (!wheel_antiskid_ok(i) || (unit_mode == BrakeMode::kDegraded)) {
             out.mode = WheelMode::kMetered;
             out.demand_Nm = min_of(demand_Nm_[i], torque_alt_Nm_);
-        } else if (mode == BrakeMode::kLowSpeed) {
+        } else if (unit_mode == BrakeMode::kLowSpeed) {
             out.mode = WheelMode::kOpenLoop;
         } else if (release) {
             out.mode = WheelMode::kReleased;

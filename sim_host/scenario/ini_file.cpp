@@ -88,7 +88,7 @@ bool parse_ini(const std::string& path, const std::string& text, IniFile& out, s
     return true;
 }
 
-bool read_ini_file(const std::string& path, IniFile& out, std::string& error) {
+bool read_text_file(const std::string& path, std::string& text, std::string& error) {
     std::ifstream f(path, std::ios::binary);
     if (!f) {
         error = path + ":0: cannot open the scenario file";
@@ -96,7 +96,8 @@ bool read_ini_file(const std::string& path, IniFile& out, std::string& error) {
     }
     std::ostringstream ss;
     ss << f.rdbuf();
-    return parse_ini(path, ss.str(), out, error);
+    text = ss.str();
+    return true;
 }
 
 }  // namespace sim

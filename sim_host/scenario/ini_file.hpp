@@ -28,7 +28,8 @@ struct IniFile {
 
 // Parses text; on a syntax error returns false with error = "<path>:<line>: <what was expected>".
 bool parse_ini(const std::string& path, const std::string& text, IniFile& out, std::string& error);
-bool read_ini_file(const std::string& path, IniFile& out, std::string& error);
+// Whole file as text; on failure error = "<path>:0: cannot open the scenario file".
+bool read_text_file(const std::string& path, std::string& text, std::string& error);
 
 }  // namespace sim
 

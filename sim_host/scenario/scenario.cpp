@@ -319,14 +319,8 @@ bool parse_scenario_text(const std::string& path, const std::string& text, Scena
 }
 
 bool load_scenario(const std::string& path, Scenario& out, std::string& error) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) {
-        error = path + ":0: cannot open the scenario file";
-        return false;
-    }
-    std::ostringstream ss;
-    ss << f.rdbuf();
-    return parse_scenario_text(path, ss.str(), out, error);
+    std::string text;
+    return read_text_file(path, text, error) && parse_scenario_text(path, text, out, error);
 }
 
 }  // namespace sim
