@@ -16,6 +16,7 @@ add_library(bcu_firmware STATIC
   sensing/wheel_speed_estimator.cpp
   estimation/grip_observer.cpp
   estimation/grip_momentum.cpp
+  estimation/reference_probe.cpp
   estimation/aircraft_speed_estimator.cpp
   control/slip_pi.cpp
   control/ndi_release.cpp

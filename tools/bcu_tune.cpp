@@ -27,6 +27,8 @@ std::map<std::string, float*> real_fields(bcu::BcuParams& p) {
             {"setpoint_min", &p.setpoint_min}, {"setpoint_max", &p.setpoint_max},
             {"setpoint_ceiling_ratio", &p.setpoint_ceiling_ratio},
             {"setpoint_ceiling_relax_per_s", &p.setpoint_ceiling_relax_per_s}, {"ndi_dump_slip", &p.ndi_dump_slip},
+            {"probe_first_s", &p.probe_first_s}, {"probe_period_s", &p.probe_period_s},
+            {"probe_max_s", &p.probe_max_s}, {"probe_min_speed_mps", &p.probe_min_speed_mps},
             {"slip_setpoint", &p.slip_setpoint}, {"setpoint_tau_s", &p.setpoint_tau_s},
             {"antiskid_cutout_mps", &p.antiskid_cutout_mps}};
 }

@@ -37,6 +37,10 @@ BcuParams default_params() {
     p.setpoint_ceiling_ratio = 0.95f;
     p.setpoint_ceiling_relax_per_s = 0.005f;
     p.setpoint_tau_s = 0.3f;
+    p.probe_first_s = 1.0f;
+    p.probe_period_s = 6.0f;
+    p.probe_max_s = 0.12f;
+    p.probe_min_speed_mps = 20.0f;
     p.antiskid_cutout_mps = 10.0f;
     p.touchdown_spinup_mps = 36.0f;
     p.touchdown_delay_s = 0.7f;

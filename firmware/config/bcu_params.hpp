@@ -52,6 +52,11 @@ struct BcuParams {
                                       // instability that signals a skid arrives only at low speed, too late
     Real setpoint_ceiling_ratio;      // after a skid at lambda_s the creep stops at ratio * lambda_s ...
     Real setpoint_ceiling_relax_per_s;// ... and that ceiling relaxes upward at this rate
+    // --- Reference-speed probe (estimation/reference_probe.hpp) ---
+    Real probe_first_s;               // first probe after brake onset
+    Real probe_period_s;              // between probes (one symmetric wheel pair each)
+    Real probe_max_s;                 // longest release of a probed pair
+    Real probe_min_speed_mps;         // no probe below this speed
     Real antiskid_cutout_mps;         // 10: below this, open-loop pedal braking (paper section 5.2; REQUIREMENTS.md R-06)
     // --- Supervisor: modes, autobrake, protections, monitors (supervisor/REQUIREMENTS.md) ---
     Real touchdown_spinup_mps;        // 36.0: 70 kt spin-up of the touchdown protection (737NG, data sheet 4)

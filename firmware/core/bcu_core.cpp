@@ -16,6 +16,10 @@ constexpr Real kGripPeakTau_s = 1.0f;
 constexpr Real kFitPeakGrip_Nm = 36400.0f;
 constexpr Real kGripScaleMin = 0.1f;
 constexpr Real kGripScaleMax = 2.5f;
+// A probed wheel resumes at this share of the torque it had (the servo-valve lag would otherwise carry the slip
+// past the peak on re-application), and a skid within kProbeSettle_s of the resumption is not a peak signal.
+constexpr Real kProbeResumeShare = 0.85f;
+constexpr Real kProbeSettle_s = 1.0f;
 }  // namespace
 
 bool BcuCore::configure(const BcuParams& p) {
@@ -52,6 +56,8 @@ bool BcuCore::configure(const BcuParams& p) {
         w.law = ActiveLaw::kOff;
         w.mode = WheelMode::kOff;
     }
+    probe_.configure(ReferenceProbeConfig{p_.probe_first_s, p_.probe_period_s, p_.probe_max_s, p_.probe_min_speed_mps},
+                     p_.tick_s);
     grip_peak_decay_ = 1.0f - clamp(p_.tick_s / kGripPeakTau_s, 0.0f, 1.0f);
     speed_.configure(p_.tick_s, p_.rolling_radius_m, p_.kd_window_s, p_.speed_est_min_mps);
     // An invalid table fails the power-up test (the defaults then run in the degraded mode).
@@ -59,29 +65,64 @@ bool BcuCore::configure(const BcuParams& p) {
     return ok;
 }
 
-Real BcuCore::free_wheel_speed_mps() const {
+bool BcuCore::wheel_free(const uint8_t i) const {
     // A wheel whose momentum balance shows (almost) no grip moment, not skidding, rolls at the aircraft speed.
+    const WheelChannel& w = wheel_[i];
+    const Real free_Nm = kFreeGripShare * w.grip_peak_Nm;
+    return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) &&
+           (w.slip_hat < kSkidSlip) && (w.omega_rad_s > 0.0f) && supervisor_.wheel_antiskid_ok(i);
+}
+
+Real BcuCore::free_wheel_speed_mps() const {
     Real fastest_free_rad_s = -1.0f;
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        const WheelChannel& w = wheel_[i];
-        const Real free_Nm = kFreeGripShare * w.grip_peak_Nm;
-        const bool free = (abs_of(w.momentum.trusted_psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) &&
-                          (w.slip_hat < kSkidSlip) && (w.omega_rad_s > 0.0f) && supervisor_.wheel_antiskid_ok(i);
-        if (free) {
-            fastest_free_rad_s = max_of(fastest_free_rad_s, w.omega_rad_s);
+        if (wheel_free(i)) {
+            fastest_free_rad_s = max_of(fastest_free_rad_s, wheel_[i].omega_rad_s);
         }
     }
     return (fastest_free_rad_s > 0.0f) ? (fastest_free_rad_s * p_.rolling_radius_m) : -1.0f;
 }
 
+void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
+    bool eligible[kMaxWheels] = {false, false, false, false};
+    bool free[kMaxWheels] = {false, false, false, false};
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        eligible[i] = braking_ && (plan[i].mode == WheelMode::kAntiskid) && (wheel_[i].law == ActiveLaw::kPiLaw);
+        free[i] = wheel_free(i);
+    }
+    const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free) : static_cast<uint8_t>(0U);
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        WheelChannel& w = wheel_[i];
+        const bool probed = (((mask >> i) & 1U) != 0U) && (plan[i].mode == WheelMode::kAntiskid);
+        if (probed && !w.probing) {
+            w.probe_resume_Nm = w.torque_cmd_Nm;
+        }
+        if ((((probe_.ended_mask() >> i) & 1U) != 0U) && (plan[i].mode == WheelMode::kAntiskid)) {
+            // Resume from the torque held before the probe, the setpoint re-approached from the slip now, so the
+            // PI error stays small and the re-application does not overshoot into a skid.
+            w.control.engage(kProbeResumeShare * w.probe_resume_Nm);
+            w.setpoint.resume_from(w.slip_hat);
+            w.since_probe_s = 0.0f;
+        }
+        w.probing = probed;
+        if (probed) {
+            plan[i].demand_Nm = 0.0f;
+        }
+    }
+}
+
 void BcuCore::start_braking() {
     braking_ = true;
     speed_.start_braking();
+    probe_.start(n_wheels_);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         wheel_[i].control.engage(0.0f);
         wheel_[i].setpoint.start();
         wheel_[i].skid_pending = false;
         wheel_[i].grip_peak_Nm = kFitPeakGrip_Nm;
+        wheel_[i].probing = false;
+        wheel_[i].probe_resume_Nm = 0.0f;
+        wheel_[i].since_probe_s = kProbeSettle_s + 1.0f;
     }
 }
 
@@ -123,7 +164,9 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
             const ActiveLaw before = w.control.law();
             w.torque_cmd_Nm = w.control.update(ci);
             w.law = w.control.law();
-            w.skid_pending = (before == ActiveLaw::kPiLaw) && (w.law == ActiveLaw::kNdiLaw);
+            // A skid right after a probe's re-application says nothing about the friction peak: no back-off.
+            w.skid_pending = (before == ActiveLaw::kPiLaw) && (w.law == ActiveLaw::kNdiLaw) && (w.since_probe_s > kProbeSettle_s);
+            w.since_probe_s = min_of(w.since_probe_s + p_.tick_s, kProbeSettle_s + 1.0f);
             break;
         }
         case WheelMode::kOpenLoop:
@@ -196,6 +239,7 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     }
     WheelPlan plan[kMaxWheels]{};
     const Real v_ref = supervisor_.plan_wheels(speed_.speed_mps(), state, plan);
+    apply_probe(v_ref, plan);
 
     // Control per wheel.
     for (uint8_t i = 0U; i < n_wheels_; ++i) {

@@ -13,6 +13,7 @@
 #include "estimation/aircraft_speed_estimator.hpp"
 #include "estimation/grip_momentum.hpp"
 #include "estimation/grip_observer.hpp"
+#include "estimation/reference_probe.hpp"
 #include "sensing/wheel_speed_estimator.hpp"
 #include "supervisor/slip_setpoint.hpp"
 #include "supervisor/supervisor.hpp"
@@ -27,6 +28,9 @@ struct WheelChannel {
     SlipSetpoint setpoint;
     bool skid_pending;        // the switch entered NDI on the previous tick
     Real grip_peak_Nm;        // largest grip moment recently transmitted (decaying)
+    bool probing;             // released by the reference probe this tick
+    Real probe_resume_Nm;     // torque to resume from when the probe ends
+    Real since_probe_s;       // time since this wheel resumed from a probe
     Real torque_cmd_Nm;
     Real torque_applied_Nm;   // measured pressure x nominal brake gain
     Real slip_hat;
@@ -47,6 +51,8 @@ public:
 private:
     void start_braking();
     Real free_wheel_speed_mps() const;
+    bool wheel_free(uint8_t i) const;
+    void apply_probe(Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]);
     void estimate_speed(bool brake_request, Real sum_psi_Nm, Real fastest_mps);
     void control_wheel(uint8_t i, const WheelPlan& plan, Real v_ref_mps);
     void write_output(BcuOutput& out) const;
@@ -54,6 +60,7 @@ private:
     BcuParams p_{};
     WheelChannel wheel_[kMaxWheels]{};
     AircraftSpeedEstimator speed_{};
+    ReferenceProbe probe_{};
     Supervisor supervisor_{};
     uint8_t n_wheels_{0U};
     bool braking_{false};

@@ -25,6 +25,8 @@ void SlipSetpoint::start() {
     ceiling_ = c_.max_slip;
 }
 
+void SlipSetpoint::resume_from(const Real slip) { value_ = clamp(slip, 0.0f, target_); }
+
 Real SlipSetpoint::hysteresis() const { return min_of(c_.hysteresis_max, c_.hysteresis_ratio * value_); }
 
 Real SlipSetpoint::update(const bool skid_started) {

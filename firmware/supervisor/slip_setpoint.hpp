@@ -36,6 +36,8 @@ public:
     SlipSetpoint() = default;
     void configure(const SlipSetpointConfig& c, Real dt_s);
     void start();
+    // After a deliberate release: lambda_c re-approaches its target from the present slip (same time constant).
+    void resume_from(Real slip);
     // One tick; skid_started: the switch entered NDI this tick.
     Real update(bool skid_started);
     Real value() const { return value_; }
