@@ -18,7 +18,7 @@ constexpr Real kGripScaleMin = 0.1f;
 constexpr Real kGripScaleMax = 2.5f;
 // A probed wheel resumes at this share of the torque it had (the servo-valve lag would otherwise carry the slip
 // past the peak on re-application), and a skid within kProbeSettle_s of the resumption is not a peak signal.
-constexpr Real kProbeResumeShare = 0.85f;
+constexpr Real kProbeResumeShare = 0.7f;
 constexpr Real kProbeSettle_s = 1.0f;
 }  // namespace
 
