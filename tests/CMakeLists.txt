@@ -35,3 +35,7 @@ add_test(NAME fuzz.bcu_core_fixed_budget COMMAND fuzz_bcu_core_replay 300 1)
 set_tests_properties(fuzz.bcu_core_fixed_budget PROPERTIES LABELS fuzz TIMEOUT 300)
 # Link codec and processor-in-the-loop tests (label pil).
 add_subdirectory(pil)
+
+# Firmware include allow-list and no heap / exception / RTTI keywords (issue 2: nothing allocates or throws).
+add_test(NAME firmware_headers_check COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_headers_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(firmware_headers_check PROPERTIES LABELS "gate")

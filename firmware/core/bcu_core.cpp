@@ -85,12 +85,12 @@ Real BcuCore::free_wheel_speed_mps() const {
 
 void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
     bool eligible[kMaxWheels] = {false, false, false, false};
-    bool free[kMaxWheels] = {false, false, false, false};
+    bool free_rolling[kMaxWheels] = {false, false, false, false};
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         eligible[i] = braking_ && (plan[i].mode == WheelMode::kAntiskid) && (wheel_[i].law == ActiveLaw::kPiLaw);
-        free[i] = wheel_free(i);
+        free_rolling[i] = wheel_free(i);
     }
-    const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free) : static_cast<uint8_t>(0U);
+    const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free_rolling) : static_cast<uint8_t>(0U);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         const bool probed = (((mask >> i) & 1U) != 0U) && (plan[i].mode == WheelMode::kAntiskid);

@@ -41,7 +41,7 @@ void ReferenceProbe::start(const uint8_t n_wheels) {
 }
 
 uint8_t ReferenceProbe::update(const Real v_hat_mps, const bool (&eligible)[kMaxWheels],
-                               const bool (&free)[kMaxWheels]) {
+                               const bool (&free_rolling)[kMaxWheels]) {
     timer_s_ = min_of(timer_s_ + dt_s_, kTimerMax_s);
     ended_mask_ = 0U;
     const uint8_t groups = (n_wheels_ == kMaxWheels) ? static_cast<uint8_t>(2U) : n_wheels_;
@@ -49,7 +49,7 @@ uint8_t ReferenceProbe::update(const Real v_hat_mps, const bool (&eligible)[kMax
         active_s_ += dt_s_;
         bool any_free = false;
         for (uint8_t i = 0U; i < n_wheels_; ++i) {
-            any_free = any_free || ((((active_mask_ >> i) & 1U) != 0U) && free[i]);
+            any_free = any_free || ((((active_mask_ >> i) & 1U) != 0U) && free_rolling[i]);
         }
         free_ticks_ = any_free ? static_cast<uint8_t>(free_ticks_ + 1U) : static_cast<uint8_t>(0U);
         if ((free_ticks_ >= kFreeTicksToEnd) || (active_s_ >= c_.max_s) || (v_hat_mps < c_.min_speed_mps)) {

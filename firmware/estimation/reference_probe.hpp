@@ -32,9 +32,9 @@ public:
     ReferenceProbe() = default;
     void configure(const ReferenceProbeConfig& c, Real dt_s);
     void start(uint8_t n_wheels);
-    // One tick. eligible[i]: wheel i is under the PI law; free[i]: wheel i reads free-rolling.
+    // One tick. eligible[i]: wheel i is under the PI law; free_rolling[i]: wheel i reads free-rolling.
     // Returns the bit mask of the wheels to hold released this tick (0: none).
-    uint8_t update(Real v_hat_mps, const bool (&eligible)[kMaxWheels], const bool (&free)[kMaxWheels]);
+    uint8_t update(Real v_hat_mps, const bool (&eligible)[kMaxWheels], const bool (&free_rolling)[kMaxWheels]);
     // Bit mask of the wheels whose probe ended this tick (they resume braking).
     uint8_t ended_mask() const { return ended_mask_; }
     uint32_t probes() const { return probes_; }
