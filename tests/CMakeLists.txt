@@ -39,3 +39,8 @@ add_subdirectory(pil)
 # Firmware include allow-list and no heap / exception / RTTI keywords (issue 2: nothing allocates or throws).
 add_test(NAME firmware_headers_check COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_headers_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(firmware_headers_check PROPERTIES LABELS "gate")
+
+# The command-line contract of bcu_sim (exit codes, nothing half-written, same bytes out).
+add_test(NAME bcu_sim_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/cli_check.sh $<TARGET_FILE:bcu_sim>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_check)
+set_tests_properties(bcu_sim_cli PROPERTIES LABELS "sim")
