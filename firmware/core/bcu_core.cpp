@@ -47,6 +47,7 @@ bool BcuCore::configure(const BcuParams& p) {
         w.control.configure(pi, ndi);
         w.setpoint.configure(sp, p_.tick_s);
         w.skid_pending = false;
+        w.observer_started = false;
         w.grip_peak_Nm = 0.0f;
         w.torque_cmd_Nm = 0.0f;
         w.torque_applied_Nm = 0.0f;
@@ -219,6 +220,11 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         w.omega_rad_s = c.omega_rad_s;
         const Real torque_Nm = c.pressure_Pa * p_.brake_gain_Nm_per_Pa;
         w.torque_applied_Nm = torque_Nm;
+        if (!w.observer_started && (c.omega_rad_s > 0.0f)) {
+            // Start the ESO on the first speed reading rather than from rest: no power-up transient in Psi_hat.
+            w.observer.reset(c.omega_rad_s, 0.0f);
+            w.observer_started = true;
+        }
         w.observer.update(torque_Nm, c.omega_rad_s);
         if (!is_finite(w.observer.psi_hat_Nm()) || !is_finite(w.observer.omega_hat_rad_s())) {
             w.observer.reset(c.omega_rad_s, 0.0f);

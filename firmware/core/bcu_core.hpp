@@ -27,6 +27,7 @@ struct WheelChannel {
     LawSwitch control;
     SlipSetpoint setpoint;
     bool skid_pending;        // the switch entered NDI on the previous tick
+    bool observer_started;    // the ESO has been initialised on a speed reading
     Real grip_peak_Nm;        // largest grip moment recently transmitted (decaying)
     bool probing;             // released by the reference probe this tick
     Real probe_resume_Nm;     // torque to resume from when the probe ends

@@ -131,7 +131,11 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
 }
 
 Real slip_estimate(const Real wheel_speed_mps, const Real v_hat_mps, const Real speed_min_mps) {
-    const Real v = max_of(finite_or(v_hat_mps, speed_min_mps), speed_min_mps);
+    const Real v = finite_or(v_hat_mps, 0.0f);
+    // Below the minimum speed (standstill, or no speed reading yet) the slip is undefined: report none.
+    if (!(v >= speed_min_mps)) {
+        return 0.0f;
+    }
     const Real w = finite_or(wheel_speed_mps, 0.0f);
     return clamp(1.0f - (w / v), 0.0f, 1.0f);
 }

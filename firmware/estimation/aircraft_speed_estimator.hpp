@@ -57,7 +57,7 @@ private:
     bool braking_{false};
 };
 
-// Eq. 45: lambda_hat = 1 - r omega_m / v_hat, bounded to [0, 1] with v_hat floored.
+// Eq. 45: lambda_hat = 1 - r omega_m / v_hat, bounded to [0, 1]; 0 below speed_min_mps (undefined there).
 Real slip_estimate(Real wheel_speed_mps, Real v_hat_mps, Real speed_min_mps);
 
 }  // namespace bcu

@@ -89,7 +89,8 @@ TEST(GripMomentum, ASkiddingWheelHoldsTheLastTrustedValue) {
 TEST(SlipEstimate, Equation45AndItsBounds) {
     EXPECT_FLOAT_EQ(bcu::slip_estimate(63.0f, 70.0f, 1.0f), 0.1f);
     EXPECT_FLOAT_EQ(bcu::slip_estimate(80.0f, 70.0f, 1.0f), 0.0f);
-    EXPECT_FLOAT_EQ(bcu::slip_estimate(0.0f, 0.0f, 1.0f), 1.0f);
+    EXPECT_FLOAT_EQ(bcu::slip_estimate(0.0f, 0.0f, 1.0f), 0.0f);   // standstill / no reading: undefined, none
+    EXPECT_FLOAT_EQ(bcu::slip_estimate(0.0f, 5.0f, 1.0f), 1.0f);   // locked wheel
     EXPECT_FLOAT_EQ(bcu::slip_estimate(NAN, 70.0f, 1.0f), 1.0f);
     EXPECT_FLOAT_EQ(bcu::slip_estimate(10.0f, NAN, 1.0f), 0.0f);
 }
