@@ -30,6 +30,9 @@ inline Real clamp(const Real x, const Real lo, const Real hi) {
     return (x > hi) ? hi : x;
 }
 
+// True when bit i of mask is set (no integer promotion surprises: all unsigned 32-bit).
+inline bool bit_set(const uint32_t mask, const uint32_t i) { return ((mask >> (i & 31U)) & 1U) != 0U; }
+
 inline Real max_of(const Real a, const Real b) { return (a > b) ? a : b; }
 inline Real min_of(const Real a, const Real b) { return (a < b) ? a : b; }
 inline Real abs_of(const Real x) { return (x < 0.0f) ? -x : x; }

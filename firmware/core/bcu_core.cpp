@@ -94,11 +94,11 @@ void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
     const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free_rolling) : static_cast<uint8_t>(0U);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
-        const bool probed = (((mask >> i) & 1U) != 0U) && (plan[i].mode == WheelMode::kAntiskid);
+        const bool probed = bit_set(mask, i) && (plan[i].mode == WheelMode::kAntiskid);
         if (probed && !w.probing) {
             w.probe_resume_Nm = w.torque_cmd_Nm;
         }
-        if ((((probe_.ended_mask() >> i) & 1U) != 0U) && (plan[i].mode == WheelMode::kAntiskid)) {
+        if (bit_set(probe_.ended_mask(), i) && (plan[i].mode == WheelMode::kAntiskid)) {
             // Resume from the torque held before the probe, the setpoint re-approached from the slip now, so the
             // PI error stays small and the re-application does not overshoot into a skid.
             w.control.engage(kProbeResumeShare * w.probe_resume_Nm);

@@ -49,7 +49,7 @@ uint8_t ReferenceProbe::update(const Real v_hat_mps, const bool (&eligible)[kMax
         active_s_ += dt_s_;
         bool any_free = false;
         for (uint8_t i = 0U; i < n_wheels_; ++i) {
-            any_free = any_free || ((((active_mask_ >> i) & 1U) != 0U) && free_rolling[i]);
+            any_free = any_free || (bit_set(active_mask_, i) && free_rolling[i]);
         }
         free_ticks_ = any_free ? static_cast<uint8_t>(free_ticks_ + 1U) : static_cast<uint8_t>(0U);
         if ((free_ticks_ >= kFreeTicksToEnd) || (active_s_ >= c_.max_s) || (v_hat_mps < c_.min_speed_mps)) {
@@ -61,7 +61,7 @@ uint8_t ReferenceProbe::update(const Real v_hat_mps, const bool (&eligible)[kMax
         const uint8_t mask = group_mask(next_group_, n_wheels_);
         bool all_eligible = true;
         for (uint8_t i = 0U; i < n_wheels_; ++i) {
-            all_eligible = all_eligible && ((((mask >> i) & 1U) == 0U) || eligible[i]);
+            all_eligible = all_eligible && (!bit_set(mask, i) || eligible[i]);
         }
         if (all_eligible) {
             active_mask_ = mask;
