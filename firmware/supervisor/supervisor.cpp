@@ -195,9 +195,18 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
         const bool starved = wheel[i].torque_cmd_Nm < (0.05f * demand_Nm_[i]);
         const bool release = protect_[i].update(ProtectionInputs{
             wheel[i].omega_rad_s, partner_ok ? wheel[partner].omega_rad_s : -1.0f, slip, v_ref, antiskid, starved});
+        // Lateral symmetry: wheels are numbered left outer .. right outer, so the mirror of wheel i is
+        // wheels - 1 - i. When the mirror wheel is metered (alternate limit), this wheel keeps antiskid but its
+        // demand is held to the same limit, so one failed wheel cannot yaw the aircraft into a ground loop.
+        const uint8_t mirror = static_cast<uint8_t>((wheels_ - 1U) - i);
+        const bool mirror_metered = (mirror != i) && !wheel_antiskid_ok(mirror);
         if (!wheel_antiskid_ok(i) || (unit_mode == BrakeMode::kDegraded)) {
             out.mode = WheelMode::kMetered;
             out.demand_Nm = min_of(demand_Nm_[i], torque_alt_Nm_);
+        } else if (mirror_metered && (unit_mode == BrakeMode::kGround)) {
+            out.mode = release ? WheelMode::kReleased : WheelMode::kAntiskid;
+            out.demand_Nm = min_of(demand_Nm_[i], torque_alt_Nm_);
+            release_active_ = release_active_ || release;
         } else if (unit_mode == BrakeMode::kLowSpeed) {
             out.mode = WheelMode::kOpenLoop;
         } else if (release) {
