@@ -192,6 +192,22 @@ INSTANTIATE_TEST_SUITE_P(
         return n.substr(0, n.find('.'));
     });
 
+// Zero false trips on the fault-free aircraft, every runway condition (R-10, R-11 robustness side).
+TEST(AircraftFaultFree, NoFalseFaultNoLockOnEveryRunway) {
+    for (const char* rw : {"dry", "wet", "very_wet", "snow", "ice"}) {
+        const sim::Scenario sc = from_text(std::string("[scenario]\nname = ac\nmodel = aircraft\n[maneuver]\n"
+                                                       "v0_mps = 70\nv_end_mps = 10\nmax_time_s = 600\n[runway]\n"
+                                                       "segment = 0 ") + rw + "\n");
+        const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), false);
+        ASSERT_TRUE(r.reached_v_end) << rw;
+        std::printf("AIRCRAFT fault-free %-9s distance %7.1f m  lock %.3f s  faults 0x%08x alerts seen 0x%04x\n", rw,
+                    r.stopping_distance_m, r.max_lock_s, r.final_faults, r.alerts_seen);
+        EXPECT_EQ(r.final_faults & 0x3FFFFFFFU & ~((1U << 27U) | (1U << 28U)), 0U) << rw;
+        EXPECT_EQ(r.alerts_seen & ~((1U << 11U) | (1U << 5U)), 0U) << rw;
+        EXPECT_LE(r.max_lock_s, kLockBound_s) << rw;
+    }
+}
+
 std::string rto(const std::string& runway, const std::string& extra = "") {
     return "[scenario]\nname = inline\nmodel = single_wheel\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n"
            "max_time_s = 600\n[runway]\n" + runway + extra;
