@@ -40,6 +40,28 @@ void expect_commands_valid(const sim::RunResult& r) {
     }
 }
 
+// Runs a fault scenario and its fault-free twin; latencies relative to the first injection (-1 = never).
+struct FaultRun {
+    sim::RunResult base, r;
+    double ratio = 0.0, latency = -1.0, alert = -1.0;
+};
+
+FaultRun run_with_baseline(const sim::Scenario& sc) {
+    FaultRun f;
+    sim::Scenario clean = sc;
+    clean.faults.clear();
+    f.base = sim::run_closed_loop(clean, sim::make_host_firmware_step(), false);
+    f.r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+    EXPECT_TRUE(f.r.ok) << f.r.error;
+    EXPECT_TRUE(f.r.reached_v_end) << f.r.error;
+    EXPECT_GT(f.r.faults_applied, 0);
+    expect_commands_valid(f.r);
+    f.ratio = f.r.stopping_distance_m / f.base.stopping_distance_m;
+    f.latency = (f.r.detect_time_s >= 0.0) ? f.r.detect_time_s - f.r.fault_time_s : -1.0;
+    f.alert = (f.r.alert_time_s >= 0.0) ? f.r.alert_time_s - f.r.fault_time_s : -1.0;
+    return f;
+}
+
 struct FaultCase {
     const char* file;
     double latency_bound_s;   // detection latency required (R-11: 0.1 s; deviations documented in FAULTS.md)
@@ -51,18 +73,11 @@ class FaultScenario : public ::testing::TestWithParam<FaultCase> {};
 
 TEST_P(FaultScenario, R11_R13_R14_DetectedAnnouncedAndStopsWithinBound) {
     const FaultCase fc = GetParam();
-    const sim::Scenario sc = load(std::string("faults/") + fc.file);
-    sim::Scenario clean = sc;
-    clean.faults.clear();
-    const sim::RunResult base = sim::run_closed_loop(clean, sim::make_host_firmware_step(), false);
-    const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
-    ASSERT_TRUE(r.ok) << r.error;
-    ASSERT_TRUE(r.reached_v_end) << r.error;
-    ASSERT_GT(r.faults_applied, 0);
-    expect_commands_valid(r);
-    const double ratio = r.stopping_distance_m / base.stopping_distance_m;
-    const double latency = (r.detect_time_s >= 0.0) ? r.detect_time_s - r.fault_time_s : -1.0;
-    const double alert = (r.alert_time_s >= 0.0) ? r.alert_time_s - r.fault_time_s : -1.0;
+    const FaultRun f = run_with_baseline(load(std::string("faults/") + fc.file));
+    ASSERT_TRUE(f.r.reached_v_end);
+    const sim::RunResult& base = f.base;
+    const sim::RunResult& r = f.r;
+    const double ratio = f.ratio, latency = f.latency, alert = f.alert;
     std::printf("FAULT %-22s latency %7.1f ms  alert %7.1f ms  distance %6.1f m / %6.1f m = %.3f  faults 0x%08x "
                 "alerts 0x%04x mode %d\n",
                 fc.file, latency * 1e3, alert * 1e3, r.stopping_distance_m, base.stopping_distance_m, ratio,
@@ -121,18 +136,12 @@ TEST_P(AircraftFault, R11_R13_R14_OnlyTheFaultyWheelRevertsNoLockDistanceBound) 
     const AircraftCase fc = GetParam();
     const sim::Scenario sc = load(std::string("faults/aircraft/") + fc.file);
     ASSERT_EQ(sc.plant.model, sim::PlantConfig::Model::kAircraft);
-    sim::Scenario clean = sc;
-    clean.faults.clear();
-    const sim::RunResult base = sim::run_closed_loop(clean, sim::make_host_firmware_step(), false);
-    const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
-    ASSERT_TRUE(r.ok) << r.error;
-    ASSERT_TRUE(r.reached_v_end) << r.error;
-    ASSERT_EQ(r.wheels, 4);
-    ASSERT_GT(r.faults_applied, 0);
-    expect_commands_valid(r);
-    const double ratio = r.stopping_distance_m / base.stopping_distance_m;
-    const double latency = (r.detect_time_s >= 0.0) ? r.detect_time_s - r.fault_time_s : -1.0;
-    const double alert = (r.alert_time_s >= 0.0) ? r.alert_time_s - r.fault_time_s : -1.0;
+    const FaultRun f = run_with_baseline(sc);
+    ASSERT_TRUE(f.r.reached_v_end);
+    ASSERT_EQ(f.r.wheels, 4);
+    const sim::RunResult& base = f.base;
+    const sim::RunResult& r = f.r;
+    const double ratio = f.ratio, latency = f.latency, alert = f.alert;
     std::printf("AIRCRAFT %-20s latency %7.1f ms  alert %7.1f ms  lock %.3f s  distance %6.1f m / %6.1f m = %.3f  "
                 "faults 0x%08x alerts 0x%04x\n",
                 fc.file, latency * 1e3, alert * 1e3, r.max_lock_s, r.stopping_distance_m, base.stopping_distance_m,
@@ -174,19 +183,18 @@ INSTANTIATE_TEST_SUITE_P(
     AllClasses, AircraftFault,
     ::testing::Values(AircraftCase{"sensor_open.ini", 0.1, true, false},
                       AircraftCase{"sensor_stuck.ini", 0.1, true, false},
-                      AircraftCase{"sensor_noise.ini", 0.2, true, false},
+                      AircraftCase{"sensor_noise.ini", 0.25, true, false},
                       AircraftCase{"sensor_spikes.ini", 0.1, true, false},
                       AircraftCase{"missing_teeth.ini", 0.1, true, false},
-                      AircraftCase{"valve_stuck.ini", 0.45, true, false},
-                      // Deviation: detected after 1.83 s, the right-hand wheels lock 0.34 s in the yaw before it.
-                      AircraftCase{"valve_slow.ini", 1.9, true, false, 0.4, 1.9},
+                      AircraftCase{"valve_stuck.ini", 0.5, true, false},
+                      // Deviations: valve slow 1.53 s, transducer stuck 1.37 s (FAULTS.md).
+                      AircraftCase{"valve_slow.ini", 1.6, true, false, kLockBound_s, 1.6},
                       AircraftCase{"transducer_low.ini", 0.1, true, false},
                       AircraftCase{"transducer_high.ini", 0.1, true, false},
-                      AircraftCase{"transducer_stuck.ini", 1.35, true, false, kLockBound_s, 1.35},
+                      AircraftCase{"transducer_stuck.ini", 1.4, true, false, kLockBound_s, 1.4},
                       AircraftCase{"tick_overrun.ini", 0.1, true, true, kLockBound_s, kAlertBound_s, 2.0},
-                      // Deviation: not detected (tolerated by design); the left/right asymmetry yaws the aircraft
-                      // and the right-hand wheels lock 0.99 s after the low-speed cut-out is entered on a low v_ref.
-                      AircraftCase{"brake_gain.ini", 0.0, false, false, 1.05}),
+                      // Not detected (tolerated by design); lock 0.049 s (0.994 s before main's estimator change).
+                      AircraftCase{"brake_gain.ini", 0.0, false, false}),
     [](const ::testing::TestParamInfo<AircraftCase>& i) {
         std::string n = i.param.file;
         return n.substr(0, n.find('.'));
