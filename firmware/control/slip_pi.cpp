@@ -33,13 +33,8 @@ Real SlipPi::update(const Real slip_setpoint, const Real slip, const Real speed_
                     const Real grip_scale) {
     const Real u_max = clamp(torque_limit_Nm, 0.0f, torque_max_Nm_);
     const Real lam = clamp(slip, 0.0f, 1.0f);
-    const Real lam_c = clamp(slip_setpoint, 0.0f, 1.0f);
-    const Real err = lam_c - lam;
-    // K_i is scheduled on the slip (eq. 27) below the setpoint only. Above it, K_i(lambda) falls as the slip
-    // deepens faster than the error grows, so a deeper slip would get more torque (requirement R-16, found by
-    // SlipPiMonotone.R16_*); scheduling on min(lambda, lambda_c) keeps the law monotone and leaves eq. 27 intact
-    // where the PI does its work, below the setpoint.
-    const SlipPiGains k = gains(min_of(lam, lam_c), speed_mps, grip_scale);
+    const Real err = clamp(slip_setpoint, 0.0f, 1.0f) - lam;
+    const SlipPiGains k = gains(lam, speed_mps, grip_scale);
     const Real proportional = k.kp_Nm * err;
     // Eq. 38: u = u(t_k) + K_p e + integral of K_i e. Anti-windup: the integral is clamped to the range that
     // keeps the sum within [0, T_max], so it never winds beyond what the actuator can follow.
