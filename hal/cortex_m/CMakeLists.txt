@@ -55,3 +55,13 @@ endforeach()
 add_test(NAME rt_smoke_${BCU_BOARD}
   COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/rt_smoke.sh $<TARGET_FILE:bcu_rt_${BCU_BOARD}> mps2-${BCU_BOARD})
 set_tests_properties(rt_smoke_${BCU_BOARD} PROPERTIES LABELS "qemu" SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# Gate self-tests: the image gate must FAIL on planted violations (objects built here with the cross compiler)
+# and the stack gate must fail with the budget one byte below the measured worst path of the PIL image.
+add_test(NAME gate_selftest_symbols
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/gate_selftest.sh symbols ${CMAKE_CXX_COMPILER} "${BCU_CPU_FLAGS}")
+add_test(NAME gate_selftest_stack_${BCU_BOARD}
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/gate_selftest.sh stack $<TARGET_FILE:bcu_pil_${BCU_BOARD}>
+          ${bcu_lib_ci_dirs} ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/bcu_pil_${BCU_BOARD}.dir
+          --isr Default_Handler --isr SysTick_Handler)
+set_tests_properties(gate_selftest_symbols gate_selftest_stack_${BCU_BOARD} PROPERTIES LABELS "gate")

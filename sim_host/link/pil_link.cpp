@@ -32,6 +32,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr size_t kGarbageBytes = 64U;
+constexpr size_t kMaxWireBytes = kGarbageBytes + 2U * hal::link::kSensorFrameBytes;
+
 int ms_left(const Clock::time_point deadline) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     return (left > 0) ? static_cast<int>(left) : 0;
@@ -274,6 +277,14 @@ bool PilFirmwareLink::receive(hal::link::Framer& framer, const Clock::time_point
             if (n > 0) {
                 rx_len_ = static_cast<size_t>(n);
                 rx_pos_ = 0U;
+                if (ms_left(deadline) == 0) {
+                    // A target that streams bytes but never a valid frame must not hold the host forever.
+                    rx_len_ = 0U;
+                    fail("link stalled: no valid answer to tick " + std::to_string(seq_) + " within " +
+                         std::to_string(opt_.timeout_ms) + " ms (bytes arrive, but no frame: " + std::to_string(framer.skipped_bytes()) +
+                         " skipped)");
+                    return false;
+                }
                 continue;
             }
             if (n < 0 && (errno == EAGAIN || errno == EINTR)) {
@@ -316,8 +327,9 @@ bool PilFirmwareLink::exchange(const hal::SensorFrame& in, bcu::BcuOutput& out) 
     const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(opt_.timeout_ms);
     uint8_t tx[hal::link::kSensorFrameBytes];
     hal::link::encode_sensor(seq_, in, tx);
-    apply_fault(tx);
-    if (!write_all(tx, sizeof(tx), deadline)) {
+    uint8_t wire[kMaxWireBytes];
+    const size_t wire_len = apply_fault(tx, wire);
+    if (!write_all(wire, wire_len, deadline)) {
         return false;
     }
     hal::link::Framer framer(hal::link::kOutputMagic, hal::link::kOutputFrameBytes);
@@ -369,26 +381,58 @@ bool PilFirmwareLink::exchange(const hal::SensorFrame& in, bcu::BcuOutput& out) 
     return true;
 }
 
-void PilFirmwareLink::apply_fault(uint8_t* frame) {
-    if (fault_ == LinkFault::kNone) {
-        return;
-    }
-    if (fault_ == LinkFault::kCorruptPayload) {
-        frame[hal::link::kHeaderBytes + 5U] ^= 0x10U;
-    } else {
-        // Rewrite the sequence number and recompute the CRC: a well-formed frame from the wrong place in time.
-        uint32_t seq = 0U;
-        std::memcpy(&seq, &frame[4], sizeof(seq));
-        seq = (fault_ == LinkFault::kSkipSequence) ? (seq + 1U) : (seq - 1U);
-        std::memcpy(&frame[4], &seq, sizeof(seq));
-        const size_t body = hal::link::kSensorFrameBytes - hal::link::kCrcBytes;
-        const uint32_t crc = hal::link::crc32(frame, body);
-        std::memcpy(&frame[body], &crc, sizeof(crc));
-        if (fault_ == LinkFault::kSkipSequence) {
-            ++seq_;  // the host really skipped one frame
-        }
-    }
+size_t PilFirmwareLink::apply_fault(uint8_t* frame, uint8_t* wire) {
+    constexpr size_t kFrame = hal::link::kSensorFrameBytes;
+    constexpr size_t kBody = kFrame - hal::link::kCrcBytes;
+    const LinkFault fault = fault_;
     fault_ = LinkFault::kNone;
+    auto reseal = [frame]() {
+        const uint32_t crc = hal::link::crc32(frame, kBody);
+        for (size_t i = 0U; i < hal::link::kCrcBytes; ++i) {
+            frame[kBody + i] = static_cast<uint8_t>(crc >> (8U * i));
+        }
+    };
+    size_t n = 0U;
+    switch (fault) {
+        case LinkFault::kCorruptPayload:
+            frame[hal::link::kHeaderBytes + 5U] ^= 0x10U;
+            break;
+        case LinkFault::kSkipSequence:
+        case LinkFault::kRepeatSequence: {
+            // Rewrite the sequence number and recompute the CRC: a well-formed frame from the wrong place in time.
+            uint32_t seq = 0U;
+            std::memcpy(&seq, &frame[4], sizeof(seq));
+            seq = (fault == LinkFault::kSkipSequence) ? (seq + 1U) : (seq - 1U);
+            std::memcpy(&frame[4], &seq, sizeof(seq));
+            reseal();
+            if (fault == LinkFault::kSkipSequence) {
+                ++seq_;  // the host really skipped one frame
+            }
+            break;
+        }
+        case LinkFault::kTruncate:
+            std::memcpy(wire, frame, kFrame / 2U);
+            return kFrame / 2U;
+        case LinkFault::kTruncateThenFrame:
+            std::memcpy(wire, frame, kFrame / 2U);
+            n = kFrame / 2U;
+            break;
+        case LinkFault::kGarbagePrefix:
+            for (size_t i = 0U; i < kGarbageBytes; ++i) {
+                wire[i] = static_cast<uint8_t>((i * 37U + 11U) & 0x3FU);  // < 0x40: never the magic's first byte 'B'
+            }
+            n = kGarbageBytes;
+            break;
+        case LinkFault::kOversizedLength:
+            frame[8] = 0xFFU;
+            frame[9] = 0xFFU;
+            reseal();
+            break;
+        case LinkFault::kNone:
+            break;
+    }
+    std::memcpy(&wire[n], frame, kFrame);
+    return n + kFrame;
 }
 
 bool PilFirmwareLink::tick_timing(TickTiming& t) const {

@@ -14,7 +14,17 @@
 namespace sim {
 
 // Test hook: damage the next sensor frame on its way to the target.
-enum class LinkFault { kNone, kCorruptPayload, kSkipSequence, kRepeatSequence };
+//   kCorruptPayload   one payload bit flipped (CRC error)
+//   kSkipSequence     well-formed frame one sequence number ahead (the host really skips one)
+//   kRepeatSequence   well-formed frame with the previous sequence number
+//   kTruncate         only the first half of the frame is written, then silence (the target waits for bytes)
+//   kTruncateThenFrame  the first half of the frame, then the whole frame (a frame cut in the middle)
+//   kGarbagePrefix    64 bytes that hold no magic byte, then the frame (must be skipped silently)
+//   kOversizedLength  payload length field 0xFFFF with a valid CRC (the target must not read past the frame)
+enum class LinkFault {
+    kNone, kCorruptPayload, kSkipSequence, kRepeatSequence, kTruncate, kTruncateThenFrame, kGarbagePrefix,
+    kOversizedLength
+};
 
 class PilFirmwareLink final : public FirmwareLink {
 public:
@@ -43,7 +53,8 @@ private:
     bool write_all(const uint8_t* data, size_t len, Clock::time_point deadline);
     bool receive(hal::link::Framer& framer, Clock::time_point deadline);
     bool link_error(const std::string& what);
-    void apply_fault(uint8_t* frame);
+    // Builds the bytes to send for one frame (the frame itself, or the injected fault); returns their number.
+    size_t apply_fault(uint8_t* frame, uint8_t* wire);
 
     PilOptions opt_;
     std::string error_;

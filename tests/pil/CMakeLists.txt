@@ -1,6 +1,6 @@
 # Link codec unit tests (always) and processor-in-the-loop tests (label "pil": need qemu-system-arm and the
 # cortex-m4f image; they skip themselves when either is missing).
-add_executable(bcu_link_codec_tests link_codec_test.cpp)
+add_executable(bcu_link_codec_tests link_codec_test.cpp link_fuzz_test.cpp)
 target_link_libraries(bcu_link_codec_tests PRIVATE bcu_link GTest::gtest_main)
 gtest_discover_tests(bcu_link_codec_tests PROPERTIES LABELS "unit;link")
 
@@ -26,3 +26,12 @@ add_executable(bcu_pil_scenario_tests pil_scenario_test.cpp)
 target_link_libraries(bcu_pil_scenario_tests PRIVATE sim_core GTest::gtest_main)
 target_compile_definitions(bcu_pil_scenario_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(bcu_pil_scenario_tests PROPERTIES LABELS "pil" TIMEOUT 300)
+
+# Host side of the PIL link against a fake target (no QEMU needed): truncated, cut, garbled and endless answers.
+add_executable(bcu_fake_pil_target fake_pil_target.cpp)
+target_link_libraries(bcu_fake_pil_target PRIVATE bcu_link)
+add_executable(bcu_pil_fake_target_tests pil_fake_target_test.cpp)
+target_link_libraries(bcu_pil_fake_target_tests PRIVATE sim_link GTest::gtest_main)
+target_compile_definitions(bcu_pil_fake_target_tests PRIVATE BCU_FAKE_TARGET="$<TARGET_FILE:bcu_fake_pil_target>")
+add_dependencies(bcu_pil_fake_target_tests bcu_fake_pil_target)
+gtest_discover_tests(bcu_pil_fake_target_tests PROPERTIES LABELS "link" TIMEOUT 30)

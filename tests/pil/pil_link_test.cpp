@@ -175,6 +175,75 @@ TEST(PilLink, CorruptedSensorFrameIsCountedByTargetAndHost) {
     EXPECT_EQ(h.rx_seq_errors, 1U);       // the answer to the stale frame carries the stale sequence number
 }
 
+// Runs n ticks of the synthetic sequence on the PIL link with one fault injected before tick `at`.
+sim::LinkHealth run_with_fault(const sim::LinkFault fault, const int at, const int n, bool bit_identical) {
+    sim::PilOptions o = pil_options();
+    o.max_link_errors = 10U;
+    o.timeout_ms = 2000;
+    sim::PilFirmwareLink pil(o);
+    EXPECT_TRUE(pil.error().empty()) << pil.error();
+    const std::vector<bcu::BcuOutput> ref = bit_identical ? host_run(static_cast<size_t>(n)) : std::vector<bcu::BcuOutput>{};
+    sim::SyntheticSensors sensors;
+    bcu::BcuOutput out{};
+    for (int i = 0; i < n; ++i) {
+        if (i == at) pil.inject_fault(fault);
+        const bool ok = pil.exchange(sensors.next(), out);
+        EXPECT_TRUE(ok) << "tick " << i << ": " << pil.error();
+        if (!ok) break;
+        if (bit_identical) {
+            EXPECT_TRUE(same_bits(ref[static_cast<size_t>(i)], out, static_cast<size_t>(i)));
+        }
+    }
+    EXPECT_EQ(pil.health().frames, static_cast<uint64_t>(n));
+    return pil.health();
+}
+
+TEST(PilLink, TruncatedSensorFrameThenSilenceEndsWithinTheTimeout) {
+    sim::PilOptions o = pil_options();
+    REQUIRE_PIL(o);
+    o.timeout_ms = 1000;
+    o.max_link_errors = 10U;
+    const auto t0 = std::chrono::steady_clock::now();
+    {
+        sim::PilFirmwareLink pil(o);
+        sim::SyntheticSensors sensors;
+        bcu::BcuOutput out{};
+        ASSERT_TRUE(pil.exchange(sensors.next(), out)) << pil.error();
+        pil.inject_fault(sim::LinkFault::kTruncate);
+        const auto t1 = std::chrono::steady_clock::now();
+        EXPECT_FALSE(pil.exchange(sensors.next(), out));  // the target waits for the rest: no answer
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+        EXPECT_GE(s, 0.9);
+        EXPECT_LT(s, 2.0);
+        EXPECT_NE(pil.error().find("stalled"), std::string::npos) << pil.error();
+    }  // closing the link: the target reads end of file with half a frame buffered and exits
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(total, 4.0);
+}
+
+TEST(PilLink, SensorFrameCutInTheMiddleThenGoodFrameIsOneLostFrame) {
+    REQUIRE_PIL(pil_options());
+    const sim::LinkHealth h = run_with_fault(sim::LinkFault::kTruncateThenFrame, 5, 20, false);
+    EXPECT_EQ(h.target_crc_errors, 1U);   // half frame + first half of the good one: CRC error, one substituted tick
+    EXPECT_EQ(h.target_substituted, 1U);  // the rest of the good frame holds no magic and is skipped
+    EXPECT_EQ(h.target_seq_errors, 0U);
+    EXPECT_EQ(h.rx_crc_errors + h.rx_seq_errors, 0U);
+}
+
+TEST(PilLink, GarbageWithoutMagicBeforeASensorFrameIsSkippedBitIdentically) {
+    REQUIRE_PIL(pil_options());
+    const sim::LinkHealth h = run_with_fault(sim::LinkFault::kGarbagePrefix, 7, 40, true);
+    EXPECT_EQ(h.target_crc_errors + h.target_seq_errors + h.target_substituted, 0U);
+}
+
+TEST(PilLink, OversizedLengthFieldIsRejectedByTheTarget) {
+    REQUIRE_PIL(pil_options());
+    const sim::LinkHealth h = run_with_fault(sim::LinkFault::kOversizedLength, 3, 20, false);
+    EXPECT_EQ(h.target_crc_errors, 1U);
+    EXPECT_EQ(h.target_substituted, 1U);
+    EXPECT_EQ(h.target_seq_errors, 0U);
+}
+
 TEST(PilLink, LinkErrorFailsTheRunByDefault) {
     const sim::PilOptions o = pil_options();
     REQUIRE_PIL(o);

@@ -3,12 +3,12 @@
 # Usage: tools/gates/check_image.sh IMAGE.elf [stack_usage.py arguments: CI_DIR... --isr HANDLER...]
 # Fails (exit 1) when the image contains heap, exception/unwinding, static-init guard or double-precision
 # soft-float code, has dynamic initialisers, or exceeds a budget of tools/gates/budgets.txt (flash, RAM,
-# worst-path stack).
+# worst-path stack). BCU_GATE_BUDGETS selects another budget file (gate self-test).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 elf=$1
 shift
-budgets="$here/budgets.txt"
+budgets=${BCU_GATE_BUDGETS:-$here/budgets.txt}   # override: gate self-tests
 NM=${NM:-arm-none-eabi-nm}
 SIZE=${SIZE:-arm-none-eabi-size}
 budget() { sed -n "s/^$1 *= *\([0-9]*\).*/\1/p" "$budgets"; }
