@@ -67,6 +67,7 @@ struct TickTiming {
     uint64_t max_tick_index = 0U;  // exchange index of the worst tick
     std::vector<uint64_t> per_tick;         // instructions of every tick, in order
     std::vector<std::string> per_tick_laws; // the law mix of every tick
+    std::vector<std::string> per_tick_modes; // the unit brake mode of every tick (mode_name)
     std::vector<Group> by_law;
 };
 
@@ -77,6 +78,8 @@ bool pil_link_health(const FirmwareLink& link, LinkHealth& health);
 bool write_tick_timing_csv(const TickTiming& timing, const std::string& path);
 
 const char* law_name(bcu::ActiveLaw law);
+// Unit brake mode (BcuOutput::mode, supervisor BrakeMode) as a short upper-case name.
+const char* mode_name(uint8_t mode);
 
 }  // namespace sim
 

@@ -39,4 +39,9 @@ const char* law_name(const bcu::ActiveLaw law) {
     return "?";
 }
 
+const char* mode_name(const uint8_t mode) {
+    static const char* const kNames[] = {"POWERUP_TEST", "AIR", "TOUCHDOWN", "GROUND", "LOW_SPEED", "DEGRADED"};
+    return (mode < (sizeof(kNames) / sizeof(kNames[0]))) ? kNames[mode] : "?";
+}
+
 }  // namespace sim

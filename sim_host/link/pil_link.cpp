@@ -122,6 +122,10 @@ PilFirmwareLink::~PilFirmwareLink() {
     if (tx_fd_ >= 0) {
         close(tx_fd_);  // the PIL loop reads end of file and exits through semihosting
     }
+    if (rx_fd_ >= 0) {
+        close(rx_fd_);  // a target still writing (babbling) gets EPIPE instead of blocking on a full FIFO
+        rx_fd_ = -1;
+    }
     if (pid_ > 0) {
         const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(2000);
         while (qemu_alive() && ms_left(deadline) > 0) {
@@ -377,6 +381,7 @@ bool PilFirmwareLink::exchange(const hal::SensorFrame& in, bcu::BcuOutput& out) 
     out = rec;
     if (opt_.insn_report) {
         laws_.push_back(law_mix(rec));
+        modes_.push_back(mode_name(rec.mode));
     }
     return true;
 }
@@ -455,6 +460,7 @@ bool PilFirmwareLink::tick_timing(TickTiming& t) const {
     for (size_t i = 0U; i < n; ++i) {
         r.per_tick.push_back(counts[i]);
         r.per_tick_laws.push_back(laws_[i]);
+        r.per_tick_modes.push_back(modes_[i]);
         sum += static_cast<double>(counts[i]);
         if (counts[i] > r.tick_insns_max) {
             r.tick_insns_max = counts[i];
@@ -519,9 +525,10 @@ bool write_tick_timing_csv(const TickTiming& timing, const std::string& path) {
     if (!f) {
         return false;
     }
-    f << "tick,insns,laws\n";
+    f << "tick,insns,laws,mode\n";
     for (size_t i = 0U; i < timing.per_tick.size(); ++i) {
-        f << i << ',' << timing.per_tick[i] << ',' << timing.per_tick_laws[i] << '\n';
+        f << i << ',' << timing.per_tick[i] << ',' << timing.per_tick_laws[i] << ','
+          << ((i < timing.per_tick_modes.size()) ? timing.per_tick_modes[i] : std::string("?")) << '\n';
     }
     return static_cast<bool>(f);
 }

@@ -74,6 +74,7 @@ private:
     bcu::BcuOutput last_out_{};
     LinkFault fault_ = LinkFault::kNone;
     std::vector<std::string> laws_;
+    std::vector<std::string> modes_;
 };
 
 }  // namespace sim

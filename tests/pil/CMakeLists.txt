@@ -35,3 +35,14 @@ target_link_libraries(bcu_pil_fake_target_tests PRIVATE sim_link GTest::gtest_ma
 target_compile_definitions(bcu_pil_fake_target_tests PRIVATE BCU_FAKE_TARGET="$<TARGET_FILE:bcu_fake_pil_target>")
 add_dependencies(bcu_pil_fake_target_tests bcu_fake_pil_target)
 gtest_discover_tests(bcu_pil_fake_target_tests PROPERTIES LABELS "link" TIMEOUT 30)
+
+# Tick-timing budget on whole scenarios in PIL (bcu_sim --pil; label "pil", skips without QEMU or the image).
+if(Python3_Interpreter_FOUND)
+  foreach(scenario rto_dry rto_dry_to_very_wet)
+    add_test(NAME pil_timing_${scenario}
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pil_scenario_timing.sh $<TARGET_FILE:bcu_sim>
+              ${PROJECT_SOURCE_DIR}/sim_host/scenarios/${scenario}.ini ${CMAKE_CURRENT_BINARY_DIR}/timing_${scenario}
+              ${BCU_PIL_IMAGE_DEFAULT} ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE})
+    set_tests_properties(pil_timing_${scenario} PROPERTIES LABELS "pil" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()

@@ -102,7 +102,7 @@ TEST(PilFakeTarget, EndlessGarbageEndsWithinTheTimeout) {
     const FakeRun r = run_fake("babble", 5, 10U);
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.error.find("stalled"), std::string::npos) << r.error;
-    EXPECT_LT(r.seconds, kTimeoutMs / 1000.0 + 2.5);  // + the destructor's 2 s grace before SIGKILL at most
+    EXPECT_LT(r.seconds, kTimeoutMs / 1000.0 + 1.0);
 }
 
 TEST(PilFakeTarget, TargetDyingMidFrameIsReported) {
