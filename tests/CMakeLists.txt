@@ -7,6 +7,7 @@ add_executable(firmware_tests
   firmware/test_slip_control.cpp
   firmware/test_speed_estimator.cpp
   firmware/test_bcu_core.cpp
+  firmware/test_coverage_params.cpp
   supervisor/test_supervisor.cpp
 )
 target_link_libraries(firmware_tests PRIVATE bcu_firmware GTest::gtest_main)

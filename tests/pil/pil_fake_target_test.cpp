@@ -62,13 +62,16 @@ TEST(PilFakeTarget, GoodTargetRunsClean) {
     EXPECT_EQ(r.health.rx_crc_errors + r.health.rx_seq_errors, 0U);
 }
 
-TEST(PilFakeTarget, TruncatedAnswerThenSilenceEndsWithinTheTimeout) {
-    const FakeRun r = run_fake("truncate", 5, 10U);
+// The first answer never completes: the run must fail as a stalled link within the timeout (+ teardown).
+void expect_stall(const char* mode) {
+    const FakeRun r = run_fake(mode, 5, 10U);
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.exchanges, 0);
     EXPECT_NE(r.error.find("stalled"), std::string::npos) << r.error;
-    EXPECT_LT(r.seconds, kTimeoutMs / 1000.0 + 2.5);
+    EXPECT_LT(r.seconds, kTimeoutMs / 1000.0 + 1.0);
 }
+
+TEST(PilFakeTarget, TruncatedAnswerThenSilenceEndsWithinTheTimeout) { expect_stall("truncate"); }
 
 TEST(PilFakeTarget, AnswerCutInTheMiddleIsALinkError) {
     const FakeRun r = run_fake("cut_then_good", 5, 0U);
@@ -98,12 +101,7 @@ TEST(PilFakeTarget, OversizedLengthFieldIsRejected) {
     EXPECT_NE(r.error.find("status 2"), std::string::npos) << r.error;  // DecodeStatus::kBadLength
 }
 
-TEST(PilFakeTarget, EndlessGarbageEndsWithinTheTimeout) {
-    const FakeRun r = run_fake("babble", 5, 10U);
-    EXPECT_FALSE(r.ok);
-    EXPECT_NE(r.error.find("stalled"), std::string::npos) << r.error;
-    EXPECT_LT(r.seconds, kTimeoutMs / 1000.0 + 1.0);
-}
+TEST(PilFakeTarget, EndlessGarbageEndsWithinTheTimeout) { expect_stall("babble"); }
 
 TEST(PilFakeTarget, TargetDyingMidFrameIsReported) {
     const FakeRun r = run_fake("die_mid_frame", 5, 10U);
