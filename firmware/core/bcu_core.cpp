@@ -47,6 +47,7 @@ bool BcuCore::configure(const BcuParams& p) {
         w.control.configure(pi, ndi);
         w.setpoint.configure(sp, p_.tick_s);
         w.skid_pending = false;
+        w.observer_started = false;
         w.grip_peak_Nm = 0.0f;
         w.torque_cmd_Nm = 0.0f;
         w.torque_applied_Nm = 0.0f;
@@ -85,19 +86,19 @@ Real BcuCore::free_wheel_speed_mps() const {
 
 void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
     bool eligible[kMaxWheels] = {false, false, false, false};
-    bool free[kMaxWheels] = {false, false, false, false};
+    bool free_rolling[kMaxWheels] = {false, false, false, false};
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         eligible[i] = braking_ && (plan[i].mode == WheelMode::kAntiskid) && (wheel_[i].law == ActiveLaw::kPiLaw);
-        free[i] = wheel_free(i);
+        free_rolling[i] = wheel_free(i);
     }
-    const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free) : static_cast<uint8_t>(0U);
+    const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free_rolling) : static_cast<uint8_t>(0U);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
-        const bool probed = (((mask >> i) & 1U) != 0U) && (plan[i].mode == WheelMode::kAntiskid);
+        const bool probed = bit_set(mask, i) && (plan[i].mode == WheelMode::kAntiskid);
         if (probed && !w.probing) {
             w.probe_resume_Nm = w.torque_cmd_Nm;
         }
-        if ((((probe_.ended_mask() >> i) & 1U) != 0U) && (plan[i].mode == WheelMode::kAntiskid)) {
+        if (bit_set(probe_.ended_mask(), i) && (plan[i].mode == WheelMode::kAntiskid)) {
             // Resume from the torque held before the probe, the setpoint re-approached from the slip now, so the
             // PI error stays small and the re-application does not overshoot into a skid.
             w.control.engage(kProbeResumeShare * w.probe_resume_Nm);
@@ -219,6 +220,11 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         w.omega_rad_s = c.omega_rad_s;
         const Real torque_Nm = c.pressure_Pa * p_.brake_gain_Nm_per_Pa;
         w.torque_applied_Nm = torque_Nm;
+        if (!w.observer_started && (c.omega_rad_s > 0.0f)) {
+            // Start the ESO on the first speed reading rather than from rest: no power-up transient in Psi_hat.
+            w.observer.reset(c.omega_rad_s, 0.0f);
+            w.observer_started = true;
+        }
         w.observer.update(torque_Nm, c.omega_rad_s);
         if (!is_finite(w.observer.psi_hat_Nm()) || !is_finite(w.observer.omega_hat_rad_s())) {
             w.observer.reset(c.omega_rad_s, 0.0f);
