@@ -71,6 +71,10 @@ TEST(CoverageParams, EveryRangeCheckRejectsItsValue) {
         [](BcuParams& p) { p.ref_hold_decel_mps2 = p.ref_decel_max_mps2 * 2.0f; },
         [](BcuParams& p) { p.fade_rate_Nm_s = 0.0f; },
         [](BcuParams& p) { p.tick_budget_cycles = 0U; },
+        [](BcuParams& p) { p.probe_first_s = -1.0f; },
+        [](BcuParams& p) { p.probe_period_s = 0.0f; },
+        [](BcuParams& p) { p.probe_max_s = 2.0f; },
+        [](BcuParams& p) { p.probe_min_speed_mps = 1.0f; },
     };
     for (size_t i = 0U; i < bad.size(); ++i) {
         BcuParams p = bcu::default_params();
