@@ -54,7 +54,7 @@ BcuParams default_params() {
     p.locked_wheel_ratio = 0.3f;
     p.locked_wheel_min_mps = 12.86f;
     p.ref_decel_max_mps2 = 10.0f;
-    p.ref_hold_decel_mps2 = 1.7f;
+    p.ref_hold_decel_mps2 = 6.0f;
     p.fade_rate_Nm_s = 60000.0f;
     p.tick_budget_cycles = 1176000U;
     return p;

@@ -71,7 +71,9 @@ struct BcuParams {
     Real locked_wheel_ratio;          // 0.3: slower wheel of a pair below 30 % of its partner is released (737NG)
     Real locked_wheel_min_mps;        // 12.86: 25 kt, locked-wheel protection inactive below (737NG)
     Real ref_decel_max_mps2;          // 10.0: reference never falls faster (~1 g; plant reaches 6.4 m/s^2 at low speed) [est]
-    Real ref_hold_decel_mps2;         // 1.7: reference deceleration during a collective skid (A320 figure)
+    Real ref_hold_decel_mps2;         // 6.0: cap of the pre-skid deceleration the reference keeps during a collective
+                                      // skid (A320 uses 1.7 with inertial data lost; with 1.7 a skid at 10 m/s on a
+                                      // wet runway, true decel ~5 m/s^2, left the reference 6 % high in 0.15 s)
     Real fade_rate_Nm_s;              // 60000: torque slew when a wheel reverts to metered braking (no step)
     uint32_t tick_budget_cycles;      // 1176000: 7 ms at 168 MHz; last_tick_cycles above it is an overrun
 };

@@ -20,12 +20,24 @@ constexpr Real kGripScaleMax = 2.5f;
 // past the peak on re-application), and a skid within kProbeSettle_s of the resumption is not a peak signal.
 constexpr Real kProbeResumeShare = 0.7f;
 constexpr Real kProbeSettle_s = 1.0f;
+// Brake-chain test pulse: every kChainTestPeriod ticks (0.252 s) the valve command of every antiskid wheel above
+// kChainTestMinCmd_Pa dips by kChainTestDip_Pa (3.6 kNm) for kChainTestTicks ticks (14 ms). In steady braking the
+// command hardly moves, and a slow or stuck valve or a frozen transducer would otherwise show only at the next
+// large command change (1.3-1.5 s measured); the dip gives the monitor's tracking test (supervisor/wheel_monitor)
+// a known movement to follow four times a second, for ~0.1 % of the braking torque on average. Not below the
+// probe's minimum speed (20 m/s), where the slip dynamics is fastest and the chain has long been checked.
+constexpr uint8_t kChainTestPeriod = 36U;
+constexpr uint8_t kChainTestTicks = 2U;
+constexpr Real kChainTestDip_Pa = 0.4e6f;
+constexpr Real kChainTestMinCmd_Pa = 2.0e6f;
 }  // namespace
 
 bool BcuCore::configure(const BcuParams& p) {
     const bool ok = params_valid(p);
     p_ = ok ? p : default_params();
     n_wheels_ = 0U;   // latched from the program pins on the first tick
+    chain_test_phase_ = 0U;
+    chain_test_active_ = false;
     braking_ = false;
     torque_max_Nm_ = p_.brake_gain_Nm_per_Pa * p_.pressure_max_Pa;
     mass_kg_ = p_.gross_weight_default_kg;
@@ -253,6 +265,8 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         w.slip_hat = slip_estimate(w.omega_rad_s * p_.rolling_radius_m, v_ref, p_.speed_est_min_mps);   // eq. 45
         control_wheel(i, plan[i], v_ref);
     }
+    chain_test_phase_ = static_cast<uint8_t>((chain_test_phase_ + 1U) % kChainTestPeriod);
+    chain_test_active_ = braking_ && (chain_test_phase_ < kChainTestTicks) && (v_ref >= p_.probe_min_speed_mps);
     write_output(out);
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         supervisor_.command_written(i, out.valve_cmd_Pa[i]);
@@ -267,7 +281,10 @@ void BcuCore::write_output(BcuOutput& out) const {
         WheelDiag& d = out.wheel[i];
         const Real torque = used ? clamp(w.torque_cmd_Nm, 0.0f, torque_max_Nm_) : 0.0f;
         // The one place a command leaves the core: finite and within [0, p_max] whatever happened upstream.
-        out.valve_cmd_Pa[i] = clamp(torque / p_.brake_gain_Nm_per_Pa, 0.0f, p_.pressure_max_Pa);
+        const Real dip_Pa = (chain_test_active_ && (w.mode == WheelMode::kAntiskid)) ? kChainTestDip_Pa : 0.0f;
+        const Real cmd_Pa = torque / p_.brake_gain_Nm_per_Pa;
+        out.valve_cmd_Pa[i] = clamp((cmd_Pa > kChainTestMinCmd_Pa) ? (cmd_Pa - dip_Pa) : cmd_Pa, 0.0f,
+                                    p_.pressure_max_Pa);
         d.omega_meas_rad_s = used ? w.omega_rad_s : 0.0f;
         d.omega_hat_rad_s = used ? w.observer.omega_hat_rad_s() : 0.0f;
         d.psi_hat_Nm = used ? w.observer.psi_hat_Nm() : 0.0f;

@@ -68,6 +68,8 @@ private:
     Real torque_max_Nm_{0.0f};
     Real mass_kg_{0.0f};
     Real grip_peak_decay_{0.9986f};
+    uint8_t chain_test_phase_{0U};
+    bool chain_test_active_{false};
 };
 
 }  // namespace bcu

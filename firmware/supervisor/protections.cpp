@@ -36,7 +36,7 @@ Real ReferenceGuard::update(const Real v_est_mps, const Real fastest_valid_mps, 
         holding_ = collective_skid;
         if (holding_) {
             // Every wheel is skidding: the estimate has lost its reference. Continue at the last trusted
-            // deceleration, bounded to the A320's 1.7 m/s^2 (a skid lowers the friction, so the true deceleration
+            // deceleration, bounded by ref_hold_decel_mps2 (a skid lowers the friction, so the true deceleration
             // is not larger; erring low over-estimates the slip, which releases: the safe side).
             v = prev - (clamp(decel_trusted_mps2_, kHoldDecelMin_mps2, hold_decel_max_mps2_) * tick_s_);
         } else {

@@ -33,6 +33,16 @@ constexpr Real kChainRel = 0.10f;               // ... plus 10 % of the model pr
 constexpr uint8_t kFrozenTicks = 10U;           // reading bit-identical for 70 ms ...
 constexpr Real kFrozenModelMove_Pa = 0.5e6f;    // ... while the model moved by more than 0.5 MPa (82 LSB)
 constexpr uint8_t kChainTicks = 6U;             // 42 ms of disagreement
+// Brake-chain tracking test: while the modelled pressure moves (> 40 kPa per tick, ~7 transducer LSB, away from
+// the 0 / p_max limits), the measured pressure must move with it. Leaky sums (tau 0.3 s) of |model step| and of
+// |measured step - model step|: a slow or stuck valve, or a frozen transducer, leaves most of the model's movement
+// unmatched (ratio -> 1; a healthy chain with the same eq. 11 model stays below ~0.2, transducer quantisation).
+constexpr Real kTrackTau_s = 0.3f;
+constexpr Real kTrackStepMin_Pa = 8.0e3f;
+constexpr Real kTrackEdge_Pa = 0.3e6f;
+constexpr Real kTrackMoveEnough_Pa = 0.3e6f;      // accumulated model movement before the ratio is judged
+constexpr Real kTrackRatio = 0.75f;
+constexpr uint8_t kTrackTicks = 3U;
 }  // namespace
 
 void WheelMonitor::configure(const WheelMonitorConfig& c) {
@@ -72,6 +82,10 @@ void WheelMonitor::reset() {
     p_last_good_Pa_ = 0.0f;
     frozen_ticks_ = 0U;
     p_model_at_freeze_Pa_ = 0.0f;
+    prev_model_Pa_ = 0.0f;
+    track_move_Pa_ = 0.0f;
+    track_err_Pa_ = 0.0f;
+    track_ticks_ = 0U;
 }
 
 void WheelMonitor::check_speed(const WheelSample& s, WheelCheck& out) {
@@ -171,6 +185,24 @@ Real WheelMonitor::check_pressure(const Real p_raw_Pa) {
         (abs_of(p_model_Pa_ - p) > kFrozenModelMove_Pa)) {
         faults_ |= fault::kTransducer;
     }
+    // Brake-chain tracking test (see kTrack*).
+    const Real dm = p_model_Pa_ - prev_model_Pa_;
+    const Real dmeas = p - p_last_good_Pa_;
+    const bool interior = (p_model_Pa_ > kTrackEdge_Pa) && (p_model_Pa_ < (c_.pressure_max_Pa - kTrackEdge_Pa)) &&
+                          (prev_model_Pa_ > kTrackEdge_Pa) && (prev_model_Pa_ < (c_.pressure_max_Pa - kTrackEdge_Pa));
+    const Real decay = 1.0f - clamp(c_.tick_s / kTrackTau_s, 0.0f, 1.0f);
+    track_move_Pa_ *= decay;
+    track_err_Pa_ *= decay;
+    if (in_range && interior && (abs_of(dm) > kTrackStepMin_Pa)) {
+        track_move_Pa_ += abs_of(dm);
+        track_err_Pa_ += abs_of(dmeas - dm);
+    }
+    const bool untracked = (track_move_Pa_ > kTrackMoveEnough_Pa) && (track_err_Pa_ > (kTrackRatio * track_move_Pa_));
+    track_ticks_ = untracked ? static_cast<uint8_t>(min_of(static_cast<Real>(track_ticks_ + 1U), 200.0f)) : 0U;
+    if (track_ticks_ >= kTrackTicks) {
+        faults_ |= fault::kBrakeChain;
+    }
+    prev_model_Pa_ = p_model_Pa_;
     p_last_good_Pa_ = p;
 
     // Brake chain: measured pressure against the model of what the command should have produced.

@@ -78,6 +78,10 @@ private:
     uint8_t range_ticks_{0U};
     Real p_model_Pa_{0.0f};
     Real dp_model_Pa_s_{0.0f};
+    Real prev_model_Pa_{0.0f};
+    Real track_move_Pa_{0.0f};  // leaky sum of |model step|
+    Real track_err_Pa_{0.0f};   // leaky sum of |measured step - model step|
+    uint8_t track_ticks_{0U};
     Real cmd_Pa_{0.0f};
     Real residual_f_Pa_{0.0f};
     uint8_t chain_ticks_{0U};
