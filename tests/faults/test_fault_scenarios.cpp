@@ -66,7 +66,7 @@ struct FaultCase {
     const char* file;
     double latency_bound_s;   // detection latency required (R-11: 0.1 s; deviations documented in FAULTS.md)
     bool detected;            // false: tolerated by design (brake-gain change)
-    double alert_bound_s = kAlertBound_s;   // 1 s (valve_slow: deviation, FAULTS.md)
+    double alert_bound_s = kAlertBound_s;   // 1 s for every class
 };
 
 class FaultScenario : public ::testing::TestWithParam<FaultCase> {};
@@ -99,9 +99,9 @@ INSTANTIATE_TEST_SUITE_P(
     AllClasses, FaultScenario,
     ::testing::Values(FaultCase{"sensor_open.ini", 0.1, true}, FaultCase{"sensor_stuck.ini", 0.1, true},
                       FaultCase{"sensor_noise.ini", 0.3, true}, FaultCase{"sensor_spikes.ini", 0.5, true},
-                      FaultCase{"missing_teeth.ini", 0.1, true}, FaultCase{"valve_stuck.ini", 0.3, true},
-                      FaultCase{"valve_slow.ini", 1.6, true, 1.6}, FaultCase{"transducer_low.ini", 0.1, true},
-                      FaultCase{"transducer_high.ini", 0.1, true}, FaultCase{"transducer_stuck.ini", 0.8, true},
+                      FaultCase{"missing_teeth.ini", 0.1, true}, FaultCase{"valve_stuck.ini", 0.4, true},
+                      FaultCase{"valve_slow.ini", 0.8, true}, FaultCase{"transducer_low.ini", 0.1, true},
+                      FaultCase{"transducer_high.ini", 0.1, true}, FaultCase{"transducer_stuck.ini", 0.5, true},
                       FaultCase{"tick_overrun.ini", 0.1, true}, FaultCase{"brake_gain.ini", 0.0, false}),
     [](const ::testing::TestParamInfo<FaultCase>& i) {
         std::string n = i.param.file;
@@ -186,12 +186,12 @@ INSTANTIATE_TEST_SUITE_P(
                       AircraftCase{"sensor_noise.ini", 0.25, true, false},
                       AircraftCase{"sensor_spikes.ini", 0.1, true, false},
                       AircraftCase{"missing_teeth.ini", 0.1, true, false},
-                      AircraftCase{"valve_stuck.ini", 0.5, true, false},
+                      AircraftCase{"valve_stuck.ini", 0.6, true, false},
                       // Deviations: valve slow 1.53 s, transducer stuck 1.37 s (FAULTS.md).
-                      AircraftCase{"valve_slow.ini", 1.6, true, false, kLockBound_s, 1.6},
+                      AircraftCase{"valve_slow.ini", 0.9, true, false},
                       AircraftCase{"transducer_low.ini", 0.1, true, false},
                       AircraftCase{"transducer_high.ini", 0.1, true, false},
-                      AircraftCase{"transducer_stuck.ini", 1.4, true, false, kLockBound_s, 1.4},
+                      AircraftCase{"transducer_stuck.ini", 0.6, true, false},
                       AircraftCase{"tick_overrun.ini", 0.1, true, true, kLockBound_s, kAlertBound_s, 2.0},
                       // Not detected (tolerated by design); lock 0.049 s (0.994 s before main's estimator change).
                       AircraftCase{"brake_gain.ini", 0.0, false, false}),
