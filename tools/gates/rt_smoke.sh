@@ -6,7 +6,9 @@ set -eu
 command -v qemu-system-arm >/dev/null 2>&1 || { echo "qemu-system-arm not found: skipped"; exit 77; }
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
-timeout 8 qemu-system-arm -M "$2" -display none -monitor none -serial stdio \
+# -icount: guest time advances with executed instructions, so the measured tick cycles are deterministic (no
+# overrun from host scheduling or from TCG translating the code on its first execution).
+timeout 8 qemu-system-arm -M "$2" -icount shift=0 -display none -monitor none -serial stdio \
   -semihosting-config enable=on,target=native -kernel "$1" >"$log" 2>&1 &
 pid=$!
 i=0
