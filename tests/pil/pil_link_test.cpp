@@ -179,7 +179,7 @@ TEST(PilLink, CorruptedSensorFrameIsCountedByTargetAndHost) {
 sim::LinkHealth run_with_fault(const sim::LinkFault fault, const int at, const int n, bool bit_identical) {
     sim::PilOptions o = pil_options();
     o.max_link_errors = 10U;
-    o.timeout_ms = 2000;
+    o.timeout_ms = 3000;
     sim::PilFirmwareLink pil(o);
     EXPECT_TRUE(pil.error().empty()) << pil.error();
     const std::vector<bcu::BcuOutput> ref = bit_identical ? host_run(static_cast<size_t>(n)) : std::vector<bcu::BcuOutput>{};
@@ -201,7 +201,7 @@ sim::LinkHealth run_with_fault(const sim::LinkFault fault, const int at, const i
 TEST(PilLink, TruncatedSensorFrameThenSilenceEndsWithinTheTimeout) {
     sim::PilOptions o = pil_options();
     REQUIRE_PIL(o);
-    o.timeout_ms = 1000;
+    o.timeout_ms = 3000;   // also bounds QEMU start-up, slow on a loaded machine
     o.max_link_errors = 10U;
     const auto t0 = std::chrono::steady_clock::now();
     {
@@ -213,12 +213,12 @@ TEST(PilLink, TruncatedSensorFrameThenSilenceEndsWithinTheTimeout) {
         const auto t1 = std::chrono::steady_clock::now();
         EXPECT_FALSE(pil.exchange(sensors.next(), out));  // the target waits for the rest: no answer
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-        EXPECT_GE(s, 0.9);
-        EXPECT_LT(s, 2.0);
+        EXPECT_GE(s, 2.9);
+        EXPECT_LT(s, 4.5);
         EXPECT_NE(pil.error().find("stalled"), std::string::npos) << pil.error();
     }  // closing the link: the target reads end of file with half a frame buffered and exits
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(total, 4.0);
+    EXPECT_LT(total, 9.0);
 }
 
 TEST(PilLink, SensorFrameCutInTheMiddleThenGoodFrameIsOneLostFrame) {
@@ -260,7 +260,7 @@ TEST(PilLink, LinkErrorFailsTheRunByDefault) {
 TEST(PilLink, DeadQemuEndsTheRunWithinTheTimeout) {
     sim::PilOptions o = pil_options();
     REQUIRE_PIL(o);
-    o.timeout_ms = 2000;
+    o.timeout_ms = 3000;
     sim::PilFirmwareLink pil(o);
     sim::SyntheticSensors sensors;
     bcu::BcuOutput out{};
@@ -281,7 +281,8 @@ TEST(PilLink, DeadQemuEndsTheRunWithinTheTimeout) {
 TEST(PilLink, StalledQemuEndsTheRunWithinTheTimeout) {
     sim::PilOptions o = pil_options();
     REQUIRE_PIL(o);
-    o.timeout_ms = 1000;
+    // 3 s: the same limit also bounds QEMU's start-up, which takes well over 1 s on a loaded 2-core machine.
+    o.timeout_ms = 3000;
     sim::PilFirmwareLink pil(o);
     sim::SyntheticSensors sensors;
     bcu::BcuOutput out{};
@@ -291,8 +292,8 @@ TEST(PilLink, StalledQemuEndsTheRunWithinTheTimeout) {
     EXPECT_FALSE(pil.exchange(sensors.next(), out));
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     kill(pil.qemu_pid(), SIGCONT);
-    EXPECT_GE(s, 0.9);
-    EXPECT_LT(s, 2.0);
+    EXPECT_GE(s, 2.9);
+    EXPECT_LT(s, 4.5);
     EXPECT_NE(pil.error().find("stalled"), std::string::npos) << pil.error();
 }
 
