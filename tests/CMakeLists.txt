@@ -7,6 +7,7 @@ add_executable(firmware_tests
   firmware/test_slip_control.cpp
   firmware/test_speed_estimator.cpp
   firmware/test_bcu_core.cpp
+  firmware/test_slip_setpoint.cpp
   firmware/test_coverage_params.cpp
   supervisor/test_supervisor.cpp
 )
@@ -45,3 +46,7 @@ set_tests_properties(firmware_headers_check PROPERTIES LABELS "gate")
 add_test(NAME bcu_sim_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/cli_check.sh $<TARGET_FILE:bcu_sim>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_check)
 set_tests_properties(bcu_sim_cli PROPERTIES LABELS "sim")
+# ... and the gate fails on a planted violation.
+add_test(NAME firmware_headers_check_selftest
+         COMMAND sh -c "d=$(mktemp -d) && mkdir $d/firmware && printf '#include <vector>\\n' > $d/firmware/x.cpp && ! sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_headers_check.sh $d >/dev/null; r=$?; rm -rf $d; exit $r")
+set_tests_properties(firmware_headers_check_selftest PROPERTIES LABELS "gate")

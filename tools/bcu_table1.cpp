@@ -44,11 +44,6 @@ int main(int argc, char** argv) {
         ours[i].min_distance_m = sim::run_min_distance(sc);
         ok = ok && ours[i].ok && ours[i].reached_v_end;
     }
-    auto ndi = [](const sim::RunResult& r) {
-        double s = 0.0;
-        for (const auto& w : r.wheel) s += w.ndi_share / static_cast<double>(r.wheel.size());
-        return 100.0 * s;
-    };
     std::printf("| Table 1 (70 -> 10 m/s, A320-class aircraft) | %s: paper | %s: ours | %s: paper | %s: ours |\n",
                 kPaper[0].title, kPaper[0].title, kPaper[1].title, kPaper[1].title);
     std::printf("|---|---:|---:|---:|---:|\n");
@@ -64,7 +59,7 @@ int main(int argc, char** argv) {
                 kPaper[1].distance_m / kPaper[1].min_distance_m, ours[1].stopping_distance_m / ours[1].min_distance_m);
     std::printf("| Longest wheel lock (slip >= 0.9) [s] | < 0.1 | %.3f | < 0.1 | %.3f |\n", ours[0].max_lock_s,
                 ours[1].max_lock_s);
-    std::printf("| Time with NDI active [%%] | - | %.1f | - | %.1f |\n", ndi(ours[0]), ndi(ours[1]));
+    std::printf("| Time with NDI active [%%] | - | %.1f | - | %.1f |\n", 100.0 * sim::mean_ndi_share(ours[0]), 100.0 * sim::mean_ndi_share(ours[1]));
     std::printf("| Max aircraft-speed estimate error [%%] | - | %.2f | - | %.2f |\n", ours[0].max_speed_error_pct,
                 ours[1].max_speed_error_pct);
     return ok ? 0 : 1;

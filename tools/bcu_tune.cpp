@@ -1,4 +1,4 @@
-// bcu_tune: parameter studies. Runs scenarios with the firmware core configured from the default parameter set
+// bcu_tune: parameter studies. Runs scenarios with the host firmware powered up with the default parameter set
 // plus NAME=VALUE overrides, and prints one line per scenario. Host-only development tool: the flight
 // parameter set is firmware/config/bcu_params.cpp; nothing here changes it.
 //   bcu_tune [NAME=VALUE ...] SCENARIO.ini [SCENARIO.ini ...]
@@ -7,10 +7,12 @@
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <string>
 
+#include "app/bcu_app.hpp"
 #include "config/bcu_params.hpp"
-#include "core/bcu_core.hpp"
+#include "link/firmware_link.hpp"
 #include "runner/lockstep_runner.hpp"
 #include "runner/run_outputs.hpp"
 #include "scenario/scenario.hpp"
@@ -67,44 +69,26 @@ int main(int argc, char** argv) {
             std::cerr << "bcu_tune: " << err << "\n";
             return 2;
         }
-        bcu::BcuCore core;
-        if (!core.configure(p)) {
+        // The firmware exactly as a host run drives it (HAL, app layer, core), powered up with the study's set.
+        std::unique_ptr<sim::FirmwareLink> link = sim::make_host_link();
+        if (!bcu::app_init(p)) {
             std::cerr << "bcu_tune: parameter set fails params_valid()\n";
             return 2;
         }
-        sim::FirmwareStep step = [&core](const hal::SensorFrame& f, bcu::BcuOutput& out, std::string&) {
-            bcu::BcuInput in{};
-            in.time_us = f.timer_us;
-            in.tick = f.tick;
-            for (int w = 0; w < 4; ++w) {
-                in.wheel[w].tooth_count = f.wheel[w].edge_count;
-                in.wheel[w].last_edge_time_us = f.wheel[w].last_edge_time_us;
-                in.wheel[w].pressure_Pa = f.pressure_Pa[w];
-            }
-            in.pedal_01[0] = in.pedal_01[1] = f.pilot.pedal_left_01;
-            in.pedal_01[2] = in.pedal_01[3] = f.pilot.pedal_right_01;
-            in.weight_on_wheels = f.discretes.weight_on_wheels;
-            in.brake_enable = f.discretes.brake_enable;
-            in.gross_weight_kg = f.discretes.gross_weight_kg;
-            in.program_pins_wheels = f.discretes.program_pins_wheels;
-            core.tick(in, out);
-            return true;
-        };
-        sim::RunResult r = sim::run_closed_loop(sc, step, !trace_dir.empty());
+        sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), !trace_dir.empty());
         if (!trace_dir.empty()) {
             std::string werr;
             sim::write_file_atomic(trace_dir, "trace.csv", sim::trace_csv(r), werr);
         }
         r.min_distance_m = sim::run_min_distance(sc);
-        double ndi = 0.0, max_slip = 0.0;
+        double max_slip = 0.0;
         for (const auto& w : r.wheel) {
-            ndi += w.ndi_share / static_cast<double>(r.wheel.size());
             max_slip = std::max(max_slip, w.max_slip);
         }
         std::printf("%-32s eff %6.2f %%  dist %7.1f m  min %7.1f  ratio %.4f  lock %.3f s  maxslip %.3f  ndi %4.1f %%  verr %.2f %%%s\n",
                     sc.name.c_str(), r.efficiency_pct, r.stopping_distance_m, r.min_distance_m,
                     r.min_distance_m > 0 ? r.stopping_distance_m / r.min_distance_m : 0.0, r.max_lock_s, max_slip,
-                    100.0 * ndi, r.max_speed_error_pct, r.reached_v_end ? "" : "  NOT STOPPED");
+                    100.0 * sim::mean_ndi_share(r), r.max_speed_error_pct, r.reached_v_end ? "" : "  NOT STOPPED");
         ++scenarios;
     }
     return scenarios > 0 ? 0 : 2;

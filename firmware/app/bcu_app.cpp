@@ -26,12 +26,15 @@ AutobrakeSelect to_autobrake(const hal::AutobrakeSelector s) {
 }
 }  // namespace
 
-void app_init() {
+bool app_init(const BcuParams& p) {
     hal::init();
-    static_cast<void>(g_core.configure(default_params()));
+    const bool ok = g_core.configure(p);
     g_output = BcuOutput{};
     g_prev_cycles = hal::cycle_counter();
+    return ok;
 }
+
+void app_init() { static_cast<void>(app_init(default_params())); }
 
 void app_step() {
     const uint32_t cycles_now = hal::cycle_counter();

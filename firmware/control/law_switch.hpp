@@ -30,7 +30,6 @@ public:
     Real update(const SlipControlInput& in);
     ActiveLaw law() const { return law_; }
     Real output_Nm() const { return u_Nm_; }
-    const SlipPi& pi() const { return pi_; }
 
 private:
     SlipPi pi_{};

@@ -19,8 +19,6 @@ public:
     // torque itself (prototype finding 4) and the law would hold the lock. Past dump_slip the command is dumped
     // to 0 and stays there for the rest of this NDI interval (the PI takes over from 0 at lambda_c: continuous).
     Real update(Real psi_hat_Nm, Real speed_mps, Real torque_limit_Nm, Real slip_hat);
-    bool dumped() const { return dumped_; }
-    Real elapsed_s() const { return elapsed_s_; }
     Real output_Nm() const { return u_Nm_; }
 
 private:

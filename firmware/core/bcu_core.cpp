@@ -50,7 +50,7 @@ bool BcuCore::configure(const BcuParams& p) {
     const SlipSetpointConfig sp{p_.slip_setpoint,      p_.setpoint_tau_s,         p_.setpoint_creep_per_s,
                                 p_.setpoint_backoff,   p_.setpoint_min,           p_.setpoint_max,
                                 p_.hysteresis_slip,    p_.hysteresis_ratio,       p_.setpoint_ceiling_ratio,
-                                p_.setpoint_ceiling_relax_per_s};
+                                p_.setpoint_ceiling_relax_per_s, kProbeSettle_s};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         WheelChannel& w = wheel_[i];
         w.speedometer.configure(p_.teeth_per_rev, p_.wheel_speed_max_rad_s);
@@ -58,7 +58,6 @@ bool BcuCore::configure(const BcuParams& p) {
         w.momentum.configure(p_.wheel_inertia_kgm2, p_.tick_s, 2.0f * torque_max_Nm_, kGripTrustTau_s);
         w.control.configure(pi, ndi);
         w.setpoint.configure(sp, p_.tick_s);
-        w.skid_pending = false;
         w.observer_started = false;
         w.grip_peak_Nm = 0.0f;
         w.torque_cmd_Nm = 0.0f;
@@ -89,7 +88,7 @@ bool BcuCore::wheel_free(const uint8_t i) const {
 Real BcuCore::free_wheel_speed_mps() const {
     Real fastest_free_rad_s = -1.0f;
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        if (wheel_free(i)) {
+        if (free_rolling_[i]) {
             fastest_free_rad_s = max_of(fastest_free_rad_s, wheel_[i].omega_rad_s);
         }
     }
@@ -98,12 +97,10 @@ Real BcuCore::free_wheel_speed_mps() const {
 
 void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
     bool eligible[kMaxWheels] = {false, false, false, false};
-    bool free_rolling[kMaxWheels] = {false, false, false, false};
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         eligible[i] = braking_ && (plan[i].mode == WheelMode::kAntiskid) && (wheel_[i].law == ActiveLaw::kPiLaw);
-        free_rolling[i] = wheel_free(i);
     }
-    const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free_rolling) : static_cast<uint8_t>(0U);
+    const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free_rolling_) : static_cast<uint8_t>(0U);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         const bool probed = bit_set(mask, i) && (plan[i].mode == WheelMode::kAntiskid);
@@ -115,7 +112,6 @@ void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
             // PI error stays small and the re-application does not overshoot into a skid.
             w.control.engage(kProbeResumeShare * w.probe_resume_Nm);
             w.setpoint.resume_from(w.slip_hat);
-            w.since_probe_s = 0.0f;
         }
         w.probing = probed;
         if (probed) {
@@ -131,11 +127,9 @@ void BcuCore::start_braking() {
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         wheel_[i].control.engage(0.0f);
         wheel_[i].setpoint.start();
-        wheel_[i].skid_pending = false;
         wheel_[i].grip_peak_Nm = kFitPeakGrip_Nm;
         wheel_[i].probing = false;
         wheel_[i].probe_resume_Nm = 0.0f;
-        wheel_[i].since_probe_s = kProbeSettle_s + 1.0f;
     }
 }
 
@@ -168,18 +162,16 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
         case WheelMode::kAntiskid: {
             if (previous != WheelMode::kAntiskid) {
                 w.control.engage(w.torque_cmd_Nm);   // bumpless hand-over from the torque commanded now
-                w.skid_pending = false;
+                w.setpoint.drop_pending_skid();
             }
-            w.lambda_c = w.setpoint.update(w.skid_pending);
+            w.lambda_c = w.setpoint.update();
             const Real grip_scale = clamp(w.grip_peak_Nm / kFitPeakGrip_Nm, kGripScaleMin, kGripScaleMax);
             const SlipControlInput ci{w.lambda_c, w.slip_hat, v_ref_mps, w.observer.psi_hat_Nm(), plan.demand_Nm,
                                       w.setpoint.hysteresis(), grip_scale};
             const ActiveLaw before = w.control.law();
             w.torque_cmd_Nm = w.control.update(ci);
             w.law = w.control.law();
-            // A skid right after a probe's re-application says nothing about the friction peak: no back-off.
-            w.skid_pending = (before == ActiveLaw::kPiLaw) && (w.law == ActiveLaw::kNdiLaw) && (w.since_probe_s > kProbeSettle_s);
-            w.since_probe_s = min_of(w.since_probe_s + p_.tick_s, kProbeSettle_s + 1.0f);
+            w.setpoint.observe_switch((before == ActiveLaw::kPiLaw) && (w.law == ActiveLaw::kNdiLaw));
             break;
         }
         case WheelMode::kOpenLoop:
@@ -249,6 +241,10 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     }
 
     const bool brake_request = supervisor_.update_modes(in, n_wheels_, mass_kg_, wheel_[0].observer.phi());
+    // Which wheels roll free this tick: read by the speed estimate's anchor and by the reference probe.
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        free_rolling_[i] = (i < n_wheels_) && wheel_free(i);
+    }
     estimate_speed(brake_request, sum_psi_Nm, supervisor_.fastest_valid_mps());
 
     WheelState state[kMaxWheels]{};

@@ -26,12 +26,10 @@ struct WheelChannel {
     GripMomentum momentum;
     LawSwitch control;
     SlipSetpoint setpoint;
-    bool skid_pending;        // the switch entered NDI on the previous tick
     bool observer_started;    // the ESO has been initialised on a speed reading
     Real grip_peak_Nm;        // largest grip moment recently transmitted (decaying)
     bool probing;             // released by the reference probe this tick
     Real probe_resume_Nm;     // torque to resume from when the probe ends
-    Real since_probe_s;       // time since this wheel resumed from a probe
     Real torque_cmd_Nm;
     Real torque_applied_Nm;   // measured pressure x nominal brake gain
     Real slip_hat;
@@ -68,6 +66,7 @@ private:
     Real torque_max_Nm_{0.0f};
     Real mass_kg_{0.0f};
     Real grip_peak_decay_{0.9986f};
+    bool free_rolling_[kMaxWheels]{};
     uint8_t chain_test_phase_{0U};
     bool chain_test_active_{false};
 };

@@ -43,7 +43,6 @@ void AircraftSpeedEstimator::reset() {
     kd_over_m_1_m_ = 0.0f;
     grip_scale_ = 1.0f;
     anchor_drop_mps_ = 0.0f;
-    braking_ = false;
 }
 
 void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_mps) {
@@ -54,7 +53,6 @@ void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_
         ++window_fill_;
     }
     v_hat_mps_ = v;
-    braking_ = false;
 }
 
 Real AircraftSpeedEstimator::window_decel_mps2() const {
@@ -86,7 +84,6 @@ void AircraftSpeedEstimator::start_braking() {
     const Real v0 = max_of(v_hat_mps_, speed_min_mps_);
     kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
     anchor_drop_mps_ = 0.0f;
-    braking_ = true;
 }
 
 void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real mass_kg,

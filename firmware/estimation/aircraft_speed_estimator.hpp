@@ -34,11 +34,10 @@ public:
     // Each anchor also adapts a scale c on the grip term, v_dot = -(k_d/m) v^2 - c sum(Psi)/(r m), from the speed
     // drop predicted since the previous anchor, so the model error is learnt rather than corrected again and again.
     void update_braking(Real sum_psi_Nm, Real mass_kg, Real fastest_wheel_speed_mps, Real free_wheel_speed_mps);
-    Real grip_scale() const { return grip_scale_; }
+
 
     Real speed_mps() const { return v_hat_mps_; }
     Real drag_over_mass_1_m() const { return kd_over_m_1_m_; }
-    bool braking() const { return braking_; }
 
 private:
     Real window_decel_mps2() const;
@@ -54,7 +53,6 @@ private:
     Real kd_over_m_1_m_{0.0f};
     Real grip_scale_{1.0f};
     Real anchor_drop_mps_{0.0f};   // grip-term speed drop predicted since the last anchor
-    bool braking_{false};
 };
 
 // Eq. 45: lambda_hat = 1 - r omega_m / v_hat, bounded to [0, 1]; 0 below speed_min_mps (undefined there).

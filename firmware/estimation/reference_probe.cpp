@@ -25,7 +25,6 @@ void ReferenceProbe::configure(const ReferenceProbeConfig& c, const Real dt_s) {
     c_.max_s = clamp(c.max_s, 0.0f, 1.0f);
     c_.min_speed_mps = clamp(c.min_speed_mps, 0.0f, 150.0f);
     dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
-    probes_ = 0U;
     start(1U);
 }
 
@@ -68,7 +67,6 @@ uint8_t ReferenceProbe::update(const Real v_hat_mps, const bool (&eligible)[kMax
             next_group_ = static_cast<uint8_t>((next_group_ + 1U) % groups);
             active_s_ = 0.0f;
             free_ticks_ = 0U;
-            ++probes_;
         }
     } else {
         // waiting for the next probe

@@ -37,7 +37,6 @@ public:
     uint8_t update(Real v_hat_mps, const bool (&eligible)[kMaxWheels], const bool (&free_rolling)[kMaxWheels]);
     // Bit mask of the wheels whose probe ended this tick (they resume braking).
     uint8_t ended_mask() const { return ended_mask_; }
-    uint32_t probes() const { return probes_; }
 
 private:
     ReferenceProbeConfig c_{1.0f, 3.0f, 0.2f, 20.0f};
@@ -50,7 +49,6 @@ private:
     uint8_t free_ticks_{0U};
     uint8_t active_mask_{0U};
     uint8_t ended_mask_{0U};
-    uint32_t probes_{0U};
 };
 
 }  // namespace bcu

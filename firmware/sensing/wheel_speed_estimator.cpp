@@ -18,7 +18,6 @@ void WheelSpeedEstimator::configure(const uint16_t teeth_per_rev, const Real spe
 void WheelSpeedEstimator::reset() {
     ref_count_ = 0U;
     ref_time_us_ = 0U;
-    edges_last_tick_ = 0U;
     speed_rad_s_ = 0.0f;
     has_reference_ = false;
 }
@@ -27,7 +26,6 @@ Real WheelSpeedEstimator::update(const uint32_t edge_count, const uint32_t last_
                                  const uint32_t now_us) {
     // Unsigned differences are wrap-safe for counters and timer.
     const uint32_t d_count = edge_count - ref_count_;
-    edges_last_tick_ = has_reference_ ? d_count : 0U;
 
     if (!has_reference_) {
         // First edge seen: it becomes the reference; no interval yet.

@@ -21,7 +21,6 @@ public:
     Real update(uint32_t edge_count, uint32_t last_edge_time_us, uint32_t now_us);
 
     Real speed_rad_s() const { return speed_rad_s_; }
-    uint32_t edges_last_tick() const { return edges_last_tick_; }
     bool has_reference() const { return has_reference_; }
 
 private:
@@ -29,7 +28,6 @@ private:
     Real speed_max_rad_s_{250.0f};
     uint32_t ref_count_{0U};
     uint32_t ref_time_us_{0U};
-    uint32_t edges_last_tick_{0U};
     Real speed_rad_s_{0.0f};
     bool has_reference_{false};
 };

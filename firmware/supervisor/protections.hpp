@@ -26,7 +26,6 @@ public:
     // valid braked wheel deep in slip; braking: brakes applied.
     Real update(Real v_est_mps, Real fastest_valid_mps, bool collective_skid, bool braking);
     Real speed_mps() const { return v_ref_mps_; }
-    Real trusted_decel_mps2() const { return decel_trusted_mps2_; }
     bool holding() const { return holding_; }
 
 private:

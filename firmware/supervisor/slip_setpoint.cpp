@@ -13,6 +13,7 @@ void SlipSetpoint::configure(const SlipSetpointConfig& c, const Real dt_s) {
     c_.hysteresis_ratio = clamp(c.hysteresis_ratio, 0.0f, 2.0f);
     c_.ceiling_ratio = clamp(c.ceiling_ratio, 0.1f, 1.0f);
     c_.ceiling_relax_per_s = clamp(c.ceiling_relax_per_s, 0.0f, 1.0f);
+    c_.resume_settle_s = clamp(c.resume_settle_s, 0.0f, 10.0f);
     dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
     // Forward-Euler first-order lag; dt / tau <= 1 keeps it monotone.
     approach_per_tick_ = clamp(dt_s_ / c_.tau_s, 0.0f, 1.0f);
@@ -23,14 +24,24 @@ void SlipSetpoint::start() {
     target_ = c_.initial;
     value_ = 0.0f;
     ceiling_ = c_.max_slip;
+    since_resume_s_ = c_.resume_settle_s + 1.0f;
+    skid_pending_ = false;
 }
 
-void SlipSetpoint::resume_from(const Real slip) { value_ = clamp(slip, 0.0f, target_); }
+void SlipSetpoint::resume_from(const Real slip) {
+    value_ = clamp(slip, 0.0f, target_);
+    since_resume_s_ = 0.0f;
+}
+
+void SlipSetpoint::observe_switch(const bool entered_ndi) {
+    skid_pending_ = entered_ndi && (since_resume_s_ > c_.resume_settle_s);
+    since_resume_s_ = min_of(since_resume_s_ + dt_s_, c_.resume_settle_s + 1.0f);
+}
 
 Real SlipSetpoint::hysteresis() const { return min_of(c_.hysteresis_max, c_.hysteresis_ratio * value_); }
 
-Real SlipSetpoint::update(const bool skid_started) {
-    if (skid_started) {
+Real SlipSetpoint::update() {
+    if (skid_pending_) {
         const Real skid_setpoint = min_of(target_, value_);
         ceiling_ = max_of(c_.min_slip, skid_setpoint * c_.ceiling_ratio);
         target_ = max_of(c_.min_slip, skid_setpoint * c_.backoff_factor);

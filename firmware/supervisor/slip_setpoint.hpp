@@ -29,6 +29,7 @@ struct SlipSetpointConfig {
     Real hysteresis_ratio; // h_lambda = min(hysteresis_max, ratio * lambda_c)
     Real ceiling_ratio;    // after a skid at lambda_s the creep stops at ceiling_ratio * lambda_s ...
     Real ceiling_relax_per_s; // ... and the ceiling relaxes upward at this rate (conditions change)
+    Real resume_settle_s;  // after resume_from(), skids are not taken as friction-peak signals for this long
 };
 
 class SlipSetpoint {
@@ -36,20 +37,26 @@ public:
     SlipSetpoint() = default;
     void configure(const SlipSetpointConfig& c, Real dt_s);
     void start();
-    // After a deliberate release: lambda_c re-approaches its target from the present slip (same time constant).
+    // After a deliberate release: lambda_c re-approaches its target from the present slip (same time constant),
+    // and a skid within resume_settle_s (the re-application overshooting) says nothing about the peak.
     void resume_from(Real slip);
-    // One tick; skid_started: the switch entered NDI this tick.
-    Real update(bool skid_started);
-    Real value() const { return value_; }
+    // After each control tick: did the switch enter NDI (section 3.3)? The skid is acted on at the next update().
+    void observe_switch(bool entered_ndi);
+    // The wheel is (re-)engaged under antiskid: a skid seen before does not belong to this interval.
+    void drop_pending_skid() { skid_pending_ = false; }
+    // One tick of lambda_c.
+    Real update();
     Real hysteresis() const;
 
 private:
-    SlipSetpointConfig c_{0.07f, 0.3f, 0.01f, 0.7f, 0.005f, 0.10f, 0.03f, 1.0f, 0.95f, 0.005f};
+    SlipSetpointConfig c_{0.07f, 0.3f, 0.01f, 0.7f, 0.005f, 0.10f, 0.03f, 1.0f, 0.95f, 0.005f, 1.0f};
     Real ceiling_{0.10f};
     Real dt_s_{0.007f};
     Real approach_per_tick_{0.023f};   // dt / tau
     Real target_{0.07f};               // the creeping / backed-off setpoint
     Real value_{0.0f};                 // what the controller tracks: target approached at onset
+    Real since_resume_s_{0.0f};        // time since resume_from(), saturated past resume_settle_s
+    bool skid_pending_{false};
 };
 
 }  // namespace bcu

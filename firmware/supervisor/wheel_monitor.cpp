@@ -72,7 +72,6 @@ void WheelMonitor::reset() {
     erratic_f_ = 0.0f;
     erratic_ticks_ = 0U;
     spike_score_ = 0.0f;
-    spikes_total_ = 0U;
     range_ticks_ = 0U;
     p_model_Pa_ = 0.0f;
     dp_model_Pa_s_ = 0.0f;
@@ -134,7 +133,6 @@ void WheelMonitor::check_speed(const WheelSample& s, WheelCheck& out) {
         reject_run_ = static_cast<uint8_t>(reject_run_ + 1U);
         if (rise || over) {
             spike_score_ += 1.0f;
-            spikes_total_ = (spikes_total_ < 0xFFFFFFFFU) ? (spikes_total_ + 1U) : spikes_total_;
         }
         out.sample_rejected = true;
     } else {

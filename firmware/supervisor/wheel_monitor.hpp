@@ -46,8 +46,6 @@ public:
     uint32_t faults() const { return faults_; }
     bool speed_valid() const { return (faults_ & kSpeedFaults) == 0U; }
     void latch(uint32_t fault_bits) { faults_ |= fault_bits; }
-    Real model_pressure_Pa() const { return p_model_Pa_; }
-    uint32_t spike_count() const { return spikes_total_; }
 
     static constexpr uint32_t kSpeedFaults = 0x07U;   // loss | erratic | spikes
 
@@ -73,7 +71,6 @@ private:
     Real erratic_f_{0.0f};      // filtered |second difference|
     uint8_t erratic_ticks_{0U};
     Real spike_score_{0.0f};
-    uint32_t spikes_total_{0U};
     // pressure
     uint8_t range_ticks_{0U};
     Real p_model_Pa_{0.0f};

@@ -229,6 +229,14 @@ RunResult run_closed_loop(const Scenario& sc, const FirmwareStep& firmware, bool
     return r;
 }
 
+double mean_ndi_share(const RunResult& r) {
+    double share = 0.0;
+    for (const WheelMetrics& w : r.wheel) {
+        share += w.ndi_share;
+    }
+    return r.wheel.empty() ? 0.0 : share / static_cast<double>(r.wheel.size());
+}
+
 double run_min_distance(const Scenario& sc) {
     std::unique_ptr<Plant> plant = make_plant(sc.plant);
     const uint64_t onset_tick = static_cast<uint64_t>(std::llround(sc.brake_onset_s / kTick_s));

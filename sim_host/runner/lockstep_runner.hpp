@@ -76,6 +76,8 @@ FirmwareStep link_firmware_step(FirmwareLink& link);
 FirmwareStep make_host_firmware_step();
 
 RunResult run_closed_loop(const Scenario& sc, const FirmwareStep& firmware, bool keep_trace);
+// Share of braking time with the NDI law active, averaged over the braked wheels (0..1).
+double mean_ndi_share(const RunResult& r);
 // Minimum attainable distance: same plant and runway, wheels held at the friction peak from brake onset.
 double run_min_distance(const Scenario& sc);
 

@@ -257,44 +257,54 @@ TEST(PilLink, LinkErrorFailsTheRunByDefault) {
     EXPECT_FALSE(pil.exchange(sensors.next(), out));  // stays broken
 }
 
-TEST(PilLink, DeadQemuEndsTheRunWithinTheTimeout) {
+// Starts a PIL link with a 3 s limit (the same limit bounds QEMU's start-up, which takes well over 1 s on a loaded
+// 2-core machine), completes one exchange, sends QEMU `sig`, and times the exchanges that follow until one fails
+// (at most three). A stopped QEMU is continued afterwards so that the link can tear it down.
+struct SignalledRun {
+    bool failed = false;
+    double seconds = 0.0;
+    std::string error;
+};
+
+SignalledRun run_after_signal(const int sig) {
     sim::PilOptions o = pil_options();
-    REQUIRE_PIL(o);
     o.timeout_ms = 3000;
     sim::PilFirmwareLink pil(o);
     sim::SyntheticSensors sensors;
     bcu::BcuOutput out{};
-    ASSERT_TRUE(pil.exchange(sensors.next(), out)) << pil.error();
-    kill(pil.qemu_pid(), SIGKILL);
+    SignalledRun r;
+    EXPECT_TRUE(pil.exchange(sensors.next(), out)) << pil.error();
+    kill(pil.qemu_pid(), sig);
     const auto t0 = std::chrono::steady_clock::now();
     bool ok = true;
     for (int i = 0; i < 3 && ok; ++i) {
         ok = pil.exchange(sensors.next(), out);
     }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_FALSE(ok);
-    EXPECT_LT(s, 3.0);
-    EXPECT_NE(pil.error().find("QEMU"), std::string::npos) << pil.error();
-    std::printf("dead QEMU reported after %.3f s: %s\n", s, pil.error().c_str());
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (sig == SIGSTOP) {
+        kill(pil.qemu_pid(), SIGCONT);
+    }
+    r.failed = !ok;
+    r.error = pil.error();
+    return r;
+}
+
+TEST(PilLink, DeadQemuEndsTheRunWithinTheTimeout) {
+    REQUIRE_PIL(pil_options());
+    const SignalledRun r = run_after_signal(SIGKILL);
+    EXPECT_TRUE(r.failed);
+    EXPECT_LT(r.seconds, 3.0);
+    EXPECT_NE(r.error.find("QEMU"), std::string::npos) << r.error;
+    std::printf("dead QEMU reported after %.3f s: %s\n", r.seconds, r.error.c_str());
 }
 
 TEST(PilLink, StalledQemuEndsTheRunWithinTheTimeout) {
-    sim::PilOptions o = pil_options();
-    REQUIRE_PIL(o);
-    // 3 s: the same limit also bounds QEMU's start-up, which takes well over 1 s on a loaded 2-core machine.
-    o.timeout_ms = 3000;
-    sim::PilFirmwareLink pil(o);
-    sim::SyntheticSensors sensors;
-    bcu::BcuOutput out{};
-    ASSERT_TRUE(pil.exchange(sensors.next(), out)) << pil.error();
-    kill(pil.qemu_pid(), SIGSTOP);
-    const auto t0 = std::chrono::steady_clock::now();
-    EXPECT_FALSE(pil.exchange(sensors.next(), out));
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    kill(pil.qemu_pid(), SIGCONT);
-    EXPECT_GE(s, 2.9);
-    EXPECT_LT(s, 4.5);
-    EXPECT_NE(pil.error().find("stalled"), std::string::npos) << pil.error();
+    REQUIRE_PIL(pil_options());
+    const SignalledRun r = run_after_signal(SIGSTOP);
+    EXPECT_TRUE(r.failed);
+    EXPECT_GE(r.seconds, 2.9);
+    EXPECT_LT(r.seconds, 4.5);
+    EXPECT_NE(r.error.find("stalled"), std::string::npos) << r.error;
 }
 
 TEST(PilLink, MissingImageIsAClearError) {

@@ -1,0 +1,81 @@
+// Slip setpoint (supervisor/slip_setpoint.hpp): onset approach, creep, back-off at a skid, ceiling, and the settle
+// window after a probe's re-application.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "supervisor/slip_setpoint.hpp"
+
+namespace {
+
+constexpr float kDt = 0.007f;
+// initial, tau, creep, backoff, min, max, h max, h ratio, ceiling ratio, ceiling relax, resume settle
+const bcu::SlipSetpointConfig kCfg{0.07f, 0.3f, 0.01f, 0.7f, 0.005f, 0.10f, 0.03f, 1.0f, 0.95f, 0.005f, 1.0f};
+
+bcu::SlipSetpoint started() {
+    bcu::SlipSetpoint s;
+    s.configure(kCfg, kDt);
+    s.start();
+    return s;
+}
+
+void run(bcu::SlipSetpoint& s, int ticks, float& last) {
+    for (int k = 0; k < ticks; ++k) {
+        s.observe_switch(false);
+        last = s.update();
+    }
+}
+
+TEST(SlipSetpoint, OnsetApproachesTheInitialValueAsAFirstOrderLag) {
+    bcu::SlipSetpoint s = started();
+    float v = 0.0f;
+    run(s, 43, v);   // 0.3 s = one time constant (the target creeps meanwhile by 0.003)
+    EXPECT_NEAR(v, 0.07f * (1.0f - std::exp(-1.0f)), 0.004f);
+    EXPECT_FLOAT_EQ(s.hysteresis(), std::fmin(0.03f, v));
+}
+
+TEST(SlipSetpoint, CreepsUpToTheCeilingWhileStable) {
+    bcu::SlipSetpoint s = started();
+    float v = 0.0f;
+    run(s, 1500, v);   // 10.5 s: 0.07 + 0.105 creep, capped at 0.10
+    EXPECT_NEAR(v, 0.10f, 1e-4f);
+    EXPECT_FLOAT_EQ(s.hysteresis(), 0.03f);
+}
+
+TEST(SlipSetpoint, SkidBacksOffAndCapsTheCreepJustBelowTheSkiddingSetpoint) {
+    bcu::SlipSetpoint s = started();
+    float v = 0.0f;
+    run(s, 1500, v);
+    s.observe_switch(true);   // skid at 0.10
+    v = s.update();
+    EXPECT_NEAR(v, 0.07f, 1e-4f);   // x0.7
+    run(s, 1500, v);                // creep resumes, stops at 0.95 x 0.10 plus the slow relaxation
+    EXPECT_LT(v, 0.095f + 0.005f * 1500 * kDt + 1e-4f);
+    EXPECT_GT(v, 0.09f);
+}
+
+TEST(SlipSetpoint, ASkidRightAfterAResumptionIsNotAPeakSignal) {
+    bcu::SlipSetpoint s = started();
+    float v = 0.0f;
+    run(s, 300, v);
+    const float before = v;
+    s.resume_from(0.01f);
+    s.observe_switch(true);   // within the 1 s settle window
+    v = s.update();
+    EXPECT_GT(v, 0.01f);      // re-approaching, not backed off
+    run(s, 200, v);
+    EXPECT_GT(v, before);     // back at (and above, by the creep) the pre-probe setpoint
+    s.observe_switch(true);   // after the window: backs off
+    EXPECT_LT(s.update(), 0.75f * v);
+}
+
+TEST(SlipSetpoint, DroppedSkidIsNotActedOn) {
+    bcu::SlipSetpoint s = started();
+    float v = 0.0f;
+    run(s, 300, v);
+    s.observe_switch(true);
+    s.drop_pending_skid();
+    EXPECT_GE(s.update(), v);
+}
+
+}  // namespace
