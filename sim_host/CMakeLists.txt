@@ -5,6 +5,8 @@ add_subdirectory(plant)
 add_library(sim_core STATIC
   scenario/ini_file.cpp
   scenario/scenario.cpp
+  scenario/scenario_keys.cpp
+  scenario/scenario_values.cpp
   scenario/crew_profile.cpp
   scenario/value_text.cpp
   scenario/fault_spec.cpp

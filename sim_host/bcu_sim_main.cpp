@@ -33,19 +33,6 @@ void usage(std::ostream& o) {
          "  --no-insn  PIL without the per-tick instruction count\n";
 }
 
-void print_keys() {
-    std::string section;
-    for (const auto& k : sim::scenario_keys()) {
-        if (section != k.section) {
-            section = k.section;
-            std::cout << "[" << section << "]\n";
-        }
-        std::cout << "  " << k.key << " (" << k.type << (k.required ? ", required" : "")
-                  << (k.repeatable ? ", repeatable" : "") << (k.default_value[0] ? ", default " : "")
-                  << k.default_value << ")\n      " << k.doc << "\n";
-    }
-}
-
 // Debian's interpreter carries python3-matplotlib; a user's own python3 on PATH may not.
 std::string python() { return (::access("/usr/bin/python3", X_OK) == 0) ? "/usr/bin/python3" : "python3"; }
 
@@ -76,7 +63,7 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--keys") {
-            print_keys();
+            sim::write_scenario_keys(std::cout);
             return 0;
         } else if (a == "--help" || a == "-h") {
             usage(std::cout);

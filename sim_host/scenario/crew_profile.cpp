@@ -14,7 +14,7 @@ bool parse_pedal_profile(const std::string& text, std::vector<double>& out, std:
         const bool is_time = pts.size() % 2U == 0U;
         double x = 0.0;
         const bool number = parse_number(tok, x);
-        if (!number || x < 0.0 || x > (is_time ? 1000.0 : 1.0) ||
+        if (!number || x < 0.0 || x > (is_time ? kPedalProfileTimeMax_s : 1.0) ||
             (is_time && !pts.empty() && x <= pts[pts.size() - 2U])) {
             what = "got " + shown(tok);
             return false;

@@ -1,5 +1,6 @@
 // A scenario: what is simulated (plant, runway, manoeuvre, faults) and how the crew demands braking.
-// Loaded from an INI file against a key table; every key is documented by `bcu_sim --keys`.
+// Loaded from an INI file against the key table of scenario_keys.hpp, which holds every key's range and default
+// (`bcu_sim --keys` prints it); the members below take those defaults when a file is parsed.
 #ifndef SIM_SCENARIO_SCENARIO_HPP
 #define SIM_SCENARIO_SCENARIO_HPP
 
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "plant/plant.hpp"
+#include "scenario/scenario_keys.hpp"
 
 namespace sim {
 
@@ -26,7 +28,7 @@ struct FaultEvent {
 
 // Crew inputs after brake onset (before it every input is released).
 struct CrewInputs {
-    bool brake_enable = true;          // RTO / maximum-braking trigger discrete
+    bool brake_enable = false;         // RTO / maximum-braking trigger discrete
     double pedal_01 = 0.0;             // both pedals
     int autobrake = 0;                 // hal::AutobrakeSelector value (0 off, 1 lo, 2 med, 3 max, 4 rto)
     double touchdown_s = 0.0;          // weight on wheels from this time [s] (0 = on ground from the start)
@@ -36,7 +38,9 @@ struct CrewInputs {
 // Pedal demand at time t: pedal_01, or the profile interpolated linearly (held before the first and after the last
 // point).
 double pedal_at(const CrewInputs& crew, double t_s);
-// Parses 't0 p0 t1 p1 ...'; on error returns false with what = the offending token or shape.
+// Parses 't0 p0 t1 p1 ...' (times increasing in [0, kPedalProfileTimeMax_s], pedal in [0, 1]); on error returns
+// false with what = the offending token or shape.
+constexpr double kPedalProfileTimeMax_s = 1000.0;
 bool parse_pedal_profile(const std::string& text, std::vector<double>& out, std::string& what);
 
 const char* fault_kind_name(FaultEvent::Kind k);
@@ -50,26 +54,14 @@ struct Scenario {
     std::string description;
     std::string source_path;
     PlantConfig plant;
-    double v_end_mps = 10.0;          // the run (and every metric) ends when ground speed falls to this
-    double brake_onset_s = 0.5;       // free roll before braking: eq. 46 needs the free-rolling deceleration
-    double max_time_s = 180.0;        // safety stop of the simulation
-    double gross_weight_bus_kg = 0.0; // gross weight on the bus the BCU reads (0 = use plant mass)
+    double v_end_mps = 0.0;           // the run (and every metric) ends when ground speed falls to this
+    double brake_onset_s = 0.0;       // free roll before braking: eq. 46 needs the free-rolling deceleration
+    double max_time_s = 0.0;          // safety stop of the simulation
+    double gross_weight_bus_kg = 0.0; // gross weight on the bus the BCU reads (0 = invalid: the BCU's default)
     CrewInputs crew;
     BcuLaw law = BcuLaw::kSlip;       // [bcu] law
     std::vector<FaultEvent> faults;   // in file order
 };
-
-struct ScenarioKey {
-    const char* section;
-    const char* key;
-    const char* type;        // number, integer, text, enum, segment
-    bool required;
-    bool repeatable;
-    const char* default_value;
-    const char* doc;
-};
-
-const std::vector<ScenarioKey>& scenario_keys();
 
 // Parses and validates; on error returns false and error = "<file>:<line>: <what was expected>".
 bool load_scenario(const std::string& path, Scenario& out, std::string& error);

@@ -26,15 +26,6 @@ std::vector<std::string> tokens(const std::string& s) {
     return t;
 }
 
-const sim::ScenarioKey* scenario_key(const std::string& section, const std::string& key) {
-    for (const sim::ScenarioKey& k : sim::scenario_keys()) {
-        if (section == k.section && key == k.key) {
-            return &k;
-        }
-    }
-    return nullptr;
-}
-
 bool is_scenario_section(const std::string& section) {
     const auto& keys = sim::scenario_keys();
     return std::any_of(keys.begin(), keys.end(), [&](const sim::ScenarioKey& k) { return section == k.section; });
@@ -147,7 +138,7 @@ bool parse_campaign_key(Ctx& c, const sim::IniEntry& e, Spec& s) {
 bool parse_entry(Ctx& c, const sim::IniEntry& e, Spec& s, std::vector<std::string>& seen) {
     const std::string id = e.section + "." + e.key;
     if (e.section == "campaign" || e.section == "params" || e.section == "sample" ||
-        !scenario_key(e.section, e.key)->repeatable) {
+        !sim::find_scenario_key(e.section, e.key)->repeatable) {
         if (std::find(seen.begin(), seen.end(), id) != seen.end()) {
             return c.fail(e.line, "key " + id + " given twice");
         }
@@ -175,7 +166,7 @@ bool parse_entry(Ctx& c, const sim::IniEntry& e, Spec& s, std::vector<std::strin
     if (e.section == "sample") {
         const auto dot = e.key.find('.');
         const sim::ScenarioKey* k =
-            (dot == std::string::npos) ? nullptr : scenario_key(e.key.substr(0, dot), e.key.substr(dot + 1));
+            (dot == std::string::npos) ? nullptr : sim::find_scenario_key(e.key.substr(0, dot), e.key.substr(dot + 1));
         const bool scenario_ok = k != nullptr && !k->repeatable && e.key != "scenario.name" &&
                                  e.key != "scenario.model" && e.key != "aircraft.bus_weight_kg";
         if (!scenario_ok && !is_generator_key(e.key)) {
@@ -209,7 +200,7 @@ bool law_usable(const std::string& law, std::string& why) {
         why = "expected slip | baseline, got '" + law + "'";
         return false;
     }
-    if (law != "slip" && scenario_key("bcu", "law") == nullptr) {
+    if (law != "slip" && sim::find_scenario_key("bcu", "law") == nullptr) {
         why = "law " + law + " needs the scenario key [bcu] law, which this build of the scenario parser does not have";
         return false;
     }
@@ -248,7 +239,7 @@ bool parse_spec(const std::string& path, const std::string& text, Spec& out, std
     std::vector<std::string> seen;
     for (const sim::IniEntry& e : ini.entries) {
         if (e.section != "campaign" && e.section != "sample" && e.section != "params" &&
-            scenario_key(e.section, e.key) == nullptr) {
+            sim::find_scenario_key(e.section, e.key) == nullptr) {
             return c.fail(e.line, "unknown key '" + e.key + "' in [" + e.section + "] (see bcu_sim --keys)");
         }
         if (!parse_entry(c, e, s, seen)) {
