@@ -13,6 +13,8 @@ add_library(sim_core STATIC
   runner/metrics.cpp
   runner/landing_metrics.cpp
   runner/lockstep_runner.cpp
+  runner/fault_injector.cpp
+  runner/run_record.cpp
   runner/run_outputs.cpp
   runner/g7_format.cpp
   runner/trace_csv.cpp

@@ -1,7 +1,8 @@
 // Lockstep runner (ArduPilot SITL style): the simulator owns time. Each 7 ms tick the host HAL is given the
 // sensor outputs of the plant (tooth edges, transducer pressure, crew and discrete inputs), the firmware ticks,
 // its valve commands are applied and the plant advances one tick. Plant truth is logged beside the firmware's
-// estimates and never crosses the HAL.
+// estimates and never crosses the HAL. A tick is step (faults due, fault_injector.hpp; sensor frame; firmware;
+// valve commands), record (fault response, landing sample, trace row: run_record.hpp), advance, metrics.
 #ifndef SIM_RUNNER_LOCKSTEP_RUNNER_HPP
 #define SIM_RUNNER_LOCKSTEP_RUNNER_HPP
 
@@ -86,9 +87,6 @@ struct RunResult {
 // A landing run: aircraft model started at touchdown, or on a split-friction runway, or with a pedal profile or a
 // landing autobrake level; its summary and trace carry the landing fields.
 bool is_landing_run(const Scenario& sc);
-
-// Nominal last_tick_cycles reported to the firmware when no overrun is injected (0 = not measured).
-constexpr uint32_t kNominalTickCycles = 0U;
 
 class FirmwareLink;
 // A FirmwareStep driving a firmware link (host or PIL); the link must outlive the step.

@@ -1,0 +1,58 @@
+#include "runner/fault_injector.hpp"
+
+namespace sim {
+
+namespace {
+
+void modify(WheelFaults& w, const FaultEvent& f) {
+    using K = FaultEvent::Kind;
+    switch (f.kind) {
+        case K::kSensorOpen: w.speedometer = WheelFaults::Speedometer::kOpen; break;
+        case K::kSensorStuck: w.speedometer = WheelFaults::Speedometer::kStuck; break;
+        case K::kSensorNoise: w.speedometer = WheelFaults::Speedometer::kNoise; w.speedometer_level = f.level; break;
+        case K::kSensorSpikes: w.speedometer = WheelFaults::Speedometer::kSpikes; w.speedometer_level = f.level; break;
+        case K::kMissingTeeth:
+            w.speedometer = WheelFaults::Speedometer::kMissingTeeth;
+            w.speedometer_level = f.level;
+            break;
+        case K::kValveStuck: w.valve = WheelFaults::Valve::kStuck; break;
+        case K::kValveSlow: w.valve = WheelFaults::Valve::kSlow; w.valve_slow_factor = f.level; break;
+        case K::kTransducerLow: w.transducer = WheelFaults::Transducer::kFailedLow; break;
+        case K::kTransducerHigh: w.transducer = WheelFaults::Transducer::kFailedHigh; break;
+        case K::kTransducerStuck: w.transducer = WheelFaults::Transducer::kStuck; break;
+        case K::kBrakeGain: w.brake_gain_factor = f.level; break;
+        case K::kTickOverrun: break;
+        case K::kClear: w = WheelFaults{}; break;
+    }
+}
+
+}  // namespace
+
+FaultInjector::FaultInjector(const Scenario& sc, int wheels)
+    : sc_(sc), wheels_(wheels), state_(kMaxBrakedWheels), done_(sc.faults.size()) {}
+
+int FaultInjector::apply(Plant& plant, bool braking) {
+    int applied = 0;
+    for (size_t k = 0; k < sc_.faults.size(); ++k) {
+        const FaultEvent& f = sc_.faults[k];
+        if (done_[k]) continue;
+        const bool due = (f.at_s >= 0.0 && plant.time_s() >= f.at_s - 1e-9) ||
+                         (f.at_m >= 0.0 && braking && plant.distance_since_onset_m() >= f.at_m);
+        if (!due) continue;
+        done_[k] = true;
+        ++applied;
+        if (f.kind == FaultEvent::Kind::kTickOverrun) {
+            tick_cycles_ = static_cast<uint32_t>(f.level);
+            continue;
+        }
+        for (int i = 0; i < wheels_; ++i) {
+            if (f.wheel >= 0 && f.wheel != i) continue;
+            modify(state_[i], f);
+            plant.set_faults(i, state_[i]);
+        }
+        if (f.kind == FaultEvent::Kind::kClear && f.wheel < 0) tick_cycles_ = kNominalTickCycles;
+    }
+    return applied;
+}
+
+}  // namespace sim
