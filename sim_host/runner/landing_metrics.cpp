@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "supervisor/supervisor_types.hpp"
+
 namespace sim {
 
 namespace {
-constexpr uint8_t kModeGround = 3U;       // bcu::BrakeMode::kGround
-constexpr uint8_t kAutobrakeActive = 2U;  // bcu::AutobrakeState::kActive
+constexpr uint8_t kModeGround = static_cast<uint8_t>(bcu::BrakeMode::kGround);
+constexpr uint8_t kAutobrakeActive = static_cast<uint8_t>(bcu::AutobrakeState::kActive);
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 }  // namespace
 
@@ -56,7 +58,7 @@ double LandingRecorder::add(const LandingSample& s) {
     if (m_.autobrake_target_mps2 > 0.0) {
         const bool active = s.autobrake_state == kAutobrakeActive;
         if (m_.autobrake_onset_s < 0.0 && active) m_.autobrake_onset_s = s.time_s;
-        const bool limited = active && (s.alerts & kAutobrakeLimitedAlert) != 0U;
+        const bool limited = active && (s.alerts & bcu::alert::kAutobrakeLimited) != 0U;
         if (limited) {
             if (!m_.antiskid_takeover) m_.antiskid_takeover_s = s.time_s;
             m_.antiskid_takeover = true;

@@ -64,7 +64,6 @@ class LandingRecorder {
 public:
     static constexpr double kDecelWindow_s = 0.25;
     static constexpr double kSettle_s = 2.0;
-    static constexpr uint32_t kAutobrakeLimitedAlert = 1U << 12U;  // bcu::alert::kAutobrakeLimited
     static constexpr double kSpunUpSlip = 0.1;
     static constexpr double kTorqueSeen_Nm = 100.0;
     static constexpr double kRunwayHalfWidth_m = 22.5;  // a 45 m runway

@@ -1,12 +1,14 @@
 #include "runner/run_record.hpp"
 
+#include "supervisor/supervisor_types.hpp"
+
 namespace sim {
 
 namespace {
 // Fault bits that are status, not latched failures (crew-input and weight validity).
-constexpr uint32_t kStatusFaultBits = (1U << 27U) | (1U << 28U);
+constexpr uint32_t kStatusFaultBits = bcu::fault::kWeightInvalid | bcu::fault::kInputInvalid;
 // Alert bits that are status, not failure annunciation (protection release, autobrake limited by the antiskid).
-constexpr uint32_t kStatusAlertBits = (1U << 11U) | (1U << 12U);
+constexpr uint32_t kStatusAlertBits = bcu::alert::kReleaseActive | bcu::alert::kAutobrakeLimited;
 }  // namespace
 
 LandingSample landing_sample(const Plant& plant, const bcu::BcuOutput& out, bool wow, int n) {
