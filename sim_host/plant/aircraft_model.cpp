@@ -20,8 +20,10 @@ AircraftModel::AircraftModel(const PlantConfig& config)
       airframe_(config.mass_kg, config.thrust_N),
       touchdown_(config.landing, config.thrust_N),
       pilot_(config.pilot),
-      wheels_{BrakedWheel(wheel_seed(config.seed, 0)), BrakedWheel(wheel_seed(config.seed, 1)),
-              BrakedWheel(wheel_seed(config.seed, 2)), BrakedWheel(wheel_seed(config.seed, 3))} {
+      wheels_{BrakedWheel(wheel_seed(config.seed, 0), config.brake_gain_factor),
+              BrakedWheel(wheel_seed(config.seed, 1), config.brake_gain_factor),
+              BrakedWheel(wheel_seed(config.seed, 2), config.brake_gain_factor),
+              BrakedWheel(wheel_seed(config.seed, 3), config.brake_gain_factor)} {
     const LandingConfig& l = config.landing;
     if (l.airborne) {
         airframe_.start_airborne(config.v0_mps, l.sink_rate_mps, l.pitch_deg * params::kPi / 180.0,
@@ -53,8 +55,7 @@ void AircraftModel::set_peak_hold(bool on) {
 
 void AircraftModel::set_faults(int wheel, const WheelFaults& faults) {
     if (valid(wheel)) {
-        wheels_[static_cast<size_t>(wheel)].set_faults(faults, config_.brake_gain_factor,
-                                                       static_cast<double>(time_ns_));
+        wheels_[static_cast<size_t>(wheel)].set_faults(faults, static_cast<double>(time_ns_));
     }
 }
 

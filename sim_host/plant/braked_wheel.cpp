@@ -14,7 +14,7 @@ const double kRosGamma = 1.0 + 1.0 / std::sqrt(2.0);
 constexpr double kTeethPerRad = params::kTeethPerRev / (2.0 * params::kPi);
 }  // namespace
 
-BrakedWheel::BrakedWheel(uint32_t seed) : speedometer_(seed) {}
+BrakedWheel::BrakedWheel(uint32_t seed, double brake_gain_factor) : brake_(brake_gain_factor), speedometer_(seed) {}
 
 void BrakedWheel::reset(double v_mps, double r_m, double fz_N, const Runway& runway, double x_m, bool spinning) {
     runway_ = &runway;
@@ -27,9 +27,9 @@ void BrakedWheel::reset(double v_mps, double r_m, double fz_N, const Runway& run
     truth_ = WheelTruth{omega_, spinning ? 0.0 : 1.0, 0.0, pk.mu, pk.slip, fz_N, r_m, 0.0, 0.0, 0.0};
 }
 
-void BrakedWheel::set_faults(const WheelFaults& faults, double config_gain_factor, double now_ns) {
+void BrakedWheel::set_faults(const WheelFaults& faults, double now_ns) {
     valve_.set_fault(faults.valve, faults.valve_slow_factor);
-    brake_.set_gain_factors(config_gain_factor, faults.brake_gain_factor);
+    brake_.set_fault_gain_factor(faults.brake_gain_factor);
     transducer_.set_fault(faults.transducer);
     speedometer_.set_fault(faults.speedometer, faults.speedometer_level, now_ns);
 }

@@ -32,14 +32,15 @@ struct WheelStepInputs {
 
 class BrakedWheel {
 public:
-    explicit BrakedWheel(uint32_t seed);
+    // brake_gain_factor: the nominal gain of this wheel's brake (PlantConfig::brake_gain_factor).
+    BrakedWheel(uint32_t seed, double brake_gain_factor);
 
     // Free rolling at ground speed v (lambda = 0), or at rest (omega = 0, before touchdown) when spinning is false.
     void reset(double v_mps, double r_m, double fz_N, const Runway& runway, double x_m, bool spinning = true);
     // Which half of the runway this wheel rolls on (split friction); the left half by default.
     void set_side(RunwaySide side) { side_ = side; }
     void set_command(double p_cmd_Pa) { valve_.set_command(p_cmd_Pa); }
-    void set_faults(const WheelFaults& faults, double config_gain_factor, double now_ns);
+    void set_faults(const WheelFaults& faults, double now_ns);
     void set_peak_hold(bool on) { peak_hold_ = on; }
 
     // Outer step: begin, n sub-steps of length h (wheels of one aircraft are interleaved by the caller), end.

@@ -32,7 +32,7 @@ struct WheelFaults {
     enum class Valve { kOk, kStuck, kSlow } valve = Valve::kOk;
     double valve_slow_factor = 1.0;  // natural frequency divided by this when kSlow
     enum class Transducer { kOk, kFailedLow, kFailedHigh, kStuck } transducer = Transducer::kOk;
-    double brake_gain_factor = 1.0;  // multiplies the configured brake gain from the moment it is set
+    double brake_gain_factor = 1.0;  // multiplies the brake's nominal gain from the moment it is set
 };
 
 // Aircraft only: how the run starts, and the landing systems (touchdown_model.hpp documents each).
@@ -52,7 +52,8 @@ struct PlantConfig {
     double mass_kg = 0.0;                 // single wheel: the equivalent mass m of eq. 1; aircraft: gross mass
     double v0_mps = 70.0;                 // initial ground speed, wheels free rolling
     std::vector<RunwaySegment> runway;    // sorted by start_m; first segment starts at or before 0
-    double brake_gain_factor = 1.0;       // carbon brake gain variation, multiplies the nominal brake gain
+    double brake_gain_factor = 1.0;       // carbon brake gain variation: every brake's nominal gain / the design
+                                          // gain, given to the brakes at construction
     double thrust_N = 0.0;                // aircraft: residual (idle) thrust; single wheel: unused
     uint32_t seed = 1U;                   // for noise-type faults; runs are deterministic for a given seed
     LandingConfig landing;

@@ -6,7 +6,7 @@
 namespace sim {
 
 SingleWheelModel::SingleWheelModel(const PlantConfig& config, double drag_Ns2pm2)
-    : config_(config), drag_(drag_Ns2pm2), runway_(config.runway), wheel_(config.seed) {
+    : config_(config), drag_(drag_Ns2pm2), runway_(config.runway), wheel_(config.seed, config.brake_gain_factor) {
     wheel_.reset(config.v0_mps, params::kRollingRadius_m, config.mass_kg * params::kGravity_mps2, runway_, 0.0);
     set_faults(0, WheelFaults{});
 }
@@ -19,7 +19,7 @@ void SingleWheelModel::set_valve_command(int wheel, double pressure_cmd_Pa) {
 
 void SingleWheelModel::set_faults(int wheel, const WheelFaults& faults) {
     if (wheel == 0) {
-        wheel_.set_faults(faults, config_.brake_gain_factor, static_cast<double>(time_ns_));
+        wheel_.set_faults(faults, static_cast<double>(time_ns_));
     }
 }
 

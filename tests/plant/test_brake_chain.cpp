@@ -74,11 +74,15 @@ TEST(ServoValve, StuckFreezesOutputAndLimitsClamp) {
 }
 
 TEST(Brake, TorqueIsGainTimesPressure) {
-    Brake brake;
-    brake.set_gain_factors(1.0, 1.0);
+    Brake brake(1.0);
     EXPECT_DOUBLE_EQ(brake.torque_Nm(params::kPressureMax_Pa), 90.0e3);  // 90 kNm at 20 MPa
-    brake.set_gain_factors(0.8, 0.5);
-    EXPECT_DOUBLE_EQ(brake.torque_Nm(10.0e6), 4.5e-3 * 0.4 * 10.0e6);
+    // The nominal gain is fixed at construction; a fault's gain multiplies it, and a healthy fault gain restores it.
+    Brake weak(0.8);
+    EXPECT_DOUBLE_EQ(weak.torque_Nm(10.0e6), 4.5e-3 * 0.8 * 10.0e6);
+    weak.set_fault_gain_factor(0.5);
+    EXPECT_DOUBLE_EQ(weak.torque_Nm(10.0e6), 4.5e-3 * 0.4 * 10.0e6);
+    weak.set_fault_gain_factor(1.0);
+    EXPECT_DOUBLE_EQ(weak.torque_Nm(10.0e6), 4.5e-3 * 0.8 * 10.0e6);
 }
 
 TEST(PressureTransducer, QuantisesTo12BitsAndHonoursFaults) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "plant/aircraft_params.hpp"
 #include "plant/friction.hpp"
@@ -14,7 +15,7 @@
 namespace sim {
 namespace {
 
-constexpr double kMass_kg = 16310.0;  // default scenario: F_z ~ 160 kN
+constexpr double kMass_kg = params::kSingleWheelMass_kg;  // default scenario: F_z ~ 160 kN
 constexpr double kTick = params::kTick_s;
 
 PlantConfig dry_config() {
@@ -215,4 +216,37 @@ TEST(SingleWheel, IdenticalRunsAreBitwiseIdentical) {
 }
 
 }  // namespace
+// The scenario's brake gain_factor is the brakes' nominal gain, given at construction; an injected brake_gain fault
+// multiplies it and clearing the fault restores it, on either model and every wheel.
+TEST(BrakeGain, NominalGainAtConstructionTimesTheFaultGain) {
+    for (const PlantConfig::Model model : {PlantConfig::Model::kSingleWheel, PlantConfig::Model::kAircraft}) {
+        PlantConfig c = dry_config();
+        c.model = model;
+        c.mass_kg = 0.0;  // the model's default mass
+        c.brake_gain_factor = 0.8;
+        std::unique_ptr<Plant> p = make_plant(c);
+        const auto gain_of = [&p](int i) { return p->wheel(i).torque_Nm / p->wheel(i).pressure_Pa; };
+        for (int i = 0; i < p->braked_wheels(); ++i) {
+            p->set_valve_command(i, 2.0e6);
+        }
+        for (int k = 0; k < 20; ++k) {
+            p->advance(kTick);
+        }
+        for (int i = 0; i < p->braked_wheels(); ++i) {
+            EXPECT_DOUBLE_EQ(gain_of(i), params::kBrakeGain_NmPerPa * 0.8) << i;
+        }
+        WheelFaults weak;
+        weak.brake_gain_factor = 0.5;
+        p->set_faults(0, weak);
+        p->advance(kTick);
+        EXPECT_DOUBLE_EQ(gain_of(0), params::kBrakeGain_NmPerPa * 0.8 * 0.5);
+        if (p->braked_wheels() > 1) {
+            EXPECT_DOUBLE_EQ(gain_of(1), params::kBrakeGain_NmPerPa * 0.8);
+        }
+        p->set_faults(0, WheelFaults{});
+        p->advance(kTick);
+        EXPECT_DOUBLE_EQ(gain_of(0), params::kBrakeGain_NmPerPa * 0.8);
+    }
+}
+
 }  // namespace sim

@@ -49,11 +49,11 @@ TEST(Touchdown, WheelSpinUpTimeMatchesAnalyticEstimate) {
     for (RunwayCondition c : {RunwayCondition::kDry, RunwayCondition::kWet, RunwayCondition::kIce}) {
         for (double fz : {40e3, 140e3}) {
             const Runway runway({RunwaySegment{0.0, c}});
-            BrakedWheel w(1U);
+            BrakedWheel w(1U, 1.0);
             const double v = 70.0, r = params::kRollingRadius_m, slip_end = 0.05;
             w.reset(v, r, fz, runway, 0.0, false);
             WheelFaults none;
-            w.set_faults(none, 1.0, 0.0);
+            w.set_faults(none, 0.0);
             double t = 0.0;
             const int n = params::kWheelSubsteps / params::kAirframeSubsteps;
             const double h = kTick / params::kAirframeSubsteps / n;
