@@ -50,9 +50,7 @@ void warn_unapplied_faults(const sim::Scenario& sc, const sim::RunResult& r) {
     }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Options {
     std::string scenario_path;
     std::string out_dir;
     bool plots = true;
@@ -60,6 +58,12 @@ int main(int argc, char** argv) {
     bool pil = false;
     bool uart = false;
     bool insn = true;
+};
+
+constexpr int kContinue = -1;
+
+// The command line into opt; kContinue, or the exit status (0 after --keys / --help, 2 on a bad command line).
+int parse_args(int argc, char** argv, Options& opt) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--keys") {
@@ -75,117 +79,155 @@ int main(int argc, char** argv) {
                           << " (a folder starting with '-': write ./-name)\n";
                 return 2;
             }
-            out_dir = argv[++i];
+            opt.out_dir = argv[++i];
         } else if (a == "--pil") {
-            pil = true;
+            opt.pil = true;
         } else if (a == "--uart") {
-            uart = true;
+            opt.uart = true;
         } else if (a == "--no-insn") {
-            insn = false;
+            opt.insn = false;
         } else if (a == "--no-plots") {
-            plots = false;
+            opt.plots = false;
         } else if (a == "--no-trace") {
-            trace = false;
-            plots = false;
+            opt.trace = false;
+            opt.plots = false;
         } else if (!a.empty() && a[0] == '-') {
             std::cerr << "bcu_sim: unknown option " << a << "\n";
             usage(std::cerr);
             return 2;
-        } else if (scenario_path.empty()) {
-            scenario_path = a;
+        } else if (opt.scenario_path.empty()) {
+            opt.scenario_path = a;
         } else {
             std::cerr << "bcu_sim: one scenario file expected, got a second: " << a << "\n";
             return 2;
         }
     }
-    if (scenario_path.empty()) {
+    if (opt.scenario_path.empty()) {
         usage(std::cerr);
         return 2;
     }
-    if (!pil && (uart || !insn)) {
-        std::cerr << "bcu_sim: " << (uart ? "--uart" : "--no-insn") << " needs --pil\n";
+    if (!opt.pil && (opt.uart || !opt.insn)) {
+        std::cerr << "bcu_sim: " << (opt.uart ? "--uart" : "--no-insn") << " needs --pil\n";
         return 2;
     }
-    sim::Scenario sc;
+    return kContinue;
+}
+
+// Everything checked before the run (scenario, PIL image and QEMU, output folder); kContinue or exit status 2.
+int prepare(Options& opt, sim::Scenario& sc, sim::PilOptions& pil, sim::OutDir& out) {
     std::string error;
-    if (!sim::load_scenario(scenario_path, sc, error)) {
+    if (!sim::load_scenario(opt.scenario_path, sc, error)) {
         std::cerr << "bcu_sim: " << error << "\n";
         return 2;
     }
-    if (out_dir.empty()) {
-        out_dir = "runs/" + sc.name;
+    if (opt.out_dir.empty()) {
+        opt.out_dir = "runs/" + sc.name;
     }
-
-    if (pil && sc.law != sim::BcuLaw::kSlip) {
+    if (opt.pil && sc.law != sim::BcuLaw::kSlip) {
         // The PIL image powers up with the flight parameter set; the law selection reaches host firmware only.
-        std::cerr << "bcu_sim: " << scenario_path << ": bcu.law = " << sim::bcu_law_name(sc.law)
+        std::cerr << "bcu_sim: " << opt.scenario_path << ": bcu.law = " << sim::bcu_law_name(sc.law)
                   << " runs on the host firmware only; expected no --pil\n";
         return 2;
     }
-    sim::PilOptions opt = sim::default_pil_options();
-    if (pil) {
-        opt.transport = uart ? sim::PilTransport::kUart : sim::PilTransport::kSemihosting;
-        if (uart) {
-            opt.image_path.clear();   // resolved to the UART image
+    pil = sim::default_pil_options();
+    if (opt.pil) {
+        pil.transport = opt.uart ? sim::PilTransport::kUart : sim::PilTransport::kSemihosting;
+        if (opt.uart) {
+            pil.image_path.clear();   // resolved to the UART image
         }
-        opt.insn_report = insn;
-        if (!sim::pil_preflight(opt, error)) {
+        pil.insn_report = opt.insn;
+        if (!sim::pil_preflight(pil, error)) {
             std::cerr << "bcu_sim: " << error << "\n";
             return 2;
         }
     }
-    sim::OutDir out;
-    if (!out.prepare(out_dir, error)) {
+    if (!out.prepare(opt.out_dir, error)) {
         std::cerr << "bcu_sim: " << error << "\n";
         return 2;
     }
+    return kContinue;
+}
 
-    std::unique_ptr<sim::FirmwareLink> link =
-        pil ? sim::make_pil_link(opt) : sim::make_host_link(sim::scenario_firmware_params(sc));
-    sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), trace);
-    r.min_distance_m = sim::run_min_distance(sc);
-    std::cout << sim::human_summary(sc, r);
-
+// The PIL link's figures for summary.json (nothing on the host link).
+std::map<std::string, double> link_figures(bool pil, sim::FirmwareLink& link, sim::TickTiming& timing,
+                                           bool& have_timing) {
     std::map<std::string, double> extra;
-    sim::TickTiming timing;
-    const bool have_timing = pil && sim::pil_tick_timing(*link, timing);
+    have_timing = pil && sim::pil_tick_timing(link, timing);
     if (have_timing) {
         extra["tick_insns_max"] = static_cast<double>(timing.tick_insns_max);
         extra["tick_insns_mean"] = timing.tick_insns_mean;
     }
     sim::LinkHealth health;
-    if (pil && sim::pil_link_health(*link, health)) {
+    if (pil && sim::pil_link_health(link, health)) {
         extra["pil_frames"] = static_cast<double>(health.frames);
         extra["pil_host_rx_errors"] = static_cast<double>(health.rx_crc_errors + health.rx_seq_errors);
         extra["pil_target_rx_errors"] = static_cast<double>(health.target_crc_errors + health.target_seq_errors);
     }
+    return extra;
+}
+
+// tick_timing.csv and the budget report of a PIL run.
+void timing_report(const std::string& out_dir, const sim::TickTiming& timing) {
+    std::string error;
+    const std::string csv = out_dir + "/tick_timing.csv";
+    if (sim::write_tick_timing_csv(timing, csv)) {
+        std::cout << std::flush;
+        const int rc = sim::run_child({python(), std::string(BCU_SOURCE_DIR) + "/tools/timing_report.py", csv,
+                                       "--budget", std::string(BCU_SOURCE_DIR) + "/tools/timing_budget.txt"},
+                                      out_dir + "/timing_report.txt", error);
+        if (rc != 0) {
+            std::cerr << "bcu_sim: tick-timing budget exceeded or report failed (see timing_report.txt)"
+                      << (rc < 0 ? ": " + error : std::string()) << "\n";
+        }
+    }
+    std::cout << "  tick instructions: max " << timing.tick_insns_max << ", mean " << timing.tick_insns_mean
+              << " (timing_report.txt)\n";
+}
+
+void plot(const std::string& out_dir) {
+    std::string error;
+    std::cout << std::flush;
+    if (sim::run_child({python(), std::string(BCU_SOURCE_DIR) + "/tools/plot_run.py", out_dir}, "", error) != 0) {
+        std::cerr << "bcu_sim: plots not written (needs python3-matplotlib; use --no-plots to skip)\n";
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options opt;
+    sim::Scenario sc;
+    sim::PilOptions pil_opt;
+    sim::OutDir out;
+    int rc = parse_args(argc, argv, opt);
+    if (rc == kContinue) {
+        rc = prepare(opt, sc, pil_opt, out);
+    }
+    if (rc != kContinue) {
+        return rc;
+    }
+    std::unique_ptr<sim::FirmwareLink> link =
+        opt.pil ? sim::make_pil_link(pil_opt) : sim::make_host_link(sim::scenario_firmware_params(sc));
+    sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), opt.trace);
+    r.min_distance_m = sim::run_min_distance(sc);
+    std::cout << sim::human_summary(sc, r);
+
+    sim::TickTiming timing;
+    bool have_timing = false;
+    const std::map<std::string, double> extra = link_figures(opt.pil, *link, timing, have_timing);
     warn_unapplied_faults(sc, r);
-    if (!sim::write_file_atomic(out_dir, "summary.json", sim::summary_json(sc, r, extra), error) ||
-        (trace && !sim::write_trace_csv(out_dir, r, error))) {
+    std::string error;
+    if (!sim::write_file_atomic(opt.out_dir, "summary.json", sim::summary_json(sc, r, extra), error) ||
+        (opt.trace && !sim::write_trace_csv(opt.out_dir, r, error))) {
         std::cerr << "bcu_sim: " << error << "\n";
         return 1;
     }
-    std::cout << "  firmware: " << link->name() << "\n  outputs in " << out_dir << "/\n";
+    std::cout << "  firmware: " << link->name() << "\n  outputs in " << opt.out_dir << "/\n";
     if (have_timing) {
-        const std::string csv = out_dir + "/tick_timing.csv";
-        if (sim::write_tick_timing_csv(timing, csv)) {
-            std::cout << std::flush;
-            const int rc = sim::run_child({python(), std::string(BCU_SOURCE_DIR) + "/tools/timing_report.py", csv,
-                                           "--budget", std::string(BCU_SOURCE_DIR) + "/tools/timing_budget.txt"},
-                                          out_dir + "/timing_report.txt", error);
-            if (rc != 0) {
-                std::cerr << "bcu_sim: tick-timing budget exceeded or report failed (see timing_report.txt)"
-                          << (rc < 0 ? ": " + error : std::string()) << "\n";
-            }
-        }
-        std::cout << "  tick instructions: max " << timing.tick_insns_max << ", mean " << timing.tick_insns_mean
-                  << " (timing_report.txt)\n";
+        timing_report(opt.out_dir, timing);
     }
-    if (plots) {
-        std::cout << std::flush;
-        if (sim::run_child({python(), std::string(BCU_SOURCE_DIR) + "/tools/plot_run.py", out_dir}, "", error) != 0) {
-            std::cerr << "bcu_sim: plots not written (needs python3-matplotlib; use --no-plots to skip)\n";
-        }
+    if (opt.plots) {
+        plot(opt.out_dir);
     }
     if (!r.ok || !r.reached_v_end) {
         std::cerr << "bcu_sim: run failed: " << r.error << "\n";

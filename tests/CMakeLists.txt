@@ -99,6 +99,10 @@ set_tests_properties(bcu_tune_cli PROPERTIES LABELS "sim")
 add_test(NAME function_size_selftest COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/function_size_selftest.sh
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(function_size_selftest PROPERTIES LABELS "gate" SKIP_RETURN_CODE 77)
+# ... and on a simulator function over 80 lines (sim_host/.clang-tidy, run on sim_host/ by the same gate).
+add_test(NAME function_size_selftest_sim_host COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/function_size_selftest.sh
+         ${PROJECT_SOURCE_DIR} sim_host 80)
+set_tests_properties(function_size_selftest_sim_host PROPERTIES LABELS "gate" SKIP_RETURN_CODE 77)
 # tools/campaign/compare.py (slip against baseline on the same seeds) on two hand-made runs.csv files.
 add_test(NAME campaign_compare COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_compare.py)
 set_tests_properties(campaign_compare PROPERTIES LABELS "unit")

@@ -132,6 +132,46 @@ char* put_digits(char* p, uint64_t v, int n) {
     return p + n;
 }
 
+// The %.7g layout of the significant digits digits[0..len) of a value with decimal exponent x.
+char* put_layout(char* out, const char* digits, int len, int x, bool negative) {
+    if (negative) {
+        *out++ = '-';
+    }
+    if (x < -4 || x >= kDigits) {   // %e form: d[.ddd]e[+-]XX
+        *out++ = digits[0];
+        if (len > 1) {
+            *out++ = '.';
+            std::memcpy(out, digits + 1, 7U);
+            out += len - 1;
+        }
+        *out++ = 'e';
+        *out++ = x < 0 ? '-' : '+';
+        const int ax = x < 0 ? -x : x;
+        return put_digits(out, static_cast<uint64_t>(ax), ax >= 100 ? 3 : 2);
+    }
+    if (x < 0) {   // 0.000ddd
+        *out++ = '0';
+        *out++ = '.';
+        for (int i = 0; i < -x - 1; ++i) {
+            *out++ = '0';
+        }
+        std::memcpy(out, digits, 8U);
+        return out + len;
+    }
+    const int int_digits = x + 1;
+    std::memcpy(out, digits, 8U);   // x < kDigits: the integer part is at most kDigits digits
+    out += int_digits < len ? int_digits : len;
+    for (int i = len; i < int_digits; ++i) {
+        *out++ = '0';
+    }
+    if (len > int_digits) {
+        *out++ = '.';
+        std::memcpy(out, digits + int_digits, 8U - static_cast<size_t>(int_digits));
+        out += len - int_digits;
+    }
+    return out;
+}
+
 }  // namespace
 
 char* format_g7(char* out, double v) {
@@ -179,42 +219,7 @@ char* format_g7(char* out, double v) {
     while (len > 1 && digits[len - 1] == '0') {
         --len;
     }
-    if (v < 0.0) {
-        *out++ = '-';
-    }
-    if (x < -4 || x >= kDigits) {   // %e form: d[.ddd]e[+-]XX
-        *out++ = digits[0];
-        if (len > 1) {
-            *out++ = '.';
-            std::memcpy(out, digits + 1, 7U);
-            out += len - 1;
-        }
-        *out++ = 'e';
-        *out++ = x < 0 ? '-' : '+';
-        const int ax = x < 0 ? -x : x;
-        return put_digits(out, static_cast<uint64_t>(ax), ax >= 100 ? 3 : 2);
-    }
-    if (x < 0) {   // 0.000ddd
-        *out++ = '0';
-        *out++ = '.';
-        for (int i = 0; i < -x - 1; ++i) {
-            *out++ = '0';
-        }
-        std::memcpy(out, digits, 8U);
-        return out + len;
-    }
-    const int int_digits = x + 1;
-    std::memcpy(out, digits, 8U);   // x < kDigits: the integer part is at most kDigits digits
-    out += int_digits < len ? int_digits : len;
-    for (int i = len; i < int_digits; ++i) {
-        *out++ = '0';
-    }
-    if (len > int_digits) {
-        *out++ = '.';
-        std::memcpy(out, digits + int_digits, 8U - static_cast<size_t>(int_digits));
-        out += len - int_digits;
-    }
-    return out;
+    return put_layout(out, digits, len, x, v < 0.0);
 }
 
 }  // namespace sim

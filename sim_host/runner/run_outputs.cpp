@@ -44,6 +44,29 @@ const char* model_name(PlantConfig::Model m) {
     return (m == PlantConfig::Model::kAircraft) ? "aircraft" : "single_wheel";
 }
 
+// The landing fields of summary.json (landing runs only).
+void write_landing_json(std::ostream& o, const LandingMetrics& l) {
+    o << "  \"main_contact_s\": " << Num{l.main_contact_s} << ",\n";
+    o << "  \"nose_contact_s\": " << Num{l.nose_contact_s} << ",\n";
+    o << "  \"wow_s\": " << Num{l.wow_s} << ",\n";
+    o << "  \"touchdown_to_spinup_s\": " << Num{l.touchdown_to_spinup_s} << ",\n";
+    o << "  \"first_brake_torque_s\": " << Num{l.first_torque_s} << ",\n";
+    o << "  \"autobrake_target_mps2\": " << Num{l.autobrake_target_mps2} << ",\n";
+    o << "  \"autobrake_onset_s\": " << Num{l.autobrake_onset_s} << ",\n";
+    o << "  \"regulated_end_s\": " << Num{l.regulated_end_s} << ",\n";
+    o << "  \"regulated_s\": " << Num{l.regulated_s} << ",\n";
+    o << "  \"decel_mean_mps2\": " << Num{l.decel_mean_mps2} << ",\n";
+    o << "  \"decel_error_rms_mps2\": " << Num{l.decel_error_rms_mps2} << ",\n";
+    o << "  \"decel_error_max_pct\": " << Num{l.decel_error_max_pct} << ",\n";
+    o << "  \"max_jerk_mps3\": " << Num{l.max_jerk_mps3} << ",\n";
+    o << "  \"antiskid_takeover\": " << (l.antiskid_takeover ? "true" : "false") << ",\n";
+    o << "  \"antiskid_takeover_s\": " << Num{l.antiskid_takeover_s} << ",\n";
+    o << "  \"max_lateral_deviation_m\": " << Num{l.max_lateral_deviation_m} << ",\n";
+    o << "  \"max_heading_error_deg\": " << Num{l.max_heading_error_deg} << ",\n";
+    o << "  \"split_friction\": " << (l.split_friction ? "true" : "false") << ",\n";
+    o << "  \"runway_exit_s\": " << Num{l.runway_exit_s} << ",\n";
+}
+
 }  // namespace
 
 std::string summary_json(const Scenario& sc, const RunResult& r, const std::map<std::string, double>& extra) {
@@ -95,26 +118,7 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const std::map<
     o << "  \"final_alerts\": " << r.final_alerts << ",\n";
     o << "  \"final_mode\": " << static_cast<int>(r.final_mode) << ",\n";
     if (r.landing.landing) {
-        const LandingMetrics& l = r.landing;
-        o << "  \"main_contact_s\": " << Num{l.main_contact_s} << ",\n";
-        o << "  \"nose_contact_s\": " << Num{l.nose_contact_s} << ",\n";
-        o << "  \"wow_s\": " << Num{l.wow_s} << ",\n";
-        o << "  \"touchdown_to_spinup_s\": " << Num{l.touchdown_to_spinup_s} << ",\n";
-        o << "  \"first_brake_torque_s\": " << Num{l.first_torque_s} << ",\n";
-        o << "  \"autobrake_target_mps2\": " << Num{l.autobrake_target_mps2} << ",\n";
-        o << "  \"autobrake_onset_s\": " << Num{l.autobrake_onset_s} << ",\n";
-        o << "  \"regulated_end_s\": " << Num{l.regulated_end_s} << ",\n";
-        o << "  \"regulated_s\": " << Num{l.regulated_s} << ",\n";
-        o << "  \"decel_mean_mps2\": " << Num{l.decel_mean_mps2} << ",\n";
-        o << "  \"decel_error_rms_mps2\": " << Num{l.decel_error_rms_mps2} << ",\n";
-        o << "  \"decel_error_max_pct\": " << Num{l.decel_error_max_pct} << ",\n";
-        o << "  \"max_jerk_mps3\": " << Num{l.max_jerk_mps3} << ",\n";
-        o << "  \"antiskid_takeover\": " << (l.antiskid_takeover ? "true" : "false") << ",\n";
-        o << "  \"antiskid_takeover_s\": " << Num{l.antiskid_takeover_s} << ",\n";
-        o << "  \"max_lateral_deviation_m\": " << Num{l.max_lateral_deviation_m} << ",\n";
-        o << "  \"max_heading_error_deg\": " << Num{l.max_heading_error_deg} << ",\n";
-        o << "  \"split_friction\": " << (l.split_friction ? "true" : "false") << ",\n";
-        o << "  \"runway_exit_s\": " << Num{l.runway_exit_s} << ",\n";
+        write_landing_json(o, r.landing);
     }
     for (const auto& kv : extra) {
         o << "  \"" << json_escape(kv.first) << "\": " << Num{kv.second} << ",\n";

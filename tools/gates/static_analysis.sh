@@ -1,6 +1,7 @@
 #!/bin/sh
 # Static-analysis gate: clang-tidy (.clang-tidy, every check an error) and cppcheck on the firmware and the
-# firmware-grade HAL sources, zero findings required. Needs a configured host build for compile_commands.json.
+# firmware-grade HAL sources, and clang-tidy with sim_host/.clang-tidy (function size) on the simulator; zero
+# findings required. Needs a configured host build for compile_commands.json.
 # Usage: tools/gates/static_analysis.sh [BUILD_DIR]   (default build/host)
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -14,6 +15,16 @@ echo "clang-tidy: $(echo "$files" | wc -l) files"
 "$TIDY" -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option $files >"$build/clang-tidy.log" 2>&1 || status=1
 grep -E "(warning|error):" "$build/clang-tidy.log" | grep -v "warnings generated" || true
 [ $status -eq 0 ] && echo "clang-tidy: 0 findings" || echo "clang-tidy: FAIL (see $build/clang-tidy.log)"
+
+# The simulator with its own profile (sim_host/.clang-tidy: the function-size limit), two files at a time.
+sim_files=$(cd "$root" && find sim_host -name '*.cpp' -o -name '*.c' | sort | sed "s|^|$root/|")
+echo "clang-tidy (sim_host profile): $(echo "$sim_files" | wc -l) files"
+sim_status=0
+echo "$sim_files" | xargs -P 2 -n 8 "$TIDY" -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option \
+  >"$build/clang-tidy-sim.log" 2>&1 || sim_status=1
+grep -E "(warning|error):" "$build/clang-tidy-sim.log" | grep -v "warnings generated" || true
+if [ $sim_status -eq 0 ]; then echo "clang-tidy (sim_host profile): 0 findings"; else
+  echo "clang-tidy (sim_host profile): FAIL (see $build/clang-tidy-sim.log)"; status=1; fi
 
 # Target-only sources (startup, MMIO) are checked by cppcheck with the target's defines.
 echo "cppcheck: firmware/ hal/"
