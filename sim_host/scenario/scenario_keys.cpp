@@ -82,7 +82,8 @@ void scenario_section(std::vector<ScenarioKey>& t) {
     t.push_back(enum_key("scenario", "model", {"single_wheel", "aircraft"}, "single_wheel",
                          "plant: the synthesis model of eqs. 1-4 or the aircraft (validation) model",
                          [](Scenario& s, size_t i) {
-                             s.plant.model = (i == 1U) ? PlantConfig::Model::kAircraft : PlantConfig::Model::kSingleWheel;
+                             s.plant.model =
+                                 (i == 1U) ? PlantConfig::Model::kAircraft : PlantConfig::Model::kSingleWheel;
                          }));
     ScenarioKey seed = number_key("scenario", "seed", 0.0, 4294967295.0, "", "1",
                                   "seed of noise-type faults; same seed, same bytes out",
