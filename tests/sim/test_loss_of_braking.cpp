@@ -137,7 +137,17 @@ TEST(LossOfBraking, NoFalseAlertOnAnyShippedScenario) {
         ASSERT_TRUE(r.ok) << path << ": " << r.error;
         if (sc.faults.empty()) {
             ++fault_free;
-            EXPECT_EQ(r.alerts_seen & ~kStatusAlerts, 0U) << path;   // no alert of any kind
+            uint32_t alerts = r.alerts_seen;
+            if (r.landing.runway_exit_s >= 0.0) {
+                // The hands-off split-friction landing leaves the runway on purpose (what the yaw limit cannot
+                // buy without a pilot) and then spins in the grass: only its time on the runway is judged.
+                const sim::RunResult t = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+                alerts = 0U;
+                for (const sim::TraceRow& row : t.trace) {
+                    alerts |= (row.time_s < r.landing.runway_exit_s) ? row.alerts : 0U;
+                }
+            }
+            EXPECT_EQ(alerts & ~kStatusAlerts, 0U) << path;   // no alert of any kind
         } else if (!all_wheel_brake_gain(sc)) {
             EXPECT_EQ(r.alerts_seen & bcu::alert::kDecelLow, 0U) << path;   // other faults: not a loss of braking
         }

@@ -85,6 +85,21 @@ TEST(YawLimit, HighSideHeldToTheLowSidePlusTheAllowedDifference) {
     EXPECT_FLOAT_EQ(demand2[1], 1000.0f + allowed);
 }
 
+TEST(YawLimit, ASideTotalIsHeldNotEachWheelToAnEqualShare) {
+    // A reference probe releases the outer pair (wheels 0 and 3): with jitter the sides differ by a little, and
+    // the limit must not halve the inner wheels' torque. Each high-side wheel may take what its side partner
+    // leaves of the allowance (low side + allowed difference), never less than an equal share of it.
+    const float allowed = 11700.0f;
+    const float cmd[4] = {0.0f, 46000.0f, 45000.0f, 0.0f};
+    float demand[4] = {90000.0f, 90000.0f, 90000.0f, 90000.0f};
+    static_cast<void>(bcu::limit_side_torque_difference(cmd, demand, 4U, allowed));
+    EXPECT_FLOAT_EQ(demand[1], 45000.0f + allowed);  // not (45000 + allowed) / 2
+    // The released wheel may come back to an equal share at once; the next tick sees its partner's torque.
+    EXPECT_FLOAT_EQ(demand[0], (45000.0f + allowed) / 2.0f);
+    EXPECT_FLOAT_EQ(demand[2], 90000.0f);  // the low side is never capped
+    EXPECT_FLOAT_EQ(demand[3], 90000.0f);
+}
+
 TEST(YawLimit, SymmetricAndOddInstallationsAreNeverTouched) {
     const float cmd[4] = {25000.0f, 21000.0f, 21000.0f, 25000.0f};
     float demand[4] = {90000.0f, 90000.0f, 90000.0f, 90000.0f};
