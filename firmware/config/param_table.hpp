@@ -69,7 +69,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("grip_scale_est_max", &BcuParams::grip_scale_est_max, 2.0f, 1.0f, 20.0f, "1", "... and +100 %"),
     real_param("scale_prior_sigma", &BcuParams::scale_prior_sigma, 0.35f, 0.001f, 2.0f, "1", "spread of the grip scale before any anchor: brake gain +-30 % times bus weight +-10 % (issue 11 envelope)"),
     real_param("scale_sigma_min", &BcuParams::scale_sigma_min, 0.02f, 0.0f, 1.0f, "1", "floor of that spread after anchors"),
-    real_param("anchor_noise_mps", &BcuParams::anchor_noise_mps, 0.6f, 0.01f, 10.0f, "m/s", "error of one anchor: loaded rolling radius and residual slip of the unbraked wheel"),
+    real_param("anchor_noise_mps", &BcuParams::anchor_noise_mps, 0.3f, 0.01f, 10.0f, "m/s", "error of one anchor: loaded rolling radius and residual slip of the unbraked wheel"),
     real_param("scale_drift_sigma", &BcuParams::scale_drift_sigma, 0.01f, 0.0f, 1.0f, "1/sqrt(s)", "growth of the scale spread between anchors (brake heating)"),
     real_param("speed_est_min_mps", &BcuParams::speed_est_min_mps, 1.0f, 0.1f, 10.0f, "m/s", "floor of v_hat in the eq. 45 divisions"),
     real_param("gross_weight_default_kg", &BcuParams::gross_weight_default_kg, 64500.0f, 1000.0f, 1.0e6f, "kg", "A320 max landing weight class (data sheet): used when the bus weight is invalid"),

@@ -66,7 +66,9 @@ bool BcuCore::wheel_free(const uint8_t i) const {
     // Against the grip this wheel has itself transmitted since brake onset: the fit-curve start value of
     // grip_peak_Nm is a dry peak, against which a wheel skidding on ice would pass for free.
     const Real free_Nm = p_.free_grip_share * max_of(w.grip_seen_Nm, p_.free_grip_floor_Nm);
-    return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) &&
+    // Its command is low too: a braked wheel whose pressure transducer failed low reads no torque and no grip,
+    // and would anchor v_hat at its own slipping speed for the monitor's latency.
+    return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) && (w.torque_cmd_Nm < free_Nm) &&
            (w.slip_hat < p_.skid_slip) && (w.omega_rad_s > 0.0f) && supervisor_.wheel_antiskid_ok(i);
 }
 
@@ -134,6 +136,14 @@ void BcuCore::estimate_speed(const bool brake_request, const Real sum_psi_Nm, co
     } else {
         // no transition
     }
+    uint8_t trusted = 0U;
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        trusted = supervisor_.wheel_antiskid_ok(i) ? static_cast<uint8_t>(trusted | (1U << i)) : trusted;
+    }
+    if (trusted != trusted_mask_) {
+        speed_.discard_window();
+    }
+    trusted_mask_ = trusted;
     if (braking_) {
         speed_.update_braking(sum_psi_Nm, supervisor_.mass_kg(), fastest_mps, free_wheel_speed_mps());
     } else {

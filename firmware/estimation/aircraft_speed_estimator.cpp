@@ -35,6 +35,9 @@ void AircraftSpeedEstimator::reset() {
     anchor_drop_mps_ = 0.0f;
     scale_var_ = (a_.scale_prior_sigma * a_.scale_prior_sigma);
     level_set_ = false;
+    episode_ = false;
+    episode_drop_mps_ = 0.0f;
+    episode_corr_mps_ = 0.0f;
 }
 
 void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_mps) {
@@ -77,6 +80,9 @@ void AircraftSpeedEstimator::start_braking() {
     kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
     anchor_drop_mps_ = 0.0f;
     level_set_ = false;
+    episode_ = false;
+    episode_drop_mps_ = 0.0f;
+    episode_corr_mps_ = 0.0f;
 }
 
 void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real mass_kg,
@@ -92,6 +98,7 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     anchor_drop_mps_ = clamp(anchor_drop_mps_ + grip_drop_mps, -kSpeedMax_mps, kSpeedMax_mps);
 
     // Anchors: a speed the aircraft certainly has (a free-rolling wheel) or at least has (the fastest wheel).
+    const Real predicted_mps = v_next;
     const Real fastest = clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps);
     Real anchor_error_mps = 0.0f;   // v_hat - anchor: > 0 when the model under-predicted the deceleration
     bool anchored = false;
@@ -106,28 +113,57 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         anchored = true;
         v_next -= a_.free_wheel_gain * anchor_error_mps;
     }
-    // Learn the grip scale from the speed drop the model predicted since the previous anchor and the error found:
-    // true drop = predicted drop + error, so c_true / c = (D + e) / D, taken with a gain and bounded per step.
-    if (anchored && (anchor_drop_mps_ > a_.anchor_min_drop_mps) && !level_set_) {
-        // The first anchor of a stop sets the level: brake application shifts the load from the main gear to the
-        // nose and the loaded rolling radius with it, a step in r omega that says nothing about the grip scale.
-        level_set_ = true;
+    // Learn the grip scale from the speed drop the model predicted before an anchor episode and what the whole
+    // episode moved v_hat by: true drop = predicted drop - correction, so c_true / c = (D - corr) / D. A probed
+    // wheel reads free-rolling while it still spins up the last of its slip, and a wheel that bounds v_hat from
+    // below lifts it over several ticks: the first anchored tick alone sees a fraction of the error (the scale
+    // then learnt a few per cent of a 30 % brake-gain error per probe).
+    const Real corr_mps = v_next - predicted_mps;
+    if (anchored && !episode_) {
+        if (anchor_drop_mps_ > a_.anchor_min_drop_mps) {
+            episode_ = true;
+            episode_drop_mps_ = anchor_drop_mps_;
+            episode_corr_mps_ = corr_mps;
+            anchor_drop_mps_ = 0.0f;
+        } else if (abs_of(anchor_error_mps) < a_.anchor_settled_mps) {
+            anchor_drop_mps_ = 0.0f;   // consistent anchor: restart the comparison window from here
+        } else {
+            // keep integrating the window
+        }
+    } else if (anchored) {
+        episode_corr_mps_ = clamp(episode_corr_mps_ + corr_mps, -kSpeedMax_mps, kSpeedMax_mps);
         anchor_drop_mps_ = 0.0f;
-    } else if (anchored && (anchor_drop_mps_ > a_.anchor_min_drop_mps)) {
-        const Real ratio = clamp((anchor_drop_mps_ + anchor_error_mps) / anchor_drop_mps_, a_.ratio_min, a_.ratio_max);
-        const Real noise = a_.anchor_noise_mps / anchor_drop_mps_;
-        const Real meas_var = noise * noise;
-        const Real gain = scale_var_ / (scale_var_ + meas_var);
-        grip_scale_ = clamp(grip_scale_ * (1.0f + (gain * (ratio - 1.0f))), a_.scale_min, a_.scale_max);
-        scale_var_ = max_of((scale_var_ * meas_var) / (scale_var_ + meas_var), (a_.scale_sigma_min * a_.scale_sigma_min));
-        anchor_drop_mps_ = 0.0f;
-    } else if (anchored && (abs_of(anchor_error_mps) < a_.anchor_settled_mps)) {
-        anchor_drop_mps_ = 0.0f;   // consistent anchor: restart the comparison window from here
+    } else if (episode_) {
+        episode_ = false;
+        if (!level_set_) {
+            // The first anchor of a stop sets the level: brake application shifts the load from the main gear to
+            // the nose and the loaded rolling radius with it, a step in r omega that says nothing about the grip
+            // scale.
+            level_set_ = true;
+        } else {
+            learn_scale(episode_drop_mps_, episode_corr_mps_);
+        }
     } else {
-        // keep integrating the window
+        // no anchor: keep integrating the window
     }
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
     scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
+}
+
+void AircraftSpeedEstimator::learn_scale(const Real drop_mps, const Real correction_mps) {
+    // Scalar Kalman update of the scale: the measurement's spread is the anchor noise over the drop it spans.
+    const Real d = max_of(drop_mps, a_.anchor_min_drop_mps);
+    const Real ratio = clamp((d - correction_mps) / d, a_.ratio_min, a_.ratio_max);
+    const Real noise = a_.anchor_noise_mps / d;
+    const Real meas_var = noise * noise;
+    const Real gain = scale_var_ / (scale_var_ + meas_var);
+    grip_scale_ = clamp(grip_scale_ * (1.0f + (gain * (ratio - 1.0f))), a_.scale_min, a_.scale_max);
+    scale_var_ = max_of((scale_var_ * meas_var) / (scale_var_ + meas_var), (a_.scale_sigma_min * a_.scale_sigma_min));
+}
+
+void AircraftSpeedEstimator::discard_window() {
+    anchor_drop_mps_ = 0.0f;
+    episode_ = false;
 }
 
 bool AircraftSpeedEstimator::anchor_wanted(const Real error_budget_mps) const {

@@ -68,6 +68,9 @@ public:
     // The speed error that the grip-scale uncertainty may have built up since the last anchor exceeds
     // error_budget_mps: a reference probe is worth its cost now.
     bool anchor_wanted(Real error_budget_mps) const;
+    // The grip sum of the window since the last anchor is not to be judged: a wheel left or joined it (a fault
+    // found after its latency, with its corrupt grip already integrated). The window restarts, nothing learnt.
+    void discard_window();
 
 private:
     Real window_decel_mps2() const;
@@ -86,6 +89,10 @@ private:
     Real anchor_drop_mps_{0.0f};   // grip-term speed drop predicted since the last anchor
     Real scale_var_{0.0f};         // variance of grip_scale_ (set by reset())
     bool level_set_{false};        // the first anchor of this stop has set the level
+    bool episode_{false};          // an anchor episode is running (anchored on consecutive ticks)
+    Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began
+    Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far
+    void learn_scale(Real drop_mps, Real correction_mps);
 };
 
 // Eq. 45: lambda_hat = 1 - r omega_m / v_hat, bounded to [0, 1]; 0 below speed_min_mps (undefined there).
