@@ -67,8 +67,12 @@ bool BcuCore::wheel_free(const uint8_t i) const {
     // grip_peak_Nm is a dry peak, against which a wheel skidding on ice would pass for free.
     const Real free_Nm = p_.free_grip_share * max_of(w.grip_seen_Nm, p_.free_grip_floor_Nm);
     // Its command is low too: a braked wheel whose pressure transducer failed low reads no torque and no grip,
-    // and would anchor v_hat at its own slipping speed for the monitor's latency.
+    // and would anchor v_hat at its own slipping speed for the monitor's latency. And it is not released by the
+    // spin-down protection: such a wheel spins back up on a slippery strip under a grip below the free
+    // threshold, still far below the aircraft speed.
+    const bool recovering = w.mode == WheelMode::kReleased;
     return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) && (w.torque_cmd_Nm < free_Nm) &&
+           !recovering &&
            (w.slip_hat < p_.skid_slip) && (w.omega_rad_s > 0.0f) && supervisor_.wheel_antiskid_ok(i);
 }
 

@@ -113,12 +113,18 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         anchored = true;
         v_next -= a_.free_wheel_gain * anchor_error_mps;
     }
+    track_anchor_episode(anchored, anchor_error_mps, v_next - predicted_mps);
+    v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
+    scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
+}
+
+void AircraftSpeedEstimator::track_anchor_episode(const bool anchored, const Real anchor_error_mps,
+                                                  const Real corr_mps) {
     // Learn the grip scale from the speed drop the model predicted before an anchor episode and what the whole
     // episode moved v_hat by: true drop = predicted drop - correction, so c_true / c = (D - corr) / D. A probed
     // wheel reads free-rolling while it still spins up the last of its slip, and a wheel that bounds v_hat from
     // below lifts it over several ticks: the first anchored tick alone sees a fraction of the error (the scale
     // then learnt a few per cent of a 30 % brake-gain error per probe).
-    const Real corr_mps = v_next - predicted_mps;
     if (anchored && !episode_) {
         if (anchor_drop_mps_ > a_.anchor_min_drop_mps) {
             episode_ = true;
@@ -146,8 +152,6 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     } else {
         // no anchor: keep integrating the window
     }
-    v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
-    scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
 }
 
 void AircraftSpeedEstimator::learn_scale(const Real drop_mps, const Real correction_mps) {

@@ -93,6 +93,8 @@ private:
     Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began
     Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far
     void learn_scale(Real drop_mps, Real correction_mps);
+    // After the anchors of a tick: corr_mps is what they moved v_hat by.
+    void track_anchor_episode(bool anchored, Real anchor_error_mps, Real corr_mps);
 };
 
 // Eq. 45: lambda_hat = 1 - r omega_m / v_hat, bounded to [0, 1]; 0 below speed_min_mps (undefined there).

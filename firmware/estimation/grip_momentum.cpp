@@ -14,6 +14,7 @@ void GripMomentum::start(const Real omega_meas_rad_s) {
     prev_omega_rad_s_ = clamp(finite_or(omega_meas_rad_s, 0.0f), 0.0f, 1000.0f);
     psi_Nm_ = 0.0f;
     trusted_Nm_ = 0.0f;
+    skid_min_Nm_ = psi_limit_Nm_;
 }
 
 Real GripMomentum::update(const Real torque_applied_Nm, const Real omega_meas_rad_s, const bool skidding) {
@@ -22,8 +23,16 @@ Real GripMomentum::update(const Real torque_applied_Nm, const Real omega_meas_ra
     const Real balance_Nm = torque + ((inertia_kgm2_ * (omega - prev_omega_rad_s_)) / dt_s_);
     prev_omega_rad_s_ = omega;
     if (skidding) {
-        psi_Nm_ = trusted_Nm_;
+        // The grip during a skid is at most what the balance showed while the wheel was still turning: a wheel
+        // that skids because the friction dropped (a dry-to-ice step) decelerates under the new, low grip, and
+        // holding the dry value would make v_hat fall at the dry deceleration through the whole release. A
+        // balance below zero is no grip reading at all (the speed reading dropped out as the wheel locked).
+        if (balance_Nm > 0.0f) {
+            skid_min_Nm_ = min_of(skid_min_Nm_, balance_Nm);
+        }
+        psi_Nm_ = min_of(trusted_Nm_, skid_min_Nm_);
     } else {
+        skid_min_Nm_ = psi_limit_Nm_;
         psi_Nm_ = clamp(balance_Nm, -psi_limit_Nm_, psi_limit_Nm_);
         trusted_Nm_ += (clamp(psi_Nm_, 0.0f, psi_limit_Nm_) - trusted_Nm_) * trust_gain_;
     }

@@ -27,6 +27,7 @@ public:
 private:
     Real inertia_kgm2_{kDefaultParams.wheel_inertia_kgm2};
     Real dt_s_{kDefaultParams.tick_s};
+    Real skid_min_Nm_{0.0f};     // least balance seen in the present skid
     Real psi_limit_Nm_{0.0f};    // set by configure()
     Real trust_gain_{kDefaultParams.tick_s / kDefaultParams.grip_trust_tau_s};   // dt / tau of the trusted value
     Real prev_omega_rad_s_{0.0f};
