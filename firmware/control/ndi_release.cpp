@@ -20,17 +20,25 @@ void NdiRelease::configure(const Real gamma_Nm_per_m, const Real transition_tau_
     start(0.0f);
 }
 
+void NdiRelease::set_dump_rate(const Real dump_rate_per_s) {
+    dump_rate_per_tick_ = clamp(dump_rate_per_s, 0.0f, 1000.0f) * dt_s_;
+}
+
 void NdiRelease::start(const Real torque_at_switch_Nm) {
     u_k_Nm_ = clamp(torque_at_switch_Nm, 0.0f, torque_max_Nm_);
     blend_ = 1.0f;
     elapsed_s_ = 0.0f;
     u_Nm_ = u_k_Nm_;
     dumped_ = false;
+    prev_slip_ = -1.0f;
 }
 
 Real NdiRelease::update(const Real psi_hat_Nm, const Real speed_mps, const Real torque_limit_Nm,
                         const Real slip_hat) {
-    dumped_ = dumped_ || !(slip_hat < dump_slip_);
+    const Real slip = clamp(finite_or(slip_hat, 1.0f), 0.0f, 1.0f);
+    const bool dropping = (dump_rate_per_tick_ > 0.0f) && (prev_slip_ >= 0.0f) && ((slip - prev_slip_) > dump_rate_per_tick_);
+    prev_slip_ = slip;
+    dumped_ = dumped_ || !(slip_hat < dump_slip_) || dropping;
     const Real u_max = clamp(torque_limit_Nm, 0.0f, torque_max_Nm_);
     elapsed_s_ = min_of(elapsed_s_ + dt_s_, kElapsedMax_s);
     blend_ *= blend_decay_;

@@ -24,6 +24,7 @@ bool BcuCore::configure(const BcuParams& p) {
                  torque_max_Nm_, p_.tick_s);
     NdiRelease ndi{};
     ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, p_.ndi_dump_slip, torque_max_Nm_, p_.tick_s);
+    ndi.set_dump_rate(p_.ndi_dump_rate_per_s);
     const SlipSetpointConfig sp{p_.slip_setpoint,      p_.setpoint_tau_s,         p_.setpoint_creep_per_s,
                                 p_.setpoint_backoff,   p_.setpoint_min,           p_.setpoint_max,
                                 p_.hysteresis_slip,    p_.hysteresis_ratio,       p_.setpoint_ceiling_ratio,

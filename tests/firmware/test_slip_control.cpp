@@ -126,6 +126,28 @@ TEST(NdiRelease, TransitionStartsFromTheSwitchTorque) {
     EXPECT_NEAR(ndi.output_Nm(), 20000.0f - 300.0f * 50.0f * 21 * kDt, 200.0f);
 }
 
+TEST(NdiRelease, AFrictionDropIsDumpedAtOnceASlowSkidIsNot) {
+    // The slip of a wheel running onto ice grows by ~0.1 per tick: dumped at the second NDI tick (the first
+    // gives the rate), far below dump_slip. A skid growing slower than the rate keeps eq. 39.
+    const float rate_per_s = 6.0f;
+    bcu::NdiRelease fast;
+    fast.configure(300.0f, 0.02f, 0.4f, kTmax, kDt);
+    fast.set_dump_rate(rate_per_s);
+    fast.start(40000.0f);
+    EXPECT_GT(fast.update(20000.0f, 30.0f, kTmax, 0.13f), 0.0f);
+    EXPECT_EQ(fast.update(20000.0f, 30.0f, kTmax, 0.13f + 1.5f * rate_per_s * kDt), 0.0f);
+    EXPECT_EQ(fast.update(20000.0f, 30.0f, kTmax, 0.10f), 0.0f);   // stays dumped for the interval
+    bcu::NdiRelease slow;
+    slow.configure(300.0f, 0.02f, 0.4f, kTmax, kDt);
+    slow.set_dump_rate(rate_per_s);
+    slow.start(40000.0f);
+    float lam = 0.13f;
+    for (int k = 0; k < 10; ++k) {   // to 0.34, below dump_slip
+        lam += 0.5f * rate_per_s * kDt;
+        EXPECT_GT(slow.update(20000.0f, 30.0f, kTmax, lam), 0.0f) << k;
+    }
+}
+
 bcu::LawSwitch make_switch() {
     bcu::NdiRelease ndi;
     ndi.configure(300.0f, 0.02f, 0.4f, kTmax, kDt);
