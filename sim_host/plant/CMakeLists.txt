@@ -5,6 +5,7 @@ add_library(sim_plant STATIC
   aircraft_model.cpp
   airframe.cpp
   braked_wheel.cpp
+  exp_fma.cpp
   friction.cpp
   landing_gear.cpp
   pilot_model.cpp
@@ -19,4 +20,5 @@ add_library(sim_plant STATIC
 target_include_directories(sim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sim_plant PUBLIC Eigen3::Eigen)
 target_compile_features(sim_plant PUBLIC cxx_std_17)
-target_compile_options(sim_plant PRIVATE -Wall -Wextra -Wpedantic)
+# No contraction into FMA: braked_wheel.cpp has FMA-target code whose other arithmetic must round as before.
+target_compile_options(sim_plant PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "plant/aircraft_params.hpp"
+#include "plant/exp_fma.hpp"
 
 namespace sim {
 
@@ -67,6 +68,7 @@ void BrakedWheel::begin_step(const WheelStepInputs& in, const Runway& runway, in
     fx_sum_ = 0.0;
 }
 
+template <bool kFma>
 inline BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, double torque_Nm) const {
     const double r = in_.r0_m + in_.dr_mps * t;
     const double fz = std::max(in_.fz0_N + in_.dfz_Nps * t, 0.0);
@@ -89,7 +91,12 @@ inline BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, dou
     } else {
         const double inv_vm = 1.0 / std::max(v, params::kSlipSpeedFloor_mps);
         e.slip = (v - r * omega) * inv_vm;  // eq. 4, regularised
-        const MuSlope ms = curve_->eval(e.slip, s);
+        MuSlope ms;
+        if constexpr (kFma) {
+            ms = curve_->eval_with(e.slip, s, [](double x) { return exp_fma(x); });
+        } else {
+            ms = curve_->eval(e.slip, s);
+        }
         e.mu = ms.mu;
         e.fx_N = fz * ms.mu;  // eq. 3
         const double dslip_dw = -r * inv_vm;
@@ -135,7 +142,10 @@ void BrakedWheel::substep_peak_hold(int k) {
     v_ = v1;
 }
 
-void BrakedWheel::substep(int k) {
+void BrakedWheel::substep(int k) { substep_impl<false>(k); }
+
+template <bool kFma>
+inline void BrakedWheel::substep_impl(int k) {
     if (peak_hold_ && in_.mass_kg <= 0.0) {
         substep_peak_hold(k);
         return;
@@ -149,7 +159,7 @@ void BrakedWheel::substep(int k) {
     valve_.step();
     const double torque1 = brake_.torque_Nm(valve_.pressure_Pa());
 
-    const Eval e0 = eval(t, omega_, v_, torque0);
+    const Eval e0 = eval<kFma>(t, omega_, v_, torque0);
     if (k == 0) {
         fx_first_ = e0.fx_N;
     }
@@ -164,7 +174,7 @@ void BrakedWheel::substep(int k) {
     const double inv_det = 1.0 / (a * d - b * c);
     const double k1w = (d * e0.f_w - b * e0.f_v) * inv_det;
     const double k1v = (a * e0.f_v - c * e0.f_w) * inv_det;
-    const Eval e1 = eval(t1, std::max(omega_ + h_ * k1w, 0.0), v_ + h_ * k1v, torque1);
+    const Eval e1 = eval<kFma>(t1, std::max(omega_ + h_ * k1w, 0.0), v_ + h_ * k1v, torque1);
     const double rw = e1.f_w - 2.0 * k1w;
     const double rv = e1.f_v - 2.0 * k1v;
     const double k2w = (d * rw - b * rv) * inv_det;
@@ -184,7 +194,8 @@ void BrakedWheel::substep(int k) {
     v_ = v1;
 }
 
-void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
+template <bool kFma>
+inline void BrakedWheel::substeps_impl(BrakedWheel* wheels, int count, int n) {
     // Kinematic wheels (peak hold on an aircraft: Plant::set_peak_hold holds every wheel at once).
     if (count > 0 && wheels[0].peak_hold_ && wheels[0].in_.mass_kg <= 0.0) {
         for (int k = 0; k < n; ++k) {
@@ -196,14 +207,26 @@ void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
     }
     for (int k = 0; k < n; ++k) {
         for (int i = 0; i < count; ++i) {  // interleaved: the wheels' independent work overlaps in the CPU
-            wheels[i].substep(k);
+            wheels[i].substep_impl<kFma>(k);
         }
     }
 }
 
+void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
+    if (cpu_has_fma()) {
+        substeps_fma(wheels, count, n);
+    } else {
+        substeps_impl<false>(wheels, count, n);
+    }
+}
+
+[[gnu::target("fma")]] void BrakedWheel::substeps_fma(BrakedWheel* wheels, int count, int n) {
+    substeps_impl<true>(wheels, count, n);
+}
+
 double BrakedWheel::end_step() {
     const double torque = brake_.torque_Nm(valve_.pressure_Pa());
-    const Eval e = eval(step_s_, omega_, v_, torque);
+    const Eval e = eval<false>(step_s_, omega_, v_, torque);
     const double mean_fx = (fx_sum_ + 0.5 * (e.fx_N - fx_first_)) / n_;  // trapezoid rule over the sub-steps
     const double r = in_.r0_m + in_.dr_mps * step_s_;
     truth_.omega_rad_s = omega_;

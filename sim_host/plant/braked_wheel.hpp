@@ -69,8 +69,15 @@ private:
         double mu;
         double slip;
     };
-    // Inlined into the sub-step (two calls per sub-step and wheel: the hottest code of a run).
+    // Inlined into the sub-step (two calls per sub-step and wheel: the hottest code of a run). kFma: the friction
+    // exponential by exp_fma (the same bits as std::exp), for the sub-steps compiled for FMA.
+    template <bool kFma>
     [[gnu::always_inline]] inline Eval eval(double t, double omega, double v, double torque_Nm) const;
+    template <bool kFma>
+    [[gnu::always_inline]] inline void substep_impl(int k);
+    template <bool kFma>
+    [[gnu::always_inline]] inline static void substeps_impl(BrakedWheel* wheels, int count, int n);
+    static void substeps_fma(BrakedWheel* wheels, int count, int n);
     double speed_factor_at(double t) const { return s0_ + ds_ * t; }
     void update_surface(double x_m);
     // substep() of a kinematic wheel (peak hold on an aircraft axle): the same arithmetic without the parts

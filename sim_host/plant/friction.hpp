@@ -32,8 +32,13 @@ public:
     double mu(double slip, double v_mps) const { return speed_factor(v_mps) * shape(slip); }
     // mu and its slip derivative for a given speed factor (hot path: one exp).
     MuSlope eval(double slip, double speed_factor) const {
+        return eval_with(slip, speed_factor, [](double x) { return std::exp(x); });
+    }
+    // The same with the exponential given (exp_fma in the wheel's FMA sub-steps: the same bits as std::exp).
+    template <class Exp>
+    [[gnu::always_inline]] MuSlope eval_with(double slip, double speed_factor, Exp exp_fn) const {
         const double a = std::fabs(slip);
-        const double e = std::exp(-c2_ * a);
+        const double e = exp_fn(-c2_ * a);
         const double m = c1_ * (1.0 - e) - c3_ * a;
         const double d = c1_ * c2_ * e - c3_;  // even in lambda
         return MuSlope{speed_factor * (slip < 0.0 ? -m : m), speed_factor * d};
