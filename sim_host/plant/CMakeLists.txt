@@ -5,6 +5,7 @@ add_library(sim_plant STATIC
   aircraft_model.cpp
   airframe.cpp
   braked_wheel.cpp
+  braked_wheel_x4.cpp
   exp_fma.cpp
   friction.cpp
   landing_gear.cpp

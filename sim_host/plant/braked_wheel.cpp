@@ -213,7 +213,9 @@ inline void BrakedWheel::substeps_impl(BrakedWheel* wheels, int count, int n) {
 }
 
 void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
-    if (cpu_has_fma()) {
+    if (cpu_has_avx2_fma() && x4_applies(wheels, count)) {
+        substeps_x4(wheels, n);
+    } else if (cpu_has_fma()) {
         substeps_fma(wheels, count, n);
     } else {
         substeps_impl<false>(wheels, count, n);

@@ -78,6 +78,10 @@ private:
     template <bool kFma>
     [[gnu::always_inline]] inline static void substeps_impl(BrakedWheel* wheels, int count, int n);
     static void substeps_fma(BrakedWheel* wheels, int count, int n);
+    // Four axle-driven wheels (aircraft, no peak hold) side by side in AVX2 lanes: the same operations as
+    // substep_impl<true>, lane by lane (braked_wheel_x4.cpp).
+    static bool x4_applies(const BrakedWheel* wheels, int count);
+    static void substeps_x4(BrakedWheel* wheels, int n);
     double speed_factor_at(double t) const { return s0_ + ds_ * t; }
     void update_surface(double x_m);
     // substep() of a kinematic wheel (peak hold on an aircraft axle): the same arithmetic without the parts

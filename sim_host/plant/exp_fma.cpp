@@ -7,6 +7,11 @@ bool cpu_has_fma() {
     return has;
 }
 
+bool cpu_has_avx2_fma() {
+    static const bool has = cpu_has_fma() && __builtin_cpu_supports("avx2") != 0;
+    return has;
+}
+
 namespace exp_fma_detail {
 // glibc's __exp_data.tab (Arm optimized-routines exp_data.c, MIT), as read from this machine's libm.so.6.
 const uint64_t kTable[2U << kTableBits] = {

@@ -43,6 +43,8 @@ inline double from_bits(uint64_t u) {
 
 // True when the CPU executes FMA instructions (checked once).
 bool cpu_has_fma();
+// True when it also executes AVX2 (the four-wheel sub-steps).
+bool cpu_has_avx2_fma();
 
 [[gnu::always_inline]] inline double exp_fma(double x) {
     using namespace exp_fma_detail;

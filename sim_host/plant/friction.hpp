@@ -51,6 +51,9 @@ public:
     // Cached peak (computed numerically once); mu_max scales with s(v).
     FrictionPeak peak(double v_mps) const { return FrictionPeak{slip_opt_, shape_peak_ * speed_factor(v_mps)}; }
     double shape_peak() const { return shape_peak_; }
+    double c1() const { return c1_; }
+    double c2() const { return c2_; }
+    double c3() const { return c3_; }
     double slip_opt() const { return slip_opt_; }
 
 private:

@@ -25,6 +25,7 @@ public:
     double omega0_rad_s() const { return omega0_; }
 
 private:
+    friend class BrakedWheel;  // its four-wheel sub-steps (braked_wheel_x4.cpp) step the valve in vector lanes
     void update_matrix();
 
     Mode mode_ = Mode::kOk;

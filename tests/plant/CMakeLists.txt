@@ -13,6 +13,7 @@ add_executable(plant_tests
   test_aircraft.cpp
   test_touchdown.cpp
   test_exp_fma.cpp
+  test_wheel_x4.cpp
 )
 target_link_libraries(plant_tests PRIVATE sim_plant GTest::gtest_main)
 target_compile_options(plant_tests PRIVATE -Wall -Wextra)
