@@ -137,7 +137,9 @@ void BrakedWheel::substep_peak_hold(int k) {
     }
     fx_sum_ += fx;
     const double v1 = std::max(in_.v0_mps + in_.dv_mps2 * t1, 0.0);
-    omega_ = std::max(v1 * (1.0 - curve_->slip_opt()) / (in_.r0_m + in_.dr_mps * t1), 0.0);
+    if (k == n_ - 1) {  // nothing reads the kinematic omega before the step's end
+        omega_ = std::max(v1 * (1.0 - curve_->slip_opt()) / (in_.r0_m + in_.dr_mps * t1), 0.0);
+    }
     x_ += 0.5 * h_ * (v_ + v1);
     v_ = v1;
 }
@@ -215,6 +217,8 @@ inline void BrakedWheel::substeps_impl(BrakedWheel* wheels, int count, int n) {
 void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
     if (cpu_has_avx2_fma() && x4_applies(wheels, count)) {
         substeps_x4(wheels, n);
+    } else if (cpu_has_avx2_fma() && peak_hold_x4_applies(wheels, count)) {
+        substeps_peak_hold_x4(wheels, n);
     } else if (cpu_has_fma()) {
         substeps_fma(wheels, count, n);
     } else {

@@ -82,6 +82,9 @@ private:
     // substep_impl<true>, lane by lane (braked_wheel_x4.cpp).
     static bool x4_applies(const BrakedWheel* wheels, int count);
     static void substeps_x4(BrakedWheel* wheels, int n);
+    // The same for four kinematic wheels (peak hold on an aircraft), as substep_peak_hold.
+    static bool peak_hold_x4_applies(const BrakedWheel* wheels, int count);
+    static void substeps_peak_hold_x4(BrakedWheel* wheels, int n);
     double speed_factor_at(double t) const { return s0_ + ds_ * t; }
     void update_surface(double x_m);
     // substep() of a kinematic wheel (peak hold on an aircraft axle): the same arithmetic without the parts

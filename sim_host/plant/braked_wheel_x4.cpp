@@ -108,6 +108,77 @@ bool BrakedWheel::x4_applies(const BrakedWheel* wheels, int count) {
     return true;
 }
 
+bool BrakedWheel::peak_hold_x4_applies(const BrakedWheel* wheels, int count) {
+    if (count != kLanes) {
+        return false;
+    }
+    for (int i = 0; i < kLanes; ++i) {
+        if (!wheels[i].peak_hold_ || wheels[i].in_.mass_kg > 0.0 || wheels[i].h_ != wheels[0].h_ ||
+            wheels[i].n_ != wheels[0].n_) {
+            return false;
+        }
+    }
+    return true;
+}
+
+[[gnu::target("avx2,fma")]] void BrakedWheel::substeps_peak_hold_x4(BrakedWheel* w, int n) {
+    V4 fz0, dfz, s0, ds, peak, v0, dv, x, v, next_change, fx_sum, fx_first;
+    const auto load_surface = [&](int i) {
+        s0[i] = w[i].s0_;
+        ds[i] = w[i].ds_;
+        peak[i] = w[i].curve_->shape_peak();
+        next_change[i] = w[i].next_change_m_;
+    };
+    for (int i = 0; i < kLanes; ++i) {
+        const BrakedWheel& b = w[i];
+        fz0[i] = b.in_.fz0_N;
+        dfz[i] = b.in_.dfz_Nps;
+        v0[i] = b.in_.v0_mps;
+        dv[i] = b.in_.dv_mps2;
+        x[i] = b.x_;
+        v[i] = b.v_;
+        fx_sum[i] = b.fx_sum_;
+        fx_first[i] = b.fx_first_;
+        load_surface(i);
+    }
+    const double h = w[0].h_;
+    V4 v1 = v;
+    for (int k = 0; k < n; ++k) {
+        const double t = h * k;
+        const double t1 = t + h;
+        const M4 crossed = x >= next_change;
+        if (any(crossed)) {
+            for (int i = 0; i < kLanes; ++i) {
+                if (crossed[i] != 0) {
+                    w[i].update_surface(x[i]);
+                    load_surface(i);
+                }
+            }
+        }
+        // F_x = F_z mu_max(v) on the prescribed axle ramp (substep_peak_hold).
+        const V4 fz = vmax(fz0 + dfz * t, splat(0.0));
+        const V4 fx = fz * ((s0 + ds * t) * peak);
+        if (k == 0) {
+            fx_first = fx;
+        }
+        fx_sum += fx;
+        v1 = vmax(v0 + dv * t1, splat(0.0));
+        x += 0.5 * h * (v + v1);
+        v = v1;
+    }
+    const double t_end = h * (n - 1) + h;  // t1 of the last sub-step, as substep_peak_hold computes it
+    for (int i = 0; i < kLanes; ++i) {
+        BrakedWheel& b = w[i];
+        b.x_ = x[i];
+        b.v_ = v[i];
+        b.fx_sum_ = fx_sum[i];
+        b.fx_first_ = fx_first[i];
+        if (n > 0) {
+            b.omega_ = std::max(v1[i] * (1.0 - b.curve_->slip_opt()) / (b.in_.r0_m + b.in_.dr_mps * t_end), 0.0);
+        }
+    }
+}
+
 namespace {
 
 [[gnu::target("avx2,fma"), gnu::always_inline]] inline Eval4 eval4(const Lanes& c, double t, V4 omega, V4 v,

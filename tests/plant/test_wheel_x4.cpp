@@ -1,6 +1,7 @@
 // The four-wheel AVX2 sub-steps (braked_wheel_x4.cpp) must give every bit of the one-wheel sub-steps: four wheels
 // stepped together and the same four stepped one by one, over braking, release, lock-up, creep, standstill, surface
-// changes under the wheels, a stuck and a slow valve and pressure at the supply limit.
+// changes under the wheels, a stuck and a slow valve and pressure at the supply limit; and the same for the
+// kinematic peak-hold wheels of the minimum-distance reference.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,6 +28,7 @@ struct Case {
     double v0_mps;
     double decel_mps2;
     uint32_t seed;
+    bool peak_hold = false;
 };
 
 void expect_same(const BrakedWheel& a, const BrakedWheel& b, int step, int wheel) {
@@ -56,6 +58,7 @@ void run_case(const Case& c) {
         together.emplace_back(c.seed + static_cast<uint32_t>(i));
         together.back().set_side(i < 2 ? RunwaySide::kLeft : RunwaySide::kRight);
         together.back().reset(c.v0_mps, params::kRollingRadius_m, 140e3, runway, 1.5 * i);
+        together.back().set_peak_hold(c.peak_hold);
     }
     WheelFaults stuck;
     stuck.valve = WheelFaults::Valve::kStuck;
@@ -106,6 +109,14 @@ TEST(WheelX4, FourLanesGiveTheBitsOfOneWheelAtATime) {
     run_case(Case{70.0, 3.0, 1U});   // braking from 70 m/s to creep and standstill in 6000 steps (21 s)
     run_case(Case{30.0, 1.0, 7U});
     run_case(Case{5.0, 0.2, 11U});   // creep and the locked-wheel branch
+}
+
+TEST(WheelX4, FourPeakHoldLanesGiveTheBitsOfOneWheelAtATime) {
+    if (!cpu_has_avx2_fma()) {
+        GTEST_SKIP() << "CPU without AVX2 and FMA: the four-wheel path is not used";
+    }
+    run_case(Case{70.0, 3.0, 1U, true});   // the minimum-distance reference's kinematic wheels
+    run_case(Case{12.0, 0.5, 5U, true});
 }
 
 }  // namespace
