@@ -6,6 +6,7 @@
 // Children (plots, timing report) are started with an argument vector, never through a shell.
 #include <unistd.h>
 
+#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -155,8 +156,11 @@ int main(int argc, char** argv) {
 
     std::unique_ptr<sim::FirmwareLink> link =
         pil ? sim::make_pil_link(opt) : sim::make_host_link(sim::scenario_firmware_params(sc));
+    // The minimum-distance reference needs no firmware: it runs beside the closed loop (in line if no thread).
+    std::future<double> min_distance =
+        std::async(std::launch::async | std::launch::deferred, [&sc] { return sim::run_min_distance(sc); });
     sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), trace);
-    r.min_distance_m = sim::run_min_distance(sc);
+    r.min_distance_m = min_distance.get();
     std::cout << sim::human_summary(sc, r);
 
     std::map<std::string, double> extra;

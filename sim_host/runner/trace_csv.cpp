@@ -1,9 +1,12 @@
 // trace.csv: one row per tick, every number as printf's %.7g writes it (format_g7: the bytes of the former ostream
 // output without its per-number locale and stream machinery), assembled in a buffer that is written in large
-// blocks (or returned whole).
+// blocks (or returned whole); a long trace's second half is formatted on a second thread.
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <system_error>
+#include <thread>
 
 #include "runner/g7_format.hpp"
 #include "runner/run_outputs.hpp"
@@ -69,7 +72,7 @@ private:
 // Bytes of one trace row: time and aircraft columns, then 15 per wheel (sizing the buffer once).
 constexpr size_t kTraceRowBytes = 80U + 15U * 9U * kMaxBrakedWheels;
 
-void emit(const RunResult& r, CsvText& o) {
+void emit_header(const RunResult& r, CsvText& o) {
     o.put("time_s,v_true_mps,v_hat_mps,distance_m,v_ref_mps,mode,alerts,faults");
     for (int i = 0; i < r.wheels; ++i) {
         const std::string p = "w" + std::to_string(i) + "_";
@@ -83,7 +86,13 @@ void emit(const RunResult& r, CsvText& o) {
               "thrust_N,cg_height_m,decel_mps2,wow,autobrake_state");
     }
     o.put("\n");
-    for (const TraceRow& row : r.trace) {
+}
+
+// Rows [begin, end) of the trace.
+void emit_rows(const RunResult& r, size_t begin, size_t end, CsvText& o) {
+    const bool landing = r.landing.landing;
+    for (size_t k = begin; k < end; ++k) {
+        const TraceRow& row = r.trace[k];
         o.num(row.time_s).sep().num(row.v_true_mps).sep().num(row.v_hat_mps).sep().num(row.distance_m).sep();
         o.num(row.v_ref_mps).sep().num(static_cast<uint32_t>(row.mode)).sep().num(row.alerts).sep().num(row.faults);
         for (int i = 0; i < r.wheels; ++i) {
@@ -108,6 +117,14 @@ void emit(const RunResult& r, CsvText& o) {
     }
 }
 
+void emit(const RunResult& r, CsvText& o) {
+    emit_header(r, o);
+    emit_rows(r, 0U, r.trace.size(), o);
+}
+
+// Rows from which the text of the second half is worth a thread (its start costs ~0.1 ms).
+constexpr size_t kSplitRows = 1000U;
+
 }  // namespace
 
 std::string trace_csv(const RunResult& r) {
@@ -125,8 +142,25 @@ bool write_trace_csv(const std::string& dir, const RunResult& r, std::string& er
         return false;
     }
     CsvText o(f, 0U);
-    emit(r, o);
-    const bool written = o.flush();
+    // The second half of the rows is formatted on another core while this one writes the first half.
+    const size_t half = r.trace.size() >= kSplitRows ? r.trace.size() / 2U : r.trace.size();
+    std::string tail;
+    std::thread tail_worker;
+    try {
+        tail_worker = std::thread([&r, half, &tail] {
+            CsvText t(nullptr, kTraceRowBytes * (r.trace.size() - half));
+            emit_rows(r, half, r.trace.size(), t);
+            tail = t.take();
+        });
+    } catch (const std::system_error&) {   // no thread: the whole text in line
+    }
+    emit_header(r, o);
+    emit_rows(r, 0U, tail_worker.joinable() ? half : r.trace.size(), o);
+    bool written = o.flush();
+    if (tail_worker.joinable()) {
+        tail_worker.join();
+        written = written && std::fwrite(tail.data(), 1U, tail.size(), f) == tail.size();
+    }
     const bool ok = (std::fclose(f) == 0) && written;
     if (!ok || std::rename(tmp_path.c_str(), final_path.c_str()) != 0) {
         error = ok ? "cannot rename " + tmp_path + " to " + final_path : "write failed: " + tmp_path;
