@@ -83,7 +83,7 @@ inline BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, dou
     } else if (!coupled && v < params::kCreepSpeed_mps) {
         // Creep (aircraft below 3 m/s): the wheel rolls with the axle and passes the brake torque to the ground,
         // F_x = T_b / r, unless T_b exceeds the sliding grip r F_z mu(1): then it is locked and slides.
-        const double mu_lock = s * curve_->shape(1.0);
+        const double mu_lock = s * curve_->shape_locked();
         const bool locked = torque_Nm >= r * fz * mu_lock;
         e.slip = locked ? 1.0 : 0.0;
         e.fx_N = locked ? fz * mu_lock : torque_Nm / r;

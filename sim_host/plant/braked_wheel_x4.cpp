@@ -227,7 +227,7 @@ namespace {
         c.c1[i] = b.curve_->c1();
         c.c2[i] = b.curve_->c2();
         c.c3[i] = b.curve_->c3();
-        c.shape1[i] = b.curve_->shape(1.0);
+        c.shape1[i] = b.curve_->shape_locked();
         c.next_change[i] = b.next_change_m_;
     };
     for (int i = 0; i < kLanes; ++i) {

@@ -12,6 +12,12 @@ bool cpu_has_avx2_fma() {
     return has;
 }
 
+namespace {
+[[gnu::target("fma"), gnu::noinline]] double exp_fma_call(double x) { return exp_fma(x); }
+}  // namespace
+
+double exp_same_bits(double x) { return cpu_has_fma() ? exp_fma_call(x) : std::exp(x); }
+
 namespace exp_fma_detail {
 // glibc's __exp_data.tab (Arm optimized-routines exp_data.c, MIT), as read from this machine's libm.so.6.
 const uint64_t kTable[2U << kTableBits] = {

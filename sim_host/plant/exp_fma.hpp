@@ -69,6 +69,9 @@ bool cpu_has_avx2_fma();
     return __builtin_fma(scale, tmp, scale);
 }
 
+// std::exp's bits from any code: exp_fma out of line on a CPU with FMA (no libm wrapper), std::exp otherwise.
+double exp_same_bits(double x);
+
 }  // namespace sim
 
 #endif  // SIM_PLANT_EXP_FMA_HPP

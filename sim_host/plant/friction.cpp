@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "plant/aircraft_params.hpp"
+#include "plant/exp_fma.hpp"
 
 namespace sim {
 
@@ -22,13 +23,14 @@ FrictionCurve::FrictionCurve(double c1, double c2, double c3, SpeedLaw law, doub
     const FrictionPeak p = find_friction_peak(*this, params::kFrictionRefSpeed_mps);
     slip_opt_ = p.slip;
     shape_peak_ = shape(p.slip);
+    shape_locked_ = shape(1.0);
 }
 
 double FrictionCurve::speed_factor(double v_mps) const {
     const double v = std::max(v_mps, params::kFrictionSpeedFloor_mps);
     switch (law_) {
         case SpeedLaw::kExponential:  // Burckhardt e^(-c4 v), normalised to 1 at v_ref
-            return std::exp(law_factor_ * (params::kFrictionRefSpeed_mps - v));
+            return exp_same_bits(law_factor_ * (params::kFrictionRefSpeed_mps - v));
         case SpeedLaw::kCertificationWet:  // peak follows law_factor x the CS 25.109 curve
             return law_factor_ * certification_wet_mu_max(v);
         case SpeedLaw::kConstant:

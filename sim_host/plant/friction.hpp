@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "plant/exp_fma.hpp"
 #include "plant/plant.hpp"
 
 namespace sim {
@@ -32,7 +33,7 @@ public:
     double mu(double slip, double v_mps) const { return speed_factor(v_mps) * shape(slip); }
     // mu and its slip derivative for a given speed factor (hot path: one exp).
     MuSlope eval(double slip, double speed_factor) const {
-        return eval_with(slip, speed_factor, [](double x) { return std::exp(x); });
+        return eval_with(slip, speed_factor, [](double x) { return exp_same_bits(x); });
     }
     // The same with the exponential given (exp_fma in the wheel's FMA sub-steps: the same bits as std::exp).
     template <class Exp>
@@ -45,12 +46,13 @@ public:
     }
     double shape(double slip) const {
         const double a = std::fabs(slip);
-        const double m = c1_ * (1.0 - std::exp(-c2_ * a)) - c3_ * a;
+        const double m = c1_ * (1.0 - exp_same_bits(-c2_ * a)) - c3_ * a;
         return slip < 0.0 ? -m : m;
     }
     // Cached peak (computed numerically once); mu_max scales with s(v).
     FrictionPeak peak(double v_mps) const { return FrictionPeak{slip_opt_, shape_peak_ * speed_factor(v_mps)}; }
     double shape_peak() const { return shape_peak_; }
+    double shape_locked() const { return shape_locked_; }  // shape(1): the locked wheel's sliding friction / s
     double c1() const { return c1_; }
     double c2() const { return c2_; }
     double c3() const { return c3_; }
@@ -64,6 +66,7 @@ private:
     double law_factor_;
     double slip_opt_;
     double shape_peak_;
+    double shape_locked_ = 0.0;
 };
 
 // Golden-section search for the maximum of mu(., v) on [0, 1].

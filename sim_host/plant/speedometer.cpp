@@ -43,15 +43,6 @@ bool Speedometer::tooth_missing(uint64_t edge_index) const {
     return std::floor((j + 1.0) * level_) > std::floor(j * level_);
 }
 
-void Speedometer::latch(double t_ns) {
-    if (t_ns < last_latched_ns_) {
-        t_ns = last_latched_ns_;  // a capture timer cannot latch an earlier time than the previous edge
-    }
-    last_latched_ns_ = t_ns;
-    ++count_;
-    last_us_ = static_cast<uint32_t>(static_cast<uint64_t>(t_ns * 1e-3));   // t_ns >= 0: truncation is floor
-}
-
 void Speedometer::advance_edges(double dphase_teeth, double t0_ns, double h_ns) {
     const double p0 = phase_;
     double p1 = p0 + dphase_teeth;

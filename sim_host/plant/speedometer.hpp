@@ -25,6 +25,13 @@ public:
             phase_ = p1;  // no boundary crossed in this sub-step (the common case)
             return;
         }
+        if (p1 < 2.0 && mode_ == Mode::kOk) {
+            // One boundary, fault free (the common case above ~35 m/s): advance_edges' arithmetic for k = 1.
+            ++true_edges_;
+            latch(t0_ns + (1.0 - phase_) * (h_ns / dphase_teeth));
+            phase_ = p1 - 1.0;
+            return;
+        }
         advance_edges(dphase_teeth, t0_ns, h_ns);
     }
 
@@ -34,7 +41,14 @@ public:
 
 private:
     void advance_edges(double dphase_teeth, double t0_ns, double h_ns);
-    void latch(double t_ns);
+    void latch(double t_ns) {
+        if (t_ns < last_latched_ns_) {
+            t_ns = last_latched_ns_;  // a capture timer cannot latch an earlier time than the previous edge
+        }
+        last_latched_ns_ = t_ns;
+        ++count_;
+        last_us_ = static_cast<uint32_t>(static_cast<uint64_t>(t_ns * 1e-3));  // t_ns >= 0: truncation is floor
+    }
     bool tooth_missing(uint64_t edge_index) const;
     void schedule_spike(double from_ns);
 
