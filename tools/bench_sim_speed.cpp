@@ -1,9 +1,11 @@
 // Simulator speed benchmark (Google Benchmark; a report, not a test): a full aircraft RTO (dry, 70 -> 10 m/s)
-// with the host firmware in the loop, on one core. The counter "realtime_x" is simulated seconds per wall-clock
-// second. Plant-only and single-wheel variants separate the plant's share.
+// with the host firmware in the loop, on one core. The counter "realtime_x" is simulated seconds per CPU second
+// (per wall-clock second for BM_BcuSimWorkDryRto, which uses two threads). Plant-only and single-wheel variants
+// separate the plant's share; the minimum-distance reference and the trace text are timed on their own.
 //   build/host/tools/bench_sim_speed [--benchmark_min_time=2]
 #include <benchmark/benchmark.h>
 
+#include <future>
 #include <string>
 
 #include "plant/plant.hpp"
@@ -80,7 +82,24 @@ void BM_TraceCsvDryRto(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<int64_t>(bytes));
 }
 
+// What bcu_sim rto_dry.ini does after start-up, in process: the closed loop with its trace, the minimum-distance
+// reference beside it on a second thread, and the trace.csv text (real time: the two threads overlap).
+void BM_BcuSimWorkDryRto(benchmark::State& state) {
+    const sim::Scenario sc = load("rto_dry.ini");
+    double sim_s = 0.0;
+    for (auto _ : state) {
+        std::future<double> min_distance = std::async(std::launch::async, [&sc] { return sim::run_min_distance(sc); });
+        sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+        r.min_distance_m = min_distance.get();
+        const std::string csv = sim::trace_csv(r);
+        benchmark::DoNotOptimize(csv.data());
+        sim_s += r.sim_time_s;
+    }
+    state.counters["realtime_x"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+}
+
 BENCHMARK(BM_AircraftRtoWithFirmware)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BcuSimWorkDryRto)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SingleWheelRtoWithFirmware)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AircraftPlantOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AircraftMinDistance)->Unit(benchmark::kMillisecond);
