@@ -29,7 +29,9 @@ constexpr double kInvJ = 1.0 / params::kWheelInertia_kgm2;
 // std::max and std::min lane by lane, with their choice of operand on ties, signed zeros and NaN.
 [[gnu::target("avx2,fma"), gnu::always_inline]] inline V4 vmax(V4 a, V4 b) { return a < b ? b : a; }
 [[gnu::target("avx2,fma"), gnu::always_inline]] inline V4 vmin(V4 a, V4 b) { return b < a ? b : a; }
-[[gnu::target("avx2,fma"), gnu::always_inline]] inline bool any(M4 m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+[[gnu::target("avx2,fma"), gnu::always_inline]] inline bool any(M4 m) {
+    return _mm256_movemask_pd(reinterpret_cast<__m256d>(m)) != 0;  // the lanes' sign bits
+}
 
 [[gnu::target("avx2,fma"), gnu::always_inline]] inline V4 fma4(V4 a, V4 b, V4 c) {
     return reinterpret_cast<V4>(_mm256_fmadd_pd(reinterpret_cast<__m256d>(a), reinterpret_cast<__m256d>(b),
