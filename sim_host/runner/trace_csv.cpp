@@ -141,6 +141,7 @@ bool write_trace_csv(const std::string& dir, const RunResult& r, std::string& er
         error = "cannot write " + tmp_path;
         return false;
     }
+    std::setvbuf(f, nullptr, _IONBF, 0U);  // the blocks are large: one write each, no copy through stdio
     CsvText o(f, 0U);
     // The second half of the rows is formatted on another core while this one writes the first half.
     const size_t half = r.trace.size() >= kSplitRows ? r.trace.size() / 2U : r.trace.size();
