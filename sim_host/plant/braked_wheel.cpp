@@ -66,6 +66,7 @@ void BrakedWheel::begin_step(const WheelStepInputs& in, const Runway& runway, in
     curve_ = nullptr;  // force the speed-factor ramp to be rebuilt
     update_surface(x_);
     fx_sum_ = 0.0;
+    end_.ready = false;
 }
 
 template <bool kFma>
@@ -232,7 +233,12 @@ void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
 
 double BrakedWheel::end_step() {
     const double torque = brake_.torque_Nm(valve_.pressure_Pa());
-    const Eval e = eval<false>(step_s_, omega_, v_, torque);
+    EndEval e = end_;
+    if (!e.ready) {
+        const Eval s = eval<false>(step_s_, omega_, v_, torque);
+        e = EndEval{true, s.fx_N, s.slip, s.mu};
+    }
+    end_.ready = false;
     const double mean_fx = (fx_sum_ + 0.5 * (e.fx_N - fx_first_)) / n_;  // trapezoid rule over the sub-steps
     const double r = in_.r0_m + in_.dr_mps * step_s_;
     truth_.omega_rad_s = omega_;

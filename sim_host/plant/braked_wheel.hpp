@@ -115,6 +115,14 @@ private:
     double ds_ = 0.0;
     double fx_sum_ = 0.0;  // trapezoid sum of F_x over the sub-steps
     double fx_first_ = 0.0;
+    // The evaluation at the step's end when the four-wheel sub-steps made it (end_step uses it once).
+    struct EndEval {
+        bool ready;
+        double fx_N;
+        double slip;
+        double mu;
+    };
+    EndEval end_{false, 0.0, 0.0, 0.0};
     WheelTruth truth_{};
 };
 

@@ -81,6 +81,7 @@ struct Eval4 {
     V4 j_wv;
     V4 fx_N;
     V4 slip;
+    V4 mu;
 };
 
 // Per-lane constants of one outer step (rebuilt for a lane when its surface changes).
@@ -214,6 +215,7 @@ namespace {
     out.j_wv = rests ? splat(0.0) : r * dfx * dslip_dv * kInvJ;
     out.fx_N = creep ? fx_creep : fx;
     out.slip = creep ? slip_creep : slip;
+    out.mu = creep ? (fz > 0.0 ? fx_creep / fz : splat(0.0)) : mu;
     return out;
 }
 
@@ -320,8 +322,11 @@ namespace {
         omega = w1;
         v = v1;
     }
+    // end_step's evaluation at the step's end, here in the lanes (BrakedWheel::end_step takes it).
+    const Eval4 end = eval4(c, w[0].step_s_, omega, v, c.gain * p);
     for (int i = 0; i < kLanes; ++i) {
         BrakedWheel& b = w[i];
+        b.end_ = EndEval{true, end.fx_N[i], end.slip[i], end.mu[i]};
         b.omega_ = omega[i];
         b.v_ = v[i];
         b.x_ = x[i];
