@@ -1,9 +1,11 @@
 // trace.csv: one row per tick, every number as printf's %.7g writes it (format_g7: the bytes of the former ostream
 // output without its per-number locale and stream machinery), assembled in a buffer that is written in large
 // blocks (or returned whole); a long trace's second half is formatted on a second thread.
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -17,16 +19,20 @@ namespace {
 
 class CsvText {
 public:
-    // sink == nullptr: the text grows in memory (take()); otherwise it goes to sink in blocks of kBlockBytes.
-    CsvText(std::FILE* sink, size_t reserve) : sink_(sink), text_(sink != nullptr ? kBlockBytes : reserve, '\0') {}
+    // sink == nullptr: the text grows in memory (take(), text()); otherwise it goes to sink in blocks of
+    // kBlockBytes. The buffer is not zero-filled: every byte up to len_ is written before it is read.
+    CsvText(std::FILE* sink, size_t reserve)
+        : sink_(sink), cap_(sink != nullptr ? kBlockBytes : std::max(reserve, kNumberBytes)),
+          text_(new char[cap_]) {}
     CsvText& num(double v) {
         room(kNumberBytes);
-        len_ = static_cast<size_t>(format_g7(&text_[len_], v) - text_.data());
+        len_ = static_cast<size_t>(format_g7(text_.get() + len_, v) - text_.get());
         return *this;
     }
     CsvText& num(uint32_t v) {
         room(kNumberBytes);
-        len_ = static_cast<size_t>(std::to_chars(&text_[len_], &text_[len_] + kNumberBytes, v).ptr - text_.data());
+        len_ = static_cast<size_t>(std::to_chars(text_.get() + len_, text_.get() + len_ + kNumberBytes, v).ptr -
+                                   text_.get());
         return *this;
     }
     CsvText& sep() {
@@ -36,16 +42,15 @@ public:
     }
     CsvText& put(const std::string& s) {
         room(s.size());
-        std::memcpy(&text_[len_], s.data(), s.size());
+        std::memcpy(text_.get() + len_, s.data(), s.size());
         len_ += s.size();
         return *this;
     }
-    std::string take() {
-        text_.resize(len_);
-        return std::move(text_);
-    }
+    std::string take() const { return std::string(text_.get(), len_); }
+    const char* data() const { return text_.get(); }
+    size_t size() const { return len_; }
     bool flush() {
-        const bool ok = len_ == 0U || std::fwrite(text_.data(), 1U, len_, sink_) == len_;
+        const bool ok = len_ == 0U || std::fwrite(text_.get(), 1U, len_, sink_) == len_;
         len_ = 0U;
         return ok && ok_;
     }
@@ -54,17 +59,22 @@ private:
     static constexpr size_t kNumberBytes = 32U;    // format_g7's most
     static constexpr size_t kBlockBytes = 65536U;  // one write per block: few page faults, few system calls
     void room(size_t n) {
-        if (len_ + n <= text_.size()) {
+        if (len_ + n <= cap_) {
             return;
         }
-        if (sink_ != nullptr && n <= text_.size()) {
+        if (sink_ != nullptr && n <= cap_) {
             ok_ = flush();
-        } else {
-            text_.resize(2U * (len_ + n));
+            return;
         }
+        const size_t cap = 2U * (len_ + n);
+        std::unique_ptr<char[]> grown(new char[cap]);
+        std::memcpy(grown.get(), text_.get(), len_);
+        text_ = std::move(grown);
+        cap_ = cap;
     }
     std::FILE* sink_;
-    std::string text_;   // written up to len_, sized ahead
+    size_t cap_;
+    std::unique_ptr<char[]> text_;  // written up to len_, sized ahead
     size_t len_ = 0U;
     bool ok_ = true;
 };
@@ -145,14 +155,10 @@ bool write_trace_csv(const std::string& dir, const RunResult& r, std::string& er
     CsvText o(f, 0U);
     // The second half of the rows is formatted on another core while this one writes the first half.
     const size_t half = r.trace.size() >= kSplitRows ? r.trace.size() / 2U : r.trace.size();
-    std::string tail;
+    CsvText tail(nullptr, kTraceRowBytes * (r.trace.size() - half));
     std::thread tail_worker;
     try {
-        tail_worker = std::thread([&r, half, &tail] {
-            CsvText t(nullptr, kTraceRowBytes * (r.trace.size() - half));
-            emit_rows(r, half, r.trace.size(), t);
-            tail = t.take();
-        });
+        tail_worker = std::thread([&r, half, &tail] { emit_rows(r, half, r.trace.size(), tail); });
     } catch (const std::system_error&) {   // no thread: the whole text in line
     }
     emit_header(r, o);
