@@ -3,7 +3,10 @@
 namespace sim {
 
 bool cpu_has_fma() {
-    static const bool has = __builtin_cpu_supports("fma") != 0;
+    static const bool has = [] {
+        __builtin_cpu_init();  // also when first asked from a static initialiser
+        return __builtin_cpu_supports("fma") != 0;
+    }();
     return has;
 }
 
