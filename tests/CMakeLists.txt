@@ -78,6 +78,12 @@ set_tests_properties(firmware_headers_check_selftest PROPERTIES LABELS "gate")
 add_test(NAME trace_pins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/trace_pins.sh $<TARGET_FILE:bcu_sim>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(trace_pins PROPERTIES LABELS "sim")
+# Simulator speed by instruction count (valgrind), never by wall time: the optimised build only.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BCU_SANITIZE AND NOT BCU_COVERAGE)
+  add_test(NAME sim_speed_budget COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/speed_budget.sh $<TARGET_FILE:bcu_sim>
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(sim_speed_budget PROPERTIES LABELS "sim" SKIP_RETURN_CODE 77)
+endif()
 
 # At most 15 file-local floating constants in firmware .cpp files (tuning values live in the parameter table),
 # and the count fails with a limit one below the count.

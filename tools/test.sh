@@ -7,7 +7,7 @@
 #  3. runs the static-analysis gate (clang-tidy MISRA-flavoured profile, cppcheck): zero findings.
 set -eu
 cd "$(dirname "$0")/.."
-sh tools/deps.sh qemu-system-arm clang-tidy cppcheck slurm-wlm munge parallel
+sh tools/deps.sh qemu-system-arm clang-tidy cppcheck slurm-wlm munge parallel valgrind
 for preset in cortex-m4f cortex-m7; do
   cmake --preset "$preset" >/dev/null
   cmake --build --preset "$preset"
