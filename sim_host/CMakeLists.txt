@@ -25,7 +25,7 @@ add_executable(bcu_sim bcu_sim_main.cpp)
 target_compile_definitions(bcu_sim PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(bcu_sim PRIVATE -Wall -Wextra)
 target_link_libraries(bcu_sim PRIVATE sim_core)
-# One process per run: a static image starts in ~1.7 ms of CPU instead of ~4.7 ms (no shared-library relocation).
+# One process per run: a static image starts without relocating shared libraries (README, Speed).
 if(NOT BCU_SANITIZE AND NOT BCU_COVERAGE)
   target_link_options(bcu_sim PRIVATE -static)
 endif()

@@ -8,12 +8,13 @@
 
 namespace sim {
 
-namespace {
-// ROS2 (Verwer et al. 1999), 2nd order, L-stable: the stiff tyre pole r gamma / (J v) of eq. 10 grows without
-// bound as v -> 0, so the wheel integrator must stay stable for h * p >> 1 (RK4 fails for h * p > 2.8).
+namespace wheel_step {
 const double kRosGamma = 1.0 + 1.0 / std::sqrt(2.0);
-constexpr double kTeethPerRad = params::kTeethPerRev / (2.0 * params::kPi);
-}  // namespace
+}  // namespace wheel_step
+
+using wheel_step::kInvJ;
+using wheel_step::kRosGamma;
+using wheel_step::kTeethPerRad;
 
 BrakedWheel::BrakedWheel(uint32_t seed) : speedometer_(seed) {}
 
@@ -105,7 +106,6 @@ inline BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, dou
         const double dfx = fz * ms.dmu_dslip;
         const bool held = omega <= 0.0 && r * e.fx_N <= torque_Nm;  // static brake friction holds a locked wheel
         if (!held) {
-            constexpr double kInvJ = 1.0 / params::kWheelInertia_kgm2;
             e.f_w = (r * e.fx_N - torque_Nm) * kInvJ;  // eq. 2
             e.j_ww = r * dfx * dslip_dw * kInvJ;
             e.j_wv = r * dfx * dslip_dv * kInvJ;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "plant/aircraft_params.hpp"
 #include "plant/brake.hpp"
 #include "plant/friction.hpp"
 #include "plant/plant.hpp"
@@ -16,6 +17,15 @@
 #include "plant/speedometer.hpp"
 
 namespace sim {
+
+// Constants of the wheel's sub-step, shared by the scalar (braked_wheel.cpp) and four-lane (braked_wheel_x4.cpp) paths.
+namespace wheel_step {
+// ROS2 (Verwer et al. 1999), 2nd order, L-stable: the stiff tyre pole r gamma / (J v) of eq. 10 grows without
+// bound as v -> 0, so the wheel integrator must stay stable for h * p >> 1 (RK4 fails for h * p > 2.8).
+extern const double kRosGamma;
+constexpr double kTeethPerRad = params::kTeethPerRev / (2.0 * params::kPi);
+constexpr double kInvJ = 1.0 / params::kWheelInertia_kgm2;
+}  // namespace wheel_step
 
 // What the owner gives the wheel for one outer step of length H = n h: values at the step start and their rates.
 struct WheelStepInputs {

@@ -21,9 +21,9 @@ using M4 = long long __attribute__((vector_size(32)));           // lane masks (
 using U4 = unsigned long long __attribute__((vector_size(32)));  // lane bits
 
 constexpr int kLanes = 4;
-const double kRosGamma = 1.0 + 1.0 / std::sqrt(2.0);  // as braked_wheel.cpp (ROS2)
-constexpr double kTeethPerRad = params::kTeethPerRev / (2.0 * params::kPi);
-constexpr double kInvJ = 1.0 / params::kWheelInertia_kgm2;
+using wheel_step::kInvJ;
+using wheel_step::kRosGamma;
+using wheel_step::kTeethPerRad;
 
 [[gnu::target("avx2,fma"), gnu::always_inline]] inline V4 splat(double x) { return V4{x, x, x, x}; }
 // std::max and std::min lane by lane, with their choice of operand on ties, signed zeros and NaN.

@@ -1,7 +1,7 @@
 // exp(x) with the exact operations of glibc's x86-64 FMA exp (__exp_fma, glibc >= 2.28, the table algorithm of
 // Arm's optimized-routines, MIT): the same bits as std::exp on a CPU with FMA, without the call, the PLT, the
 // errno wrapper and the ifunc, and inlinable into the wheel's sub-step. Only for functions compiled for FMA
-// (braked_wheel.cpp dispatches on cpu_has_fma()); |x| outside [2^-54, 512) goes to std::exp.
+// (braked_wheel.cpp dispatches on cpu_has_fma()); arguments outside the algorithm's fast range go to std::exp.
 // tests/plant/test_exp_fma.cpp holds it bit-equal to std::exp.
 #ifndef SIM_PLANT_EXP_FMA_HPP
 #define SIM_PLANT_EXP_FMA_HPP

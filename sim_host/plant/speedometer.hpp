@@ -26,7 +26,7 @@ public:
             return;
         }
         if (p1 < 2.0 && mode_ == Mode::kOk) {
-            // One boundary, fault free (the common case above ~35 m/s): advance_edges' arithmetic for k = 1.
+            // One boundary, fault free (the common case at high wheel speed): advance_edges' arithmetic, first edge.
             ++true_edges_;
             latch(t0_ns + (1.0 - phase_) * (h_ns / dphase_teeth));
             phase_ = p1 - 1.0;

@@ -132,7 +132,7 @@ void emit(const RunResult& r, CsvText& o) {
     emit_rows(r, 0U, r.trace.size(), o);
 }
 
-// Rows from which the text of the second half is worth a thread (its start costs ~0.1 ms).
+// Rows from which the text of the second half is worth starting a thread for.
 constexpr size_t kSplitRows = 1000U;
 
 }  // namespace

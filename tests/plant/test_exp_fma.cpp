@@ -35,8 +35,8 @@ TEST(ExpFma, BitEqualToStdExpOverTheFrictionRange) {
     if (!sim::cpu_has_fma()) {
         GTEST_SKIP() << "CPU without FMA: the wheel uses std::exp";
     }
-    // The friction curves' -c2 |lambda| (c2 up to ~110 after the car-to-aircraft slip scale, |lambda| <= ~2),
-    // small arguments near free rolling, and the whole fast range of the algorithm.
+    // The friction curves' arguments -c2 |lambda| over the slips a wheel reaches, small arguments near free
+    // rolling, and beyond the algorithm's fast range on both sides.
     EXPECT_EQ(mismatches(-250.0, 0.0, 2000000, 1U), 0);
     EXPECT_EQ(mismatches(-1e-3, 0.0, 500000, 2U), 0);
     EXPECT_EQ(mismatches(-1e-12, 1e-12, 200000, 3U), 0);
