@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "plant/aircraft_params.hpp"
 
@@ -20,6 +21,8 @@ GearParams make_gear(double x, double y, int tyres, double tyre_k, double strut_
     const double tyre_deflection = static_load_N / (tyres * tyre_k);
     return GearParams{x, y, tyres, tyre_k, strut_c, s_max, spring, kCgHeight_m + s_st + tyre_deflection};
 }
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 double clamp_abs(double value, double limit) {
     return std::clamp(value, -limit, limit);
@@ -199,9 +202,14 @@ WheelContact Airframe::braked_contact(int wheel) const {
 
 Airframe::State Airframe::derivative(const State& x, const GroundForces& f) const {
     GearForce gf[3];
-    for (int g = 0; g < 3; ++g) {
-        gf[g] = gear_force(gears_[static_cast<size_t>(g)], compression_m(x, g), x[kStrokeNose + g]);
-    }
+    gf[kNose] = gear_force(gears_[kNose], compression_m(x, kNose), x[kStrokeNose]);
+    gf[kLeft] = gear_force(gears_[kLeft], compression_m(x, kLeft), x[kStrokeLeft]);
+    // A level, symmetric roll gives both main gears the same bits of compression and stroke, and their parameters
+    // differ only in y_m, which gear_force does not read: the same force.
+    const double right_compression_m = compression_m(x, kRight);
+    gf[kRight] = same_bits(right_compression_m, compression_m(x, kLeft)) && same_bits(x[kStrokeRight], x[kStrokeLeft])
+                     ? gf[kLeft]
+                     : gear_force(gears_[kRight], right_compression_m, x[kStrokeRight]);
     const double h = x[kH];
     const double u = x[kU];
     const Aero aero_f = aero(x);
