@@ -1,11 +1,12 @@
-// exp(x) with the exact operations of glibc's x86-64 FMA exp (__exp_fma, glibc >= 2.28, the table algorithm of
-// Arm's optimized-routines, MIT): the same bits as std::exp on a CPU with FMA, without the call, the PLT, the
-// errno wrapper and the ifunc, and inlinable into the wheel's sub-step. Only for functions compiled for FMA
-// (braked_wheel.cpp dispatches on cpu_has_fma()); arguments outside the algorithm's fast range go to std::exp.
-// tests/plant/test_exp_fma.cpp holds it bit-equal to std::exp.
+// exp(x) by the same table-driven algorithm as glibc's x86-64 FMA exp (glibc >= 2.28; the table is computed
+// here, in exp_fma.cpp), fused operation for fused operation, so that it returns std::exp's bits on a CPU with FMA
+// while skipping the call, the PLT, the errno wrapper and the ifunc, and can be inlined into the wheel's sub-step.
+// Only for code compiled for FMA (braked_wheel.cpp dispatches on cpu_has_fma()); arguments outside the fast range
+// go to std::exp. tests/plant/test_exp_fma.cpp holds it bit-equal to std::exp.
 #ifndef SIM_PLANT_EXP_FMA_HPP
 #define SIM_PLANT_EXP_FMA_HPP
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -26,8 +27,11 @@ constexpr double kC2 = 0x1.ffffffffffdbdp-2;
 constexpr double kC3 = 0x1.555555555543cp-3;
 constexpr double kC4 = 0x1.55555cf172b91p-5;
 constexpr double kC5 = 0x1.1111167a4d017p-7;
-// tab[2k] = bits of T[k], tab[2k + 1] = bits of H[k] - (k << 45), 2^(k/N) ~= H[k] (1 + T[k]).
-extern const uint64_t kTable[2U << kTableBits];
+// Two words per index i < N: first the bits of the relative rounding residual (2^(i/N) - H_i) / H_i, where H_i
+// is 2^(i/N) rounded to a double, then the bits of H_i less i << kTopShift, so that adding k << kTopShift for
+// k = qN + i gives the bits of 2^q H_i directly.
+using Table = std::array<uint64_t, 2U << kTableBits>;
+extern const Table kTable;
 
 inline uint64_t bits(double x) {
     uint64_t u;
@@ -52,7 +56,8 @@ bool cpu_has_avx2_fma();
     if (abstop - kFastTopLow > kFastTopSpan) {
         return std::exp(x);
     }
-    // x = k ln2/N + r, |r| <= ln2/2N; exp(x) = 2^(k/N) exp(r), in glibc's order of fused operations.
+    // k is x N / ln2 to the nearest integer and r what remains of x, so exp(x) = 2^(k/N) e^r with |r| at most
+    // ln2 / 2N; the operations and their order are glibc's, which the bit equality needs.
     const double z = __builtin_fma(x, kInvLn2N, kShift);
     const uint64_t ki = bits(z);
     const double kd = z - kShift;
