@@ -4,15 +4,17 @@
 #include <cmath>
 
 #include "plant/aircraft_params.hpp"
+#include "plant/exp_fma.hpp"
 
 namespace sim {
 
-namespace {
-// ROS2 (Verwer et al. 1999), 2nd order, L-stable: the stiff tyre pole r gamma / (J v) of eq. 10 grows without
-// bound as v -> 0, so the wheel integrator must stay stable for h * p >> 1 (RK4 fails for h * p > 2.8).
+namespace wheel_step {
 const double kRosGamma = 1.0 + 1.0 / std::sqrt(2.0);
-constexpr double kTeethPerRad = params::kTeethPerRev / (2.0 * params::kPi);
-}  // namespace
+}  // namespace wheel_step
+
+using wheel_step::kInvJ;
+using wheel_step::kRosGamma;
+using wheel_step::kTeethPerRad;
 
 BrakedWheel::BrakedWheel(uint32_t seed, double brake_gain_factor) : brake_(brake_gain_factor), speedometer_(seed) {}
 
@@ -65,8 +67,10 @@ void BrakedWheel::begin_step(const WheelStepInputs& in, const Runway& runway, in
     curve_ = nullptr;  // force the speed-factor ramp to be rebuilt
     update_surface(x_);
     fx_sum_ = 0.0;
+    end_.ready = false;
 }
 
+template <bool kFma>
 inline BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, double torque_Nm) const {
     const double r = in_.r0_m + in_.dr_mps * t;
     const double fz = std::max(in_.fz0_N + in_.dfz_Nps * t, 0.0);
@@ -81,7 +85,7 @@ inline BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, dou
     } else if (!coupled && v < params::kCreepSpeed_mps) {
         // Creep (aircraft below 3 m/s): the wheel rolls with the axle and passes the brake torque to the ground,
         // F_x = T_b / r, unless T_b exceeds the sliding grip r F_z mu(1): then it is locked and slides.
-        const double mu_lock = s * curve_->shape(1.0);
+        const double mu_lock = s * curve_->shape_locked();
         const bool locked = torque_Nm >= r * fz * mu_lock;
         e.slip = locked ? 1.0 : 0.0;
         e.fx_N = locked ? fz * mu_lock : torque_Nm / r;
@@ -89,7 +93,12 @@ inline BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, dou
     } else {
         const double inv_vm = 1.0 / std::max(v, params::kSlipSpeedFloor_mps);
         e.slip = (v - r * omega) * inv_vm;  // eq. 4, regularised
-        const MuSlope ms = curve_->eval(e.slip, s);
+        MuSlope ms;
+        if constexpr (kFma) {
+            ms = curve_->eval_with(e.slip, s, [](double x) { return exp_fma(x); });
+        } else {
+            ms = curve_->eval(e.slip, s);
+        }
         e.mu = ms.mu;
         e.fx_N = fz * ms.mu;  // eq. 3
         const double dslip_dw = -r * inv_vm;
@@ -97,7 +106,6 @@ inline BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, dou
         const double dfx = fz * ms.dmu_dslip;
         const bool held = omega <= 0.0 && r * e.fx_N <= torque_Nm;  // static brake friction holds a locked wheel
         if (!held) {
-            constexpr double kInvJ = 1.0 / params::kWheelInertia_kgm2;
             e.f_w = (r * e.fx_N - torque_Nm) * kInvJ;  // eq. 2
             e.j_ww = r * dfx * dslip_dw * kInvJ;
             e.j_wv = r * dfx * dslip_dv * kInvJ;
@@ -130,12 +138,17 @@ void BrakedWheel::substep_peak_hold(int k) {
     }
     fx_sum_ += fx;
     const double v1 = std::max(in_.v0_mps + in_.dv_mps2 * t1, 0.0);
-    omega_ = std::max(v1 * (1.0 - curve_->slip_opt()) / (in_.r0_m + in_.dr_mps * t1), 0.0);
+    if (k == n_ - 1) {  // nothing reads the kinematic omega before the step's end
+        omega_ = std::max(v1 * (1.0 - curve_->slip_opt()) / (in_.r0_m + in_.dr_mps * t1), 0.0);
+    }
     x_ += 0.5 * h_ * (v_ + v1);
     v_ = v1;
 }
 
-void BrakedWheel::substep(int k) {
+void BrakedWheel::substep(int k) { substep_impl<false>(k); }
+
+template <bool kFma>
+inline void BrakedWheel::substep_impl(int k) {
     if (peak_hold_ && in_.mass_kg <= 0.0) {
         substep_peak_hold(k);
         return;
@@ -149,7 +162,7 @@ void BrakedWheel::substep(int k) {
     valve_.step();
     const double torque1 = brake_.torque_Nm(valve_.pressure_Pa());
 
-    const Eval e0 = eval(t, omega_, v_, torque0);
+    const Eval e0 = eval<kFma>(t, omega_, v_, torque0);
     if (k == 0) {
         fx_first_ = e0.fx_N;
     }
@@ -164,7 +177,7 @@ void BrakedWheel::substep(int k) {
     const double inv_det = 1.0 / (a * d - b * c);
     const double k1w = (d * e0.f_w - b * e0.f_v) * inv_det;
     const double k1v = (a * e0.f_v - c * e0.f_w) * inv_det;
-    const Eval e1 = eval(t1, std::max(omega_ + h_ * k1w, 0.0), v_ + h_ * k1v, torque1);
+    const Eval e1 = eval<kFma>(t1, std::max(omega_ + h_ * k1w, 0.0), v_ + h_ * k1v, torque1);
     const double rw = e1.f_w - 2.0 * k1w;
     const double rv = e1.f_v - 2.0 * k1v;
     const double k2w = (d * rw - b * rv) * inv_det;
@@ -184,7 +197,8 @@ void BrakedWheel::substep(int k) {
     v_ = v1;
 }
 
-void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
+template <bool kFma>
+inline void BrakedWheel::substeps_impl(BrakedWheel* wheels, int count, int n) {
     // Kinematic wheels (peak hold on an aircraft: Plant::set_peak_hold holds every wheel at once).
     if (count > 0 && wheels[0].peak_hold_ && wheels[0].in_.mass_kg <= 0.0) {
         for (int k = 0; k < n; ++k) {
@@ -196,14 +210,35 @@ void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
     }
     for (int k = 0; k < n; ++k) {
         for (int i = 0; i < count; ++i) {  // interleaved: the wheels' independent work overlaps in the CPU
-            wheels[i].substep(k);
+            wheels[i].substep_impl<kFma>(k);
         }
     }
 }
 
+void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
+    if (cpu_has_avx2_fma() && x4_applies(wheels, count)) {
+        substeps_x4(wheels, n);
+    } else if (cpu_has_avx2_fma() && peak_hold_x4_applies(wheels, count)) {
+        substeps_peak_hold_x4(wheels, n);
+    } else if (cpu_has_fma()) {
+        substeps_fma(wheels, count, n);
+    } else {
+        substeps_impl<false>(wheels, count, n);
+    }
+}
+
+[[gnu::target("fma")]] void BrakedWheel::substeps_fma(BrakedWheel* wheels, int count, int n) {
+    substeps_impl<true>(wheels, count, n);
+}
+
 double BrakedWheel::end_step() {
     const double torque = brake_.torque_Nm(valve_.pressure_Pa());
-    const Eval e = eval(step_s_, omega_, v_, torque);
+    EndEval e = end_;
+    if (!e.ready) {
+        const Eval s = eval<false>(step_s_, omega_, v_, torque);
+        e = EndEval{true, s.fx_N, s.slip, s.mu};
+    }
+    end_.ready = false;
     const double mean_fx = (fx_sum_ + 0.5 * (e.fx_N - fx_first_)) / n_;  // trapezoid rule over the sub-steps
     const double r = in_.r0_m + in_.dr_mps * step_s_;
     truth_.omega_rad_s = omega_;

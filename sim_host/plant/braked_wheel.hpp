@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "plant/aircraft_params.hpp"
 #include "plant/brake.hpp"
 #include "plant/friction.hpp"
 #include "plant/plant.hpp"
@@ -16,6 +17,15 @@
 #include "plant/speedometer.hpp"
 
 namespace sim {
+
+// Constants of the wheel's sub-step, shared by the scalar (braked_wheel.cpp) and four-lane (braked_wheel_x4.cpp) paths.
+namespace wheel_step {
+// ROS2 (Verwer et al. 1999), 2nd order, L-stable: the stiff tyre pole r gamma / (J v) of eq. 10 grows without
+// bound as v -> 0, so the wheel integrator must stay stable for h * p >> 1 (RK4 fails for h * p > 2.8).
+extern const double kRosGamma;
+constexpr double kTeethPerRad = params::kTeethPerRev / (2.0 * params::kPi);
+constexpr double kInvJ = 1.0 / params::kWheelInertia_kgm2;
+}  // namespace wheel_step
 
 // What the owner gives the wheel for one outer step of length H = n h: values at the step start and their rates.
 struct WheelStepInputs {
@@ -70,8 +80,22 @@ private:
         double mu;
         double slip;
     };
-    // Inlined into the sub-step (two calls per sub-step and wheel: the hottest code of a run).
+    // Inlined into the sub-step (two calls per sub-step and wheel: the hottest code of a run). kFma: the friction
+    // exponential by exp_fma (the same bits as std::exp), for the sub-steps compiled for FMA.
+    template <bool kFma>
     [[gnu::always_inline]] inline Eval eval(double t, double omega, double v, double torque_Nm) const;
+    template <bool kFma>
+    [[gnu::always_inline]] inline void substep_impl(int k);
+    template <bool kFma>
+    [[gnu::always_inline]] inline static void substeps_impl(BrakedWheel* wheels, int count, int n);
+    static void substeps_fma(BrakedWheel* wheels, int count, int n);
+    // Four axle-driven wheels (aircraft, no peak hold) side by side in AVX2 lanes: the same operations as
+    // substep_impl<true>, lane by lane (braked_wheel_x4.cpp).
+    static bool x4_applies(const BrakedWheel* wheels, int count);
+    static void substeps_x4(BrakedWheel* wheels, int n);
+    // The same for four kinematic wheels (peak hold on an aircraft), as substep_peak_hold.
+    static bool peak_hold_x4_applies(const BrakedWheel* wheels, int count);
+    static void substeps_peak_hold_x4(BrakedWheel* wheels, int n);
     double speed_factor_at(double t) const { return s0_ + ds_ * t; }
     void update_surface(double x_m);
     // substep() of a kinematic wheel (peak hold on an aircraft axle): the same arithmetic without the parts
@@ -102,6 +126,14 @@ private:
     double ds_ = 0.0;
     double fx_sum_ = 0.0;  // trapezoid sum of F_x over the sub-steps
     double fx_first_ = 0.0;
+    // The evaluation at the step's end when the four-wheel sub-steps made it (end_step uses it once).
+    struct EndEval {
+        bool ready;
+        double fx_N;
+        double slip;
+        double mu;
+    };
+    EndEval end_{false, 0.0, 0.0, 0.0};
     WheelTruth truth_{};
 };
 
