@@ -55,7 +55,7 @@ void run_case(const Case& c) {
                          RunwaySegment{400.0, RunwayCondition::kDry}});
     std::vector<BrakedWheel> together;
     for (int i = 0; i < kMaxBrakedWheels; ++i) {
-        together.emplace_back(c.seed + static_cast<uint32_t>(i));
+        together.emplace_back(c.seed + static_cast<uint32_t>(i), i == 2 ? 1.2 : 1.0);   // one brake 20 % strong
         together.back().set_side(i < 2 ? RunwaySide::kLeft : RunwaySide::kRight);
         together.back().reset(c.v0_mps, params::kRollingRadius_m, 140e3, runway, 1.5 * i);
         together.back().set_peak_hold(c.peak_hold);
@@ -65,8 +65,8 @@ void run_case(const Case& c) {
     WheelFaults slow;
     slow.valve = WheelFaults::Valve::kSlow;
     slow.valve_slow_factor = 3.0;
-    together[1].set_faults(stuck, 1.0, 0.0);
-    together[2].set_faults(slow, 1.2, 0.0);
+    together[1].set_faults(stuck, 0.0);
+    together[2].set_faults(slow, 0.0);
     std::vector<BrakedWheel> alone = together;
     std::mt19937 rng(c.seed);
     std::uniform_real_distribution<double> cmd(-2e6, 24e6);  // beyond both hydraulic limits
