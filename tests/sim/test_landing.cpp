@@ -160,13 +160,9 @@ TEST(Landing, NoWheelLocksLongerThanOneTenthOfASecondInAnyLanding) {
     EXPECT_GE(files.size(), 6U);
     for (const std::string& f : files) {
         const sim::RunResult r = run(f);
-        // split_hands_off shows what happens without a pilot: the aircraft leaves the runway sideways
-        // (runway_exit_s), and a wheel of a sliding aircraft may then skid; its lock is not a brake-control
-        // figure. Every run that stays on the runway holds the bound.
-        const bool left_runway = r.landing.runway_exit_s >= 0.0;
-        if (!left_runway) {
-            EXPECT_LE(r.max_lock_s, 0.1) << f;
-        }
+        // Every landing, split_hands_off included (it leaves the runway sideways and spins, and no wheel locks
+        // there either since the yaw limit holds side totals, issue 11).
+        EXPECT_LE(r.max_lock_s, 0.1) << f;
         EXPECT_GT(r.landing.first_torque_s, r.landing.main_contact_s) << f;
     }
 }
