@@ -18,6 +18,8 @@
 
 namespace sim {
 
+struct WheelLanes;
+
 // Constants of the wheel's sub-step, shared by the scalar (braked_wheel.cpp) and four-lane (braked_wheel_x4.cpp) paths.
 namespace wheel_step {
 // ROS2 (Verwer et al. 1999), 2nd order, L-stable: the stiff tyre pole r gamma / (J v) of eq. 10 grows without
@@ -93,6 +95,7 @@ private:
     // substep_impl<true>, lane by lane (braked_wheel_x4.cpp).
     static bool x4_applies(const BrakedWheel* wheels, int count);
     static void substeps_x4(BrakedWheel* wheels, int n);
+    friend struct WheelLanes;   // the lanes' load and store (braked_wheel_x4.cpp)
     // The same for four kinematic wheels (peak hold on an aircraft), as substep_peak_hold.
     static bool peak_hold_x4_applies(const BrakedWheel* wheels, int count);
     static void substeps_peak_hold_x4(BrakedWheel* wheels, int n);

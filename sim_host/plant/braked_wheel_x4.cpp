@@ -221,19 +221,18 @@ namespace {
 
 }  // namespace
 
-[[gnu::target("avx2,fma")]] void BrakedWheel::substeps_x4(BrakedWheel* w, int n) {
-    Lanes c;
+// The lanes' state between sub-steps, and their load from and store back to the four wheels.
+struct LaneState {
     V4 omega, v, x, p, dp, fx_sum, fx_first;
-    const auto load_surface = [&](int i) {
-        const BrakedWheel& b = w[i];
-        c.s0[i] = b.s0_;
-        c.ds[i] = b.ds_;
-        c.c1[i] = b.curve_->c1();
-        c.c2[i] = b.curve_->c2();
-        c.c3[i] = b.curve_->c3();
-        c.shape1[i] = b.curve_->shape_locked();
-        c.next_change[i] = b.next_change_m_;
-    };
+};
+
+struct WheelLanes {
+    static void load(const BrakedWheel* w, Lanes& c, LaneState& st);
+    static void load_surface(const BrakedWheel& b, Lanes& c, int i);
+    static void store(BrakedWheel* w, const Lanes& c, const LaneState& st);
+};
+
+[[gnu::target("avx2,fma")]] void WheelLanes::load(const BrakedWheel* w, Lanes& c, LaneState& st) {
     for (int i = 0; i < kLanes; ++i) {
         const BrakedWheel& b = w[i];
         c.r0[i] = b.in_.r0_m;
@@ -242,7 +241,7 @@ namespace {
         c.dfz[i] = b.in_.dfz_Nps;
         c.v0[i] = b.in_.v0_mps;
         c.dv[i] = b.in_.dv_mps2;
-        load_surface(i);
+        load_surface(b, c, i);
         c.gain[i] = b.brake_.gain_Nm_per_Pa();
         c.phi00[i] = b.valve_.phi_[0][0];
         c.phi01[i] = b.valve_.phi_[0][1];
@@ -250,14 +249,53 @@ namespace {
         c.phi11[i] = b.valve_.phi_[1][1];
         c.cmd[i] = b.valve_.cmd_Pa_;
         c.moving[i] = b.valve_.mode_ == ServoValve::Mode::kStuck ? 0 : -1;
-        omega[i] = b.omega_;
-        v[i] = b.v_;
-        x[i] = b.x_;
-        p[i] = b.valve_.p_Pa_;
-        dp[i] = b.valve_.dp_Pa_s_;
-        fx_sum[i] = b.fx_sum_;
-        fx_first[i] = b.fx_first_;
+        st.omega[i] = b.omega_;
+        st.v[i] = b.v_;
+        st.x[i] = b.x_;
+        st.p[i] = b.valve_.p_Pa_;
+        st.dp[i] = b.valve_.dp_Pa_s_;
+        st.fx_sum[i] = b.fx_sum_;
+        st.fx_first[i] = b.fx_first_;
     }
+}
+
+void WheelLanes::load_surface(const BrakedWheel& b, Lanes& c, int i) {
+    c.s0[i] = b.s0_;
+    c.ds[i] = b.ds_;
+    c.c1[i] = b.curve_->c1();
+    c.c2[i] = b.curve_->c2();
+    c.c3[i] = b.curve_->c3();
+    c.shape1[i] = b.curve_->shape_locked();
+    c.next_change[i] = b.next_change_m_;
+}
+
+[[gnu::target("avx2,fma")]] void WheelLanes::store(BrakedWheel* w, const Lanes& c, const LaneState& st) {
+    // end_step's evaluation at the step's end, here in the lanes (BrakedWheel::end_step takes it).
+    const Eval4 end = eval4(c, w[0].step_s_, st.omega, st.v, c.gain * st.p);
+    for (int i = 0; i < kLanes; ++i) {
+        BrakedWheel& b = w[i];
+        b.end_ = BrakedWheel::EndEval{true, end.fx_N[i], end.slip[i], end.mu[i]};
+        b.omega_ = st.omega[i];
+        b.v_ = st.v[i];
+        b.x_ = st.x[i];
+        b.valve_.p_Pa_ = st.p[i];
+        b.valve_.dp_Pa_s_ = st.dp[i];
+        b.fx_sum_ = st.fx_sum[i];
+        b.fx_first_ = st.fx_first[i];
+    }
+}
+
+[[gnu::target("avx2,fma")]] void BrakedWheel::substeps_x4(BrakedWheel* w, int n) {
+    Lanes c;
+    LaneState st;
+    WheelLanes::load(w, c, st);
+    V4& omega = st.omega;
+    V4& v = st.v;
+    V4& x = st.x;
+    V4& p = st.p;
+    V4& dp = st.dp;
+    V4& fx_sum = st.fx_sum;
+    V4& fx_first = st.fx_first;
     const double h = w[0].h_;
     const double gh = kRosGamma * h;
     const double t0_ns = w[0].t0_ns_;
@@ -271,7 +309,7 @@ namespace {
             for (int i = 0; i < kLanes; ++i) {
                 if (crossed[i] != 0) {
                     w[i].update_surface(x[i]);  // a mu step where this wheel's contact point crosses it
-                    load_surface(i);
+                    WheelLanes::load_surface(w[i], c, i);
                 }
             }
         }
@@ -322,19 +360,7 @@ namespace {
         omega = w1;
         v = v1;
     }
-    // end_step's evaluation at the step's end, here in the lanes (BrakedWheel::end_step takes it).
-    const Eval4 end = eval4(c, w[0].step_s_, omega, v, c.gain * p);
-    for (int i = 0; i < kLanes; ++i) {
-        BrakedWheel& b = w[i];
-        b.end_ = EndEval{true, end.fx_N[i], end.slip[i], end.mu[i]};
-        b.omega_ = omega[i];
-        b.v_ = v[i];
-        b.x_ = x[i];
-        b.valve_.p_Pa_ = p[i];
-        b.valve_.dp_Pa_s_ = dp[i];
-        b.fx_sum_ = fx_sum[i];
-        b.fx_first_ = fx_first[i];
-    }
+    WheelLanes::store(w, c, st);
 }
 
 }  // namespace sim

@@ -7,6 +7,8 @@
 
 namespace sim {
 
+struct WheelLanes;
+
 class ServoValve {
 public:
     using Mode = WheelFaults::Valve;  // kOk, kStuck (output frozen), kSlow (omega0 / slow factor)
@@ -26,6 +28,7 @@ public:
 
 private:
     friend class BrakedWheel;  // its four-wheel sub-steps (braked_wheel_x4.cpp) step the valve in vector lanes
+    friend struct WheelLanes;  // ... and load and store those lanes
     void update_matrix();
 
     Mode mode_ = Mode::kOk;
