@@ -7,10 +7,11 @@ constexpr Real kElapsedMax_s = 10.0f;   // the ramp term saturates the command l
 }
 
 void NdiRelease::configure(const Real gamma_Nm_per_m, const Real transition_tau_s, const Real dump_slip,
-                           const Real torque_max_Nm, const Real dt_s) {
+                           const Real dump_rate_per_s, const Real torque_max_Nm, const Real dt_s) {
     dump_slip_ = clamp(dump_slip, 0.05f, 1.0f);
     gamma_Nm_per_m_ = clamp(gamma_Nm_per_m, 0.0f, 1.0e6f);
     dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
+    dump_rate_per_tick_ = clamp(dump_rate_per_s, 0.0f, 1000.0f) * dt_s_;
     torque_max_Nm_ = clamp(torque_max_Nm, 0.0f, 1.0e6f);
     // exp(-x) by its [2/2] Pade approximant (no libm: same bits on host and target); x = dt / tau.
     const Real x = clamp(dt_s_ / clamp(transition_tau_s, 1.0e-4f, 100.0f), 0.0f, 4.0f);
@@ -18,10 +19,6 @@ void NdiRelease::configure(const Real gamma_Nm_per_m, const Real transition_tau_
     const Real den = 1.0f + (0.5f * x) + (x * x / 12.0f);
     blend_decay_ = clamp(num / den, 0.0f, 1.0f);
     start(0.0f);
-}
-
-void NdiRelease::set_dump_rate(const Real dump_rate_per_s) {
-    dump_rate_per_tick_ = clamp(dump_rate_per_s, 0.0f, 1000.0f) * dt_s_;
 }
 
 void NdiRelease::start(const Real torque_at_switch_Nm) {
@@ -36,9 +33,10 @@ void NdiRelease::start(const Real torque_at_switch_Nm) {
 Real NdiRelease::update(const Real psi_hat_Nm, const Real speed_mps, const Real torque_limit_Nm,
                         const Real slip_hat) {
     const Real slip = clamp(finite_or(slip_hat, 1.0f), 0.0f, 1.0f);
-    const bool dropping = (dump_rate_per_tick_ > 0.0f) && (prev_slip_ >= 0.0f) && ((slip - prev_slip_) > dump_rate_per_tick_);
+    const bool dropping =
+        (dump_rate_per_tick_ > 0.0f) && (prev_slip_ >= 0.0f) && ((slip - prev_slip_) > dump_rate_per_tick_);
     prev_slip_ = slip;
-    dumped_ = dumped_ || !(slip_hat < dump_slip_) || dropping;
+    dumped_ = dumped_ || !(slip < dump_slip_) || dropping;
     const Real u_max = clamp(torque_limit_Nm, 0.0f, torque_max_Nm_);
     elapsed_s_ = min_of(elapsed_s_ + dt_s_, kElapsedMax_s);
     blend_ *= blend_decay_;

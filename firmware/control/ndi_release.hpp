@@ -12,11 +12,11 @@ class NdiRelease {
 public:
     NdiRelease() = default;
     // gamma_Nm_per_m: Gamma [Nm / (m/s) / s]; transition_tau_s: time constant of T(c, s); dump_slip: see update.
-    void configure(Real gamma_Nm_per_m, Real transition_tau_s, Real dump_slip, Real torque_max_Nm, Real dt_s);
     // dump_rate_per_s: a slip growing faster than this is a friction drop (a dry-to-ice step): the brake is dumped
     // at once rather than at dump_slip, as the servo valve then needs its whole vent time before the wheel can
     // spin up (0: off).
-    void set_dump_rate(Real dump_rate_per_s);
+    void configure(Real gamma_Nm_per_m, Real transition_tau_s, Real dump_slip, Real dump_rate_per_s, Real torque_max_Nm,
+                   Real dt_s);
     void start(Real torque_at_switch_Nm);
     // u = T(u(t_k), Psi_hat) - Gamma v (t - t_k)   (eq. 39)
     // Eq. 39 rests on |Psi_hat - Psi| staying bounded (eq. 30). A wheel spinning down towards lock breaks that

@@ -23,8 +23,8 @@ bool BcuCore::configure(const BcuParams& p) {
     pi.configure(p_.pi_alpha_1_s, p_.gamma0_Nm, p_.gamma1_Nm, p_.wheel_inertia_kgm2, p_.rolling_radius_m,
                  torque_max_Nm_, p_.tick_s);
     NdiRelease ndi{};
-    ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, p_.ndi_dump_slip, torque_max_Nm_, p_.tick_s);
-    ndi.set_dump_rate(p_.ndi_dump_rate_per_s);
+    ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, p_.ndi_dump_slip, p_.ndi_dump_rate_per_s,
+                  torque_max_Nm_, p_.tick_s);
     const SlipSetpointConfig sp{p_.slip_setpoint,      p_.setpoint_tau_s,         p_.setpoint_creep_per_s,
                                 p_.setpoint_backoff,   p_.setpoint_min,           p_.setpoint_max,
                                 p_.hysteresis_slip,    p_.hysteresis_ratio,       p_.setpoint_ceiling_ratio,
@@ -71,10 +71,9 @@ bool BcuCore::wheel_free(const uint8_t i) const {
     // and would anchor v_hat at its own slipping speed for the monitor's latency. And it is not released by the
     // spin-down protection: such a wheel spins back up on a slippery strip under a grip below the free
     // threshold, still far below the aircraft speed.
-    const bool recovering = w.mode == WheelMode::kReleased;
     return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) && (w.torque_cmd_Nm < free_Nm) &&
-           !recovering &&
-           (w.slip_hat < p_.skid_slip) && (w.omega_rad_s > 0.0f) && supervisor_.wheel_antiskid_ok(i);
+           (w.mode != WheelMode::kReleased) && (w.slip_hat < p_.skid_slip) && (w.omega_rad_s > 0.0f) &&
+           supervisor_.wheel_antiskid_ok(i);
 }
 
 Real BcuCore::free_wheel_speed_mps() const {
@@ -141,10 +140,7 @@ void BcuCore::estimate_speed(const bool brake_request, const Real sum_psi_Nm, co
     } else {
         // no transition
     }
-    uint8_t trusted = 0U;
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        trusted = supervisor_.wheel_antiskid_ok(i) ? static_cast<uint8_t>(trusted | (1U << i)) : trusted;
-    }
+    const uint8_t trusted = trusted_wheels();
     if (trusted != trusted_mask_) {
         speed_.discard_window();
     }
@@ -254,15 +250,24 @@ Real BcuCore::sense_wheels(const BcuInput& in) {
     return grip_sum_Nm(psi_wheel_Nm);
 }
 
+uint8_t BcuCore::trusted_wheels() const {
+    uint8_t mask = 0U;
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        mask = supervisor_.wheel_antiskid_ok(i) ? static_cast<uint8_t>(mask | (1U << i)) : mask;
+    }
+    return mask;
+}
+
 Real BcuCore::grip_sum_Nm(const Real (&psi_Nm)[kMaxWheels]) const {
     // A wheel whose antiskid is inoperative has no trusted grip moment: its brake torque may far exceed what the
     // runway gives it (a metered wheel on a wet runway skids), so it would make the eq. 43 deceleration far too
     // large and v_hat collapse. On one gear and one runway its grip is taken as the mean of the trusted wheels';
     // its brake torque stands in only when no wheel is trusted.
+    const uint8_t mask = trusted_wheels();
     Real trusted_Nm = 0.0f;
     uint8_t trusted = 0U;
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        if (supervisor_.wheel_antiskid_ok(i)) {
+        if (bit_set(mask, i)) {
             trusted_Nm += psi_Nm[i];
             ++trusted;
         }
@@ -270,7 +275,7 @@ Real BcuCore::grip_sum_Nm(const Real (&psi_Nm)[kMaxWheels]) const {
     const Real mean_Nm = (trusted > 0U) ? (trusted_Nm / static_cast<Real>(trusted)) : 0.0f;
     Real sum_Nm = trusted_Nm;
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        if (!supervisor_.wheel_antiskid_ok(i)) {
+        if (!bit_set(mask, i)) {
             sum_Nm += (trusted > 0U) ? mean_Nm : wheel_[i].torque_applied_Nm;
         }
     }

@@ -58,6 +58,7 @@ private:
     Real sense_wheels(const BcuInput& in);
     void start_braking();
     Real free_wheel_speed_mps() const;
+    uint8_t trusted_wheels() const;   // bit i: wheel i's grip moment is trusted (its antiskid is operative)
     Real grip_sum_Nm(const Real (&psi_Nm)[kMaxWheels]) const;
     bool probe_wanted(Real v_ref_mps) const;
     bool wheel_free(uint8_t i) const;

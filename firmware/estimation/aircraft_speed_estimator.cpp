@@ -32,12 +32,9 @@ void AircraftSpeedEstimator::reset() {
     v_hat_mps_ = 0.0f;
     kd_over_m_1_m_ = 0.0f;
     grip_scale_ = 1.0f;
-    anchor_drop_mps_ = 0.0f;
     scale_var_ = (a_.scale_prior_sigma * a_.scale_prior_sigma);
+    discard_window();
     level_set_ = false;
-    episode_ = false;
-    episode_drop_mps_ = 0.0f;
-    episode_corr_mps_ = 0.0f;
 }
 
 void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_mps) {
@@ -78,11 +75,8 @@ void AircraftSpeedEstimator::start_braking() {
     // Eq. 46: k_d / m = (free-rolling deceleration) / v0^2; negative or implausible values are bounded.
     const Real v0 = max_of(v_hat_mps_, speed_min_mps_);
     kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
-    anchor_drop_mps_ = 0.0f;
+    discard_window();
     level_set_ = false;
-    episode_ = false;
-    episode_drop_mps_ = 0.0f;
-    episode_corr_mps_ = 0.0f;
 }
 
 void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real mass_kg,

@@ -90,8 +90,8 @@ private:
     Real scale_var_{0.0f};         // variance of grip_scale_ (set by reset())
     bool level_set_{false};        // the first anchor of this stop has set the level
     bool episode_{false};          // an anchor episode is running (anchored on consecutive ticks)
-    Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began
-    Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far
+    Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began (read while episode_)
+    Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far (read while episode_)
     void learn_scale(Real drop_mps, Real correction_mps);
     // After the anchors of a tick: corr_mps is what they moved v_hat by.
     void track_anchor_episode(bool anchored, Real anchor_error_mps, Real corr_mps);

@@ -98,7 +98,7 @@ TEST(NdiRelease, ReachesTheSetpointInTheTimeOfEquation34) {
     // Eq. 7 with a perfect grip estimate: lambda' = r/(J v) (T - Psi), T = Psi - Gamma v (t - t_k).
     const float gamma_release = 300.0f;
     bcu::NdiRelease ndi;
-    ndi.configure(gamma_release, 1e-4f, 0.4f, kTmax, kDt);   // tau -> 0: the transition operator is immediate
+    ndi.configure(gamma_release, 1e-4f, 0.4f, 0.0f, kTmax, kDt);   // tau -> 0: the transition operator is immediate
     for (double v : {20.0, 45.0, 70.0}) {
         const double psi = 30000.0, lam_c = 0.07, h = 0.03;
         double lam = lam_c + h;
@@ -115,7 +115,7 @@ TEST(NdiRelease, ReachesTheSetpointInTheTimeOfEquation34) {
 
 TEST(NdiRelease, TransitionStartsFromTheSwitchTorque) {
     bcu::NdiRelease ndi;
-    ndi.configure(300.0f, 0.02f, 0.4f, kTmax, kDt);
+    ndi.configure(300.0f, 0.02f, 0.4f, 0.0f, kTmax, kDt);
     ndi.start(40000.0f);
     const float u1 = ndi.update(20000.0f, 50.0f, kTmax, 0.1f);
     // First tick: blend e^{-dt/tau} ~ 0.70 of u(t_k) + 0.30 of Psi_hat, minus the ramp Gamma v dt.
@@ -131,15 +131,13 @@ TEST(NdiRelease, AFrictionDropIsDumpedAtOnceASlowSkidIsNot) {
     // gives the rate), far below dump_slip. A skid growing slower than the rate keeps eq. 39.
     const float rate_per_s = 6.0f;
     bcu::NdiRelease fast;
-    fast.configure(300.0f, 0.02f, 0.4f, kTmax, kDt);
-    fast.set_dump_rate(rate_per_s);
+    fast.configure(300.0f, 0.02f, 0.4f, rate_per_s, kTmax, kDt);
     fast.start(40000.0f);
     EXPECT_GT(fast.update(20000.0f, 30.0f, kTmax, 0.13f), 0.0f);
     EXPECT_EQ(fast.update(20000.0f, 30.0f, kTmax, 0.13f + 1.5f * rate_per_s * kDt), 0.0f);
     EXPECT_EQ(fast.update(20000.0f, 30.0f, kTmax, 0.10f), 0.0f);   // stays dumped for the interval
     bcu::NdiRelease slow;
-    slow.configure(300.0f, 0.02f, 0.4f, kTmax, kDt);
-    slow.set_dump_rate(rate_per_s);
+    slow.configure(300.0f, 0.02f, 0.4f, rate_per_s, kTmax, kDt);
     slow.start(40000.0f);
     float lam = 0.13f;
     for (int k = 0; k < 10; ++k) {   // to 0.34, below dump_slip
@@ -150,7 +148,7 @@ TEST(NdiRelease, AFrictionDropIsDumpedAtOnceASlowSkidIsNot) {
 
 bcu::LawSwitch make_switch() {
     bcu::NdiRelease ndi;
-    ndi.configure(300.0f, 0.02f, 0.4f, kTmax, kDt);
+    ndi.configure(300.0f, 0.02f, 0.4f, 0.0f, kTmax, kDt);
     bcu::LawSwitch s;
     s.configure(make_pi(), ndi);
     return s;

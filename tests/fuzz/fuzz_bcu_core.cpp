@@ -21,6 +21,7 @@
 
 #include "app/bcu_app.hpp"
 #include "config/bcu_params.hpp"
+#include "config/param_table.hpp"
 #include "fuzz_hal.hpp"
 #include "fuzz_invariants.hpp"
 
@@ -79,26 +80,6 @@ struct Reader {
     }
 };
 
-// The parameter fields the header may vary.
-using RealField = bcu::Real bcu::BcuParams::*;
-const RealField kFields[] = {
-    &bcu::BcuParams::tick_s, &bcu::BcuParams::wheel_inertia_kgm2, &bcu::BcuParams::rolling_radius_m,
-    &bcu::BcuParams::wheel_speed_max_rad_s, &bcu::BcuParams::brake_gain_Nm_per_Pa, &bcu::BcuParams::pressure_max_Pa,
-    &bcu::BcuParams::servo_omega0_rad_s, &bcu::BcuParams::servo_zeta, &bcu::BcuParams::eso_l1_1_s,
-    &bcu::BcuParams::eso_l2_over_j_1_s2, &bcu::BcuParams::kd_window_s, &bcu::BcuParams::speed_est_min_mps,
-    &bcu::BcuParams::gross_weight_default_kg, &bcu::BcuParams::pi_alpha_1_s, &bcu::BcuParams::gamma0_Nm,
-    &bcu::BcuParams::gamma1_Nm, &bcu::BcuParams::ndi_gamma_Nm_per_m, &bcu::BcuParams::ndi_transition_tau_s,
-    &bcu::BcuParams::ndi_dump_slip, &bcu::BcuParams::hysteresis_slip, &bcu::BcuParams::slip_setpoint,
-    &bcu::BcuParams::setpoint_tau_s, &bcu::BcuParams::setpoint_creep_per_s, &bcu::BcuParams::setpoint_backoff,
-    &bcu::BcuParams::setpoint_min, &bcu::BcuParams::setpoint_max, &bcu::BcuParams::probe_first_s,
-    &bcu::BcuParams::probe_period_s, &bcu::BcuParams::probe_max_s, &bcu::BcuParams::probe_min_speed_mps,
-    &bcu::BcuParams::antiskid_cutout_mps, &bcu::BcuParams::touchdown_spinup_mps, &bcu::BcuParams::touchdown_delay_s,
-    &bcu::BcuParams::autobrake_lo_mps2, &bcu::BcuParams::autobrake_med_mps2, &bcu::BcuParams::alternate_pressure_max_Pa,
-    &bcu::BcuParams::locked_wheel_ratio, &bcu::BcuParams::locked_wheel_min_mps, &bcu::BcuParams::ref_decel_max_mps2,
-    &bcu::BcuParams::ref_hold_decel_mps2, &bcu::BcuParams::fade_rate_Nm_s,
-};
-constexpr size_t kFieldCount = sizeof(kFields) / sizeof(kFields[0]);
-
 bcu::BcuParams fuzz_params(Reader& r) {
     bcu::BcuParams p = bcu::default_params();
     const uint8_t n = static_cast<uint8_t>(r.u8() % 8U);
@@ -107,14 +88,14 @@ bcu::BcuParams fuzz_params(Reader& r) {
         const uint8_t which = r.u8();
         const float scale = std::exp2((static_cast<float>(r.u8()) - 128.0f) / 32.0f);
         bcu::BcuParams trial = p;
-        if (which % (kFieldCount + 2U) == kFieldCount) {
-            // Scaled in float and held inside uint32_t before the conversion (repeated scaling overflowed it).
-            const float cycles = std::min(static_cast<float>(trial.tick_budget_cycles) * scale, 4.0e9f);
-            trial.tick_budget_cycles = static_cast<uint32_t>(cycles);
-        } else if (which % (kFieldCount + 2U) == kFieldCount + 1U) {
-            trial.braked_wheels = static_cast<uint8_t>(which % 6U);
+        // Any entry of the parameter table (firmware/config/param_table.hpp): a real field is scaled, a count is
+        // scaled in float and held inside uint32_t before the conversion (repeated scaling overflowed it).
+        const bcu::ParamEntry& e = bcu::kParamTable[which % bcu::kParamCount];
+        if (e.real != nullptr) {
+            trial.*e.real *= scale;
         } else {
-            trial.*kFields[which % (kFieldCount + 2U)] *= scale;
+            const float counted = std::min(static_cast<float>(trial.*e.count) * scale, 4.0e9f);
+            trial.*e.count = static_cast<uint32_t>(counted);
         }
         if (keep_invalid || bcu::params_valid(trial)) p = trial;
     }
