@@ -14,6 +14,7 @@ add_executable(firmware_tests
   supervisor/test_supervisor.cpp
   supervisor/test_landing_supervisor.cpp
   supervisor/test_decel_monitor.cpp
+  supervisor/test_brake_gain_monitor.cpp
 )
 target_link_libraries(firmware_tests PRIVATE bcu_firmware GTest::gtest_main)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS firmware)

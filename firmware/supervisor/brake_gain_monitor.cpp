@@ -4,17 +4,32 @@
 
 namespace bcu {
 
+namespace {
+constexpr Real kDeficitMax_mps = 150.0f;
+}  // namespace
+
 void BrakeGainMonitor::reset() {
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         ratio_[i] = 1.0f;
         high_ticks_[i] = 0U;
         prev_cmd_Nm_[i] = 0.0f;
+        deficit_mps_[i] = 0.0f;
     }
     low_mask_ = 0U;
 }
 
-void BrakeGainMonitor::update(const Real (&cmd_Nm)[kMaxWheels], const bool (&steady)[kMaxWheels],
-                              const uint8_t wheels, const BcuParams& p) {
+bool BrakeGainMonitor::other_side_straight(const uint8_t wheel, const BcuParams& p) const {
+    // A yawing aircraft moves each side's outer and inner wheels at different ground speeds, which no brake
+    // explains; the other side's pair shows it (on a straight run its two wheels read alike).
+    const uint8_t a = (wheel < 2U) ? static_cast<uint8_t>(2U) : static_cast<uint8_t>(0U);
+    const Real da = deficit_mps_[a];
+    const Real db = deficit_mps_[a + 1U];
+    const Real scale = max_of(max_of(da, db), p.brake_gain_min_deficit_mps);
+    return abs_of(da - db) <= (p.brake_gain_pair_match * scale);
+}
+
+void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, const BcuParams& p) {
+    const Real (&cmd_Nm)[kMaxWheels] = in.cmd_Nm;
     if (wheels != kMaxWheels) {
         return;   // a same-side partner exists only on a four-wheel gear (0-1 left, 2-3 right)
     }
@@ -22,18 +37,32 @@ void BrakeGainMonitor::update(const Real (&cmd_Nm)[kMaxWheels], const bool (&ste
     const Real rate_max_Nm = p.brake_gain_steady_rate_Nm_s * p.tick_s;
     bool settled[kMaxWheels]{};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        // Tooth-edge noise on one wheel would bias a ratio of raw deficits: each is filtered before the ratio.
+        deficit_mps_[i] += gain * (clamp(finite_or(in.deficit_mps[i], 0.0f), 0.0f, kDeficitMax_mps) - deficit_mps_[i]);
         // A command still ramping is a controller finding its level, not a brake holding one.
-        settled[i] = steady[i] && (abs_of(cmd_Nm[i] - prev_cmd_Nm_[i]) <= rate_max_Nm);
+        settled[i] = in.steady[i] && (abs_of(cmd_Nm[i] - prev_cmd_Nm_[i]) <= rate_max_Nm);
         prev_cmd_Nm_[i] = cmd_Nm[i];
     }
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const uint8_t partner = static_cast<uint8_t>(i ^ 1U);
-        const bool judged = settled[i] && settled[partner] && (cmd_Nm[partner] >= p.brake_gain_min_cmd_Nm);
+        // Where the yaw limit holds the side, the commands are held alike and the weak brake shows in the deficit.
+        const bool held = bit_set(in.yaw_held_mask, i) && (cmd_Nm[partner] >= p.brake_gain_firm_cmd_Nm) &&
+                          other_side_straight(i, p);
+        const Real floor_mps = p.brake_gain_min_deficit_mps;
+        // A command capped for another wheel's sake (a metered mirror, the alternate limit) is not at the friction
+        // peak: it says nothing of the brake against its partner's. The yaw limit holds both wheels of a side.
+        const uint8_t other_cap = static_cast<uint8_t>(in.capped_mask & static_cast<uint8_t>(~in.yaw_held_mask));
+        const bool uncapped = !bit_set(other_cap, i) && !bit_set(other_cap, partner);
+        const bool judged = settled[i] && settled[partner] && uncapped && (cmd_Nm[partner] >= p.brake_gain_min_cmd_Nm) &&
+                            (!held || (deficit_mps_[partner] >= floor_mps));
         if (!judged) {
-            high_ticks_[i] = 0U;   // the finding needs an unbroken run of judged ticks
+            // On firm grip the count holds across unsettled ticks (on snow the PI/NDI cycles rarely leave both
+            // wheels settled for a whole run of ticks); on ice the finding needs an unbroken run of judged ticks.
+            high_ticks_[i] = (cmd_Nm[partner] >= p.brake_gain_firm_cmd_Nm) ? high_ticks_[i] : static_cast<uint8_t>(0U);
             continue;
         }
-        const Real ratio = clamp(cmd_Nm[i] / cmd_Nm[partner], 0.0f, 10.0f);
+        const Real deficit_ratio = held ? (deficit_mps_[partner] / max_of(deficit_mps_[i], floor_mps)) : 1.0f;
+        const Real ratio = clamp((cmd_Nm[i] / cmd_Nm[partner]) * deficit_ratio, 0.0f, 10.0f);
         ratio_[i] += gain * (ratio - ratio_[i]);
         high_ticks_[i] = count_run(ratio_[i] > p.brake_gain_low_ratio, high_ticks_[i], kTickRunMax);
         if (high_ticks_[i] >= p.brake_gain_low_ticks) {

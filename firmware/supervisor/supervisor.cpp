@@ -192,12 +192,17 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     update_decel_monitor(v_ref, p);
 
     Real cmd_Nm[kMaxWheels]{};
+    Real deficit_mps[kMaxWheels]{};
     bool steady[kMaxWheels]{};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         cmd_Nm[i] = wheel[i].torque_cmd_Nm;
-        steady[i] = (i < wheels_) && wheel[i].steady && wheel_slip_ok(i);
+        deficit_mps[i] = clamp(v_ref - (wheel[i].omega_rad_s * p.rolling_radius_m), 0.0f, v_ref);
+        // Only a healthy chain is judged: a transducer or valve fault changes the command for its own reasons.
+        steady[i] = (i < wheels_) && wheel[i].steady && (wheel_faults(i) == 0U);
     }
-    gain_.update(cmd_Nm, steady, wheels_, p);
+    gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, yaw_held_mask_, capped_mask_}, wheels_, p);
+    yaw_held_mask_ = 0U;
+    capped_mask_ = 0U;
     release_active_ = false;
     bool limited = false;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
@@ -208,6 +213,9 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     limited_ticks_ = (limited && autobrake_.regulating()) ? min_u32(limited_ticks_ + 1U, 0xFFFFU) : 0U;
     autobrake_limited_ = limited_ticks_ >= p.autobrake_limited_ticks;
     limit_yaw(wheel, v_ref, plan, p);
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        capped_mask_ = (plan[i].demand_Nm < demand_Nm_[i]) ? static_cast<uint8_t>(capped_mask_ | (1U << i)) : capped_mask_;
+    }
     chain_test_.update(braking_, v_ref, p);
     return v_ref;
 }
@@ -248,6 +256,8 @@ void Supervisor::limit_yaw(const WheelState wheel[kMaxWheels], const Real v_ref_
     static_cast<void>(limit_side_torque_difference(cmd, demand, wheels_,
                                                    yaw_torque_difference_max_Nm(p.yaw_diff_max_Nm, v_ref_mps)));
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        yaw_held_mask_ = (demand[i] < plan[i].demand_Nm) ? static_cast<uint8_t>(yaw_held_mask_ | (1U << i))
+                                                          : yaw_held_mask_;
         plan[i].demand_Nm = demand[i];
     }
 }

@@ -55,17 +55,7 @@ TEST_P(FaultMatrix, HealthyWheelsNeverLockAlertRisesStopWithinBound) {
     if (c.sensor_works) {
         EXPECT_LE(r.wheel[0].max_lock_s, kLockLimit_s) << "faulty wheel with a working speed sensor";
     }
-    // Known gap: a brake at half gain is not alerted on dry, snow, dry-to-ice or ice-to-dry. The yaw limit holds that wheel's
-    // command near its partner's plus the side difference the pilot can hold, so the command ratio the
-    // brake-gain monitor judges stays under brake_gain_low_ratio (1.5: no false alert in the 2000-run
-    // envelope campaign). No wheel locks and the stop stays within the bound; FAULTS.md
-    // lists the gap.
-    const std::string rw = c.runway;
-    const bool alert_gap = (std::string(c.fault) == "brake_gain") && ((rw == "dry") || (rw == "snow") ||
-                                                                     (rw == "dry_to_ice") || (rw == "ice_to_dry"));
-    if (!alert_gap) {
-        EXPECT_GE(r.alert_time_s, r.fault_time_s) << "no crew alert after the fault";
-    }
+    EXPECT_GE(r.alert_time_s, r.fault_time_s) << "no crew alert after the fault";
     EXPECT_LE(ratio, kDistanceRatio);
 }
 

@@ -1,0 +1,119 @@
+// BrakeGainMonitor (supervisor/brake_gain_monitor.hpp) against its rule: a wheel's command per unit of speed
+// deficit over its same-side partner's, with the deficit counted only where the yaw limit holds the side.
+#include <gtest/gtest.h>
+
+#include "config/param_table.hpp"
+#include "supervisor/brake_gain_monitor.hpp"
+
+namespace {
+
+using bcu::BrakeGainInputs;
+using bcu::BrakeGainMonitor;
+using bcu::kMaxWheels;
+
+const bcu::BcuParams& P = bcu::kDefaultParams;
+
+// Wheels 0-1 (left) and 2-3 (right); wheel 0 is the one under test, every other wheel alike.
+struct Pair {
+    float cmd0_Nm;
+    float cmd_Nm;        // wheels 1-3
+    float deficit0_mps;
+    float deficit_mps;   // wheels 1-3
+    bool held;           // the yaw limit holds the left side
+};
+
+void tick(BrakeGainMonitor& m, const Pair& s, bool steady = true) {
+    const float cmd[kMaxWheels] = {s.cmd0_Nm, s.cmd_Nm, s.cmd_Nm, s.cmd_Nm};
+    const float deficit[kMaxWheels] = {s.deficit0_mps, s.deficit_mps, s.deficit_mps, s.deficit_mps};
+    const bool st[kMaxWheels] = {steady, steady, steady, steady};
+    const uint8_t held = s.held ? static_cast<uint8_t>(0x03U) : static_cast<uint8_t>(0U);
+    m.update(BrakeGainInputs{cmd, deficit, st, held, held}, 4U, P);
+}
+
+// Ticks until the finding latched, or -1 within `ticks`.
+int latch_tick(const Pair& s, int ticks = 1000) {
+    BrakeGainMonitor m;
+    m.reset();
+    for (int k = 0; k < ticks; ++k) {
+        tick(m, s);
+        if (m.low_mask() != 0U) {
+            EXPECT_EQ(m.low_mask(), 0x01U) << "only the weak wheel is found";
+            return k;
+        }
+    }
+    return -1;
+}
+
+TEST(BrakeGainMonitor, TwiceThePartnersCommandAtTheSameDeficitIsALowGain) {
+    EXPECT_GE(latch_tick(Pair{40.0e3f, 20.0e3f, 3.0f, 3.0f, false}), static_cast<int>(P.brake_gain_low_ticks));
+}
+
+TEST(BrakeGainMonitor, HeldByTheYawLimitTheWeakBrakeShowsAsHalfTheDeficitAtTheSameCommand) {
+    // The yaw limit holds both left commands alike: only the deficit tells the half-gain brake.
+    EXPECT_GE(latch_tick(Pair{25.0e3f, 25.0e3f, 1.5f, 3.0f, true}), static_cast<int>(P.brake_gain_low_ticks));
+    // The same deficits without the hold are the friction curve's business, not the brake's: not judged on them.
+    EXPECT_EQ(latch_tick(Pair{25.0e3f, 25.0e3f, 1.5f, 3.0f, false}), -1);
+}
+
+TEST(BrakeGainMonitor, APartnerHeldBelowItsPeakIsNoReference) {
+    // Wheel 1 held at a mirror's command (a metered wheel across): wheel 0, at its peak, needs more than wheel 1
+    // gets, which says nothing about wheel 0's brake.
+    BrakeGainMonitor m;
+    m.reset();
+    const float cmd[kMaxWheels] = {40.0e3f, 20.0e3f, 40.0e3f, 40.0e3f};
+    const float deficit[kMaxWheels] = {3.0f, 3.0f, 3.0f, 3.0f};
+    const bool st[kMaxWheels] = {true, true, true, true};
+    for (int k = 0; k < 2000; ++k) {
+        m.update(BrakeGainInputs{cmd, deficit, st, 0U, 0x02U}, 4U, P);
+    }
+    EXPECT_EQ(m.low_mask(), 0U);
+}
+
+TEST(BrakeGainMonitor, EqualBrakesAreNeverFoundWhateverTheDeficitNoise) {
+    // Wheel 0's deficit jumps between half and one and a half times its partner's every tick (tooth-edge noise):
+    // the deficits are filtered before their ratio, so the noise does not bias it over the threshold.
+    BrakeGainMonitor m;
+    m.reset();
+    for (int k = 0; k < 5000; ++k) {
+        const float d0 = ((k % 2) == 0) ? 1.0f : 3.0f;
+        tick(m, Pair{25.0e3f, 25.0e3f, d0, 2.0f, true});
+    }
+    EXPECT_EQ(m.low_mask(), 0U);
+}
+
+TEST(BrakeGainMonitor, SmallCommandsAreNotJudgedOnDeficits) {
+    // Grip moments of a few kNm are ice, where the curve is flat past the peak and deficits do not follow grip.
+    const float cmd = 0.5f * P.brake_gain_firm_cmd_Nm;
+    EXPECT_EQ(latch_tick(Pair{cmd, cmd, 1.0f, 3.0f, true}), -1);
+}
+
+TEST(BrakeGainMonitor, JudgedTicksCountAcrossUnsettledOnes) {
+    BrakeGainMonitor m;
+    m.reset();
+    const Pair weak{40.0e3f, 20.0e3f, 3.0f, 3.0f, false};
+    // Settle the filtered ratio above the threshold, then alternate judged and unjudged ticks (PI/NDI cycles).
+    int judged = 0;
+    for (int k = 0; (k < 2000) && (m.low_mask() == 0U); ++k) {
+        const bool steady = (k % 3) == 0;
+        tick(m, weak, steady);
+        judged += steady ? 1 : 0;
+    }
+    EXPECT_EQ(m.low_mask(), 0x01U) << "the unsettled ticks between judged ones hold the count";
+    EXPECT_GE(judged, static_cast<int>(P.brake_gain_low_ticks));
+}
+
+TEST(BrakeGainMonitor, OnIceTheFindingNeedsAnUnbrokenRunOfJudgedTicks) {
+    // Commands of a few kNm: PI/NDI cycles make their ratio noisy, so an interrupted run starts again.
+    const float partner_Nm = 0.5f * P.brake_gain_firm_cmd_Nm;
+    ASSERT_GE(partner_Nm, P.brake_gain_min_cmd_Nm);
+    BrakeGainMonitor m;
+    m.reset();
+    for (int k = 0; k < 5000; ++k) {
+        const bool steady = (k % static_cast<int>(P.brake_gain_low_ticks)) != 0;
+        tick(m, Pair{2.0f * partner_Nm, partner_Nm, 1.0f, 1.0f, false}, steady);
+    }
+    EXPECT_EQ(m.low_mask(), 0U);
+    EXPECT_GE(latch_tick(Pair{2.0f * partner_Nm, partner_Nm, 1.0f, 1.0f, false}), 0) << "unbroken, it is found";
+}
+
+}  // namespace
