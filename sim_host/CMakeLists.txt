@@ -18,6 +18,8 @@ add_library(sim_core STATIC
   runner/run_outputs.cpp
   runner/g7_format.cpp
   runner/trace_csv.cpp
+  runner/trace_csv_writer.cpp
+  runner/replace_file.cpp
   runner/child_process.cpp
   runner/out_dir.cpp
 )

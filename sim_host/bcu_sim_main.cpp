@@ -18,6 +18,7 @@
 #include "runner/lockstep_runner.hpp"
 #include "runner/out_dir.hpp"
 #include "runner/run_outputs.hpp"
+#include "runner/trace_csv_writer.hpp"
 #include "scenario/scenario.hpp"
 
 #ifndef BCU_SOURCE_DIR
@@ -212,7 +213,13 @@ int main(int argc, char** argv) {
     // The minimum-distance reference needs no firmware: it runs beside the closed loop (in line if no thread).
     std::future<double> min_distance =
         std::async(std::launch::async | std::launch::deferred, [&sc] { return sim::run_min_distance(sc); });
-    sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), opt.trace);
+    // trace.csv is made beside the run as its rows come (and put in place below, after summary.json).
+    std::unique_ptr<sim::TraceCsvWriter> trace;
+    if (opt.trace) {
+        trace = std::make_unique<sim::TraceCsvWriter>(opt.out_dir);
+    }
+    const sim::FirmwareStep step = sim::link_firmware_step(*link);
+    sim::RunResult r = trace ? sim::run_closed_loop(sc, step, *trace) : sim::run_closed_loop(sc, step, false);
     r.min_distance_m = min_distance.get();
     std::cout << sim::human_summary(sc, r);
 
@@ -222,7 +229,7 @@ int main(int argc, char** argv) {
     warn_unapplied_faults(sc, r);
     std::string error;
     if (!sim::write_file_atomic(opt.out_dir, "summary.json", sim::summary_json(sc, r, extra), error) ||
-        (opt.trace && !sim::write_trace_csv(opt.out_dir, r, error))) {
+        (trace && !trace->commit(error))) {
         std::cerr << "bcu_sim: " << error << "\n";
         return 1;
     }

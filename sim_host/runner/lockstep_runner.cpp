@@ -116,11 +116,13 @@ std::string non_finite_state(const Plant& plant) {
 // landing sample, trace row), then the plant advances and metrics adds the braking-process figures.
 class ClosedLoop {
 public:
-    ClosedLoop(std::unique_ptr<Plant> plant, const Scenario& sc, const FirmwareStep& firmware, bool keep_trace)
+    ClosedLoop(std::unique_ptr<Plant> plant, const Scenario& sc, const FirmwareStep& firmware, bool keep_trace,
+               TraceSink* sink)
         : plant_(std::move(plant)),
           sc_(sc),
           firmware_(firmware),
           keep_trace_(keep_trace),
+          sink_(sink),
           n_(plant_->braked_wheels()),
           metrics_(n_),
           injector_(sc, n_),
@@ -129,6 +131,9 @@ public:
                     static_cast<double>(bcu::default_params().touchdown_spinup_mps),
                     static_cast<double>(bcu::default_params().rolling_radius_m), Runway(sc.plant.runway).split()) {
         r_.wheels = n_;
+        if (sink_ != nullptr) {
+            sink_->begin(n_, landing_);
+        }
     }
 
     RunResult run() {
@@ -151,7 +156,7 @@ public:
             if (!step(tick, in)) {
                 r_.ok = false;
                 r_.ticks = tick;
-                return r_;
+                return std::move(r_);
             }
             record(in);
             if (braking_ && plant_->speed_mps() <= sc_.v_end_mps) {
@@ -192,7 +197,9 @@ private:
             const LandingSample ls = landing_sample(*plant_, out_, in.discretes.weight_on_wheels, n_);
             landing_row = trace_landing(ls, recorder_.add(ls));
         }
-        if (keep_trace_) {
+        if (sink_ != nullptr) {
+            sink_->add(trace_row(*plant_, out_, n_, braking_, landing_row));
+        } else if (keep_trace_) {
             r_.trace.push_back(trace_row(*plant_, out_, n_, braking_, landing_row));
         }
     }
@@ -232,7 +239,7 @@ private:
         std::ostringstream e;
         e << "plant state not finite at tick " << tick << " (t = " << plant_->time_s() << " s): " << bad;
         r_.error = e.str();
-        return r_;
+        return std::move(r_);
     }
 
     RunResult finish(uint64_t tick) {
@@ -252,13 +259,14 @@ private:
         if (!r_.reached_v_end) {
             r_.error = "the aircraft did not reach v_end within max_time_s";
         }
-        return r_;
+        return std::move(r_);
     }
 
     std::unique_ptr<Plant> plant_;
     const Scenario& sc_;
     const FirmwareStep& firmware_;
     bool keep_trace_;
+    TraceSink* sink_;   // the rows go here when set, else into r_.trace when keep_trace_
     int n_;
     RunResult r_;
     MetricsAccumulator metrics_;
@@ -284,9 +292,13 @@ RunResult run_closed_loop(const Scenario& sc, const FirmwareStep& firmware, bool
     return run_closed_loop_on(make_plant(sc.plant), sc, firmware, keep_trace);
 }
 
+RunResult run_closed_loop(const Scenario& sc, const FirmwareStep& firmware, TraceSink& sink) {
+    return ClosedLoop(make_plant(sc.plant), sc, firmware, false, &sink).run();
+}
+
 RunResult run_closed_loop_on(std::unique_ptr<Plant> plant, const Scenario& sc, const FirmwareStep& firmware,
                              bool keep_trace) {
-    return ClosedLoop(std::move(plant), sc, firmware, keep_trace).run();
+    return ClosedLoop(std::move(plant), sc, firmware, keep_trace, nullptr).run();
 }
 
 double mean_ndi_share(const RunResult& r) {

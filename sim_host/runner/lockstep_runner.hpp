@@ -98,7 +98,19 @@ FirmwareStep make_host_firmware_step();
 bcu::BcuParams scenario_firmware_params(const Scenario& sc, bcu::BcuParams base = bcu::default_params());
 FirmwareStep make_host_firmware_step(const Scenario& sc);
 
+// Takes the trace rows of a run as each tick makes them (bcu_sim streams them to trace.csv instead of keeping
+// them in RunResult::trace).
+class TraceSink {
+public:
+    virtual ~TraceSink() = default;
+    // Before the first row: the braked wheels and whether the rows carry the landing columns.
+    virtual void begin(int wheels, bool landing) = 0;
+    virtual void add(const TraceRow& row) = 0;
+};
+
 RunResult run_closed_loop(const Scenario& sc, const FirmwareStep& firmware, bool keep_trace);
+// The same with the rows given to sink as they come (RunResult::trace stays empty).
+RunResult run_closed_loop(const Scenario& sc, const FirmwareStep& firmware, TraceSink& sink);
 // The same on a plant the caller made (tests: a plant that goes non-finite). A plant state that is not finite
 // stops the run at once: ok = false, error names the tick and the first non-finite state.
 RunResult run_closed_loop_on(std::unique_ptr<Plant> plant, const Scenario& sc, const FirmwareStep& firmware,

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "plant/plant.hpp"
+#include "runner/replace_file.hpp"
 
 namespace sim {
 
@@ -196,12 +197,7 @@ bool write_file_atomic(const std::string& dir, const std::string& name, const st
             return false;
         }
     }
-    if (std::rename(tmp_path.c_str(), final_path.c_str()) != 0) {
-        error = "cannot rename " + tmp_path + " to " + final_path;
-        std::remove(tmp_path.c_str());
-        return false;
-    }
-    return true;
+    return replace_file(tmp_path, final_path, error);
 }
 
 }  // namespace sim

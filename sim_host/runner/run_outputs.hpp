@@ -12,9 +12,8 @@
 namespace sim {
 
 std::string summary_json(const Scenario& sc, const RunResult& r, const std::map<std::string, double>& extra);
+// The text of trace.csv of a run that kept its rows (bcu_sim streams its own: trace_csv_writer.hpp).
 std::string trace_csv(const RunResult& r);
-// trace.csv written to dir in large blocks without the whole text in memory (atomically, as write_file_atomic).
-bool write_trace_csv(const std::string& dir, const RunResult& r, std::string& error);
 std::string human_summary(const Scenario& sc, const RunResult& r);
 // Writes text to dir/name atomically (tmp + rename). Returns false with error set.
 bool write_file_atomic(const std::string& dir, const std::string& name, const std::string& text, std::string& error);
