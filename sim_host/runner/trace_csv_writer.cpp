@@ -12,21 +12,44 @@
 
 namespace sim {
 
+namespace {
+constexpr size_t kPageBytes = 4096U;
+
+// Writes a byte into every page of [p, p + n): the memory is written before it is read.
+void touch(void* p, size_t n) {
+    volatile char* const c = static_cast<char*>(p);
+    for (size_t k = 0U; k < n; k += kPageBytes) {
+        c[k] = 0;
+    }
+}
+}  // namespace
+
 TraceCsvWriter::TraceCsvWriter(const std::string& dir)
     : tmp_path_(dir + "/trace.csv.tmp"),
       final_path_(dir + "/trace.csv"),
-      fd_(::open(tmp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644)),
-      chunks_(fd_ >= 0 ? new Chunk[kChunks] : nullptr),
-      block_(fd_ >= 0 ? new char[kBlockBytes] : nullptr) {}
+      fd_(::open(tmp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644)) {
+    if (fd_ >= 0) {
+        block_.reset(new char[kBlockBytes]);
+        filling_ = new_chunk();
+    }
+}
 
 TraceCsvWriter::~TraceCsvWriter() {
     stop_formatter();
     if (fd_ >= 0) {
         ::close(fd_);
+        if (!committed_) {
+            ::unlink(tmp_path_.c_str());
+        }
     }
-    if (fd_ >= 0 && !committed_) {
-        ::unlink(tmp_path_.c_str());
-    }
+}
+
+TraceCsvWriter::Chunk* TraceCsvWriter::new_chunk() {
+    std::unique_ptr<Chunk> c(new Chunk);   // not zero-filled: rows are written before they are read
+    Chunk* const p = c.get();
+    const std::lock_guard<std::mutex> lock(mutex_);
+    chunks_.push_back(std::move(c));
+    return p;
 }
 
 void TraceCsvWriter::begin(int wheels, bool landing) {
@@ -52,41 +75,53 @@ void TraceCsvWriter::add(const TraceRow& row) {
     if (fd_ < 0) {
         return;
     }
-    Chunk& c = chunks_[handed_ % kChunks];
-    c.rows[c.n++] = row;
-    if (c.n == kChunkRows) {
+    filling_->rows[filling_->n++] = row;
+    if (filling_->n == kChunkRows) {
         hand_over();
     }
 }
 
 void TraceCsvWriter::hand_over() {
     if (!formatter_.joinable()) {
-        Chunk& c = chunks_[handed_ % kChunks];
-        format(c);
-        c.n = 0U;
+        format(*filling_);
+        filling_->n = 0U;
         return;
     }
-    std::unique_lock<std::mutex> lock(mutex_);
-    ++handed_;
+    Chunk* next = nullptr;
+    {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        queue_.push_back(filling_);
+        if (!free_.empty()) {
+            next = free_.back();
+            free_.pop_back();
+        }
+    }
     ready_.notify_one();
-    // The next chunk is filled only once the formatter is done with it.
-    freed_.wait(lock, [this] { return handed_ - done_ < kChunks; });
-    chunks_[handed_ % kChunks].n = 0U;
+    filling_ = (next != nullptr) ? next : new_chunk();   // the formatter is behind: one chunk more, no wait
+    filling_->n = 0U;
 }
 
 void TraceCsvWriter::format_chunks() {
+    // The first touch of each page is a page fault: taken here, beside the closed loop, for the spare chunks
+    // and the block (past the header, which is in it already).
+    touch(block_.get() + block_len_, kBlockBytes - block_len_);
+    for (size_t i = 0U; i < kSpareChunks; ++i) {
+        Chunk* const c = new_chunk();
+        touch(c, sizeof(Chunk));
+        const std::lock_guard<std::mutex> lock(mutex_);
+        free_.push_back(c);
+    }
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
-        ready_.wait(lock, [this] { return done_ < handed_ || closing_; });
-        if (done_ == handed_) {
+        ready_.wait(lock, [this] { return queue_head_ < queue_.size() || closing_; });
+        if (queue_head_ == queue_.size()) {
             return;   // closing, every chunk formatted
         }
-        const Chunk& c = chunks_[done_ % kChunks];
+        const Chunk* const c = queue_[queue_head_];
         lock.unlock();
-        format(c);
+        format(*c);
         lock.lock();
-        ++done_;
-        freed_.notify_one();
+        free_.push_back(queue_[queue_head_++]);
     }
 }
 
@@ -129,7 +164,7 @@ bool TraceCsvWriter::commit(std::string& error) {
         error = "cannot write " + tmp_path_;
         return false;
     }
-    if (chunks_[handed_ % kChunks].n > 0U) {
+    if (filling_->n > 0U) {
         hand_over();
     }
     stop_formatter();
