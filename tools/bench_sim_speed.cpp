@@ -1,16 +1,22 @@
 // Simulator speed benchmark (Google Benchmark; a report, not a test): a full aircraft RTO (dry, 70 -> 10 m/s)
 // with the host firmware in the loop, on one core. The counter "realtime_x" is simulated seconds per CPU second
-// (per wall-clock second for BM_BcuSimWorkDryRto, which uses two threads). Plant-only and single-wheel variants
+// (per wall-clock second for BM_BcuSimWorkDryRto, which uses three threads). Plant-only and single-wheel variants
 // separate the plant's share; the minimum-distance reference and the trace text are timed on their own.
 //   build/host/tools/bench_sim_speed [--benchmark_min_time=2]
 #include <benchmark/benchmark.h>
 
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
 #include <future>
 #include <string>
 
 #include "plant/plant.hpp"
 #include "runner/lockstep_runner.hpp"
 #include "runner/run_outputs.hpp"
+#include "runner/trace_csv_writer.hpp"
 #include "scenario/scenario.hpp"
 
 #ifndef BCU_SOURCE_DIR
@@ -82,19 +88,30 @@ void BM_TraceCsvDryRto(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<int64_t>(bytes));
 }
 
-// What bcu_sim rto_dry.ini does after start-up, in process: the closed loop with its trace, the minimum-distance
-// reference beside it on a second thread, and the trace.csv text (real time: the two threads overlap).
+// What bcu_sim rto_dry.ini does after start-up, in process: the closed loop streaming its trace.csv to a file (the
+// text made and written on a second thread), the minimum-distance reference beside it on a third, the file put in
+// place (real time: the threads overlap).
 void BM_BcuSimWorkDryRto(benchmark::State& state) {
     const sim::Scenario sc = load("rto_dry.ini");
+    char dir_template[] = "/tmp/bcu_bench_sim_speed.XXXXXX";
+    const char* dir = ::mkdtemp(dir_template);
+    if (dir == nullptr) {
+        std::abort();
+    }
     double sim_s = 0.0;
     for (auto _ : state) {
         std::future<double> min_distance = std::async(std::launch::async, [&sc] { return sim::run_min_distance(sc); });
-        sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
+        sim::TraceCsvWriter trace(dir);
+        sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), trace);
         r.min_distance_m = min_distance.get();
-        const std::string csv = sim::trace_csv(r);
-        benchmark::DoNotOptimize(csv.data());
+        std::string error;
+        if (!trace.commit(error)) {
+            std::abort();
+        }
         sim_s += r.sim_time_s;
     }
+    std::remove((std::string(dir) + "/trace.csv").c_str());
+    ::rmdir(dir);
     state.counters["realtime_x"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
 }
 
