@@ -53,11 +53,11 @@ TraceCsvWriter::Chunk* TraceCsvWriter::new_chunk() {
 }
 
 void TraceCsvWriter::begin(int wheels, bool landing) {
+    if (fd_ < 0 || formatter_.joinable()) {
+        return;   // no file, or begun already
+    }
     wheels_ = wheels;
     landing_ = landing;
-    if (fd_ < 0) {
-        return;
-    }
     const std::string header = trace_header(wheels, landing);
     if (header.size() > kBlockBytes) {
         write_ok_ = false;
