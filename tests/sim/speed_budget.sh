@@ -6,9 +6,10 @@
 set -eu
 sim=$1
 src=$2
-# Budgets in instructions, all threads: whole process 84.8 M and 62.8 M without the trace at 1d34770 (140.8 M and
-# 118.6 M at 4d31db3, before the four-wheel sub-steps); about 15 % of room for other changes.
-budget_trace=100000000
+# Budgets in instructions, all threads: whole process 73.7 M and 62.2 M without the trace with the streamed trace
+# (84.6 M and 62.2 M at 22af5d9, 140.8 M and 118.6 M at 4d31db3, before the four-wheel sub-steps); about 15 % of
+# room for other changes.
+budget_trace=85000000
 budget_no_trace=75000000
 if ! command -v valgrind >/dev/null 2>&1; then
   echo "SKIPPED: valgrind not installed (apt-get install valgrind)"
