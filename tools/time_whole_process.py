@@ -7,8 +7,9 @@ Each round runs every build once, in the order given (so that a change of machin
 each with its own --out folder under a temporary one; a run is spawned with an argument vector (os.posix_spawn,
 stdout to /dev/null) and timed with time.perf_counter from the spawn to the reaped exit. Prints, per build, the
 shortest and the median wall time and the multiple of real time (the run's simulated seconds, sim_time_s of its
-summary.json, over the wall time), and the load averages (uptime) before and after. Exit 2 on a bad command
-line, 1 when a run fails.
+summary.json, over the wall time), and the load averages (uptime) before and after. A program that writes no
+summary.json (/bin/true: what a spawn and exit cost) gets its times alone. Exit 2 on a bad command line, 1 when a
+run fails.
 """
 import json
 import os
@@ -78,15 +79,19 @@ def main():
             for k, b in enumerate(builds):
                 out_dir = os.path.join(tmp, str(k))
                 walls[b].append(run_once(b, args, out_dir, devnull))
-                if b not in sim_s:
-                    with open(os.path.join(out_dir, "summary.json"), encoding="utf-8") as f:
+                summary = os.path.join(out_dir, "summary.json")
+                if b not in sim_s and os.path.exists(summary):
+                    with open(summary, encoding="utf-8") as f:
                         sim_s[b] = json.load(f)["sim_time_s"]
     after = load()
     print("%d runs each, alternated; load averages before %s, after %s" % (runs, before, after))
     for b in builds:
         best, median = min(walls[b]), statistics.median(walls[b])
-        print("%s: shortest %.2f ms (%.0fx), median %.2f ms (%.0fx), %.3f s simulated"
-              % (b, best * 1e3, sim_s[b] / best, median * 1e3, sim_s[b] / median, sim_s[b]))
+        if b in sim_s:
+            print("%s: shortest %.2f ms (%.0fx), median %.2f ms (%.0fx), %.3f s simulated"
+                  % (b, best * 1e3, sim_s[b] / best, median * 1e3, sim_s[b] / median, sim_s[b]))
+        else:   # not a bcu_sim (no summary.json): the spawn and exit alone, e.g. /bin/true
+            print("%s: shortest %.2f ms, median %.2f ms" % (b, best * 1e3, median * 1e3))
     return 0
 
 
