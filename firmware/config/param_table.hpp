@@ -102,7 +102,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("setpoint_step_up_ratio", &BcuParams::setpoint_step_up_ratio, 1.5f, 1.0f, 100.0f, "1", "grip this many times the grip at the last skid: the friction stepped up (ice patch ends), the ceiling is cleared"),
     real_param("setpoint_step_up_creep_per_s", &BcuParams::setpoint_step_up_creep_per_s, 0.05f, 0.0f, 1.0f, "1/s", "creep while re-seeking the peak after a step-up (the ice-to-dry peak is found in ~1.5 s, not ~8 s)"),
     // --- Reference-speed probe (estimation/reference_probe.hpp) ---
-    real_param("probe_first_s", &BcuParams::probe_first_s, 0.5f, 0.0f, 1.0e4f, "s", "no probe sooner than this after brake onset; the estimate asks for them (100 turns the probe off in an RTO)"),
+    real_param("probe_first_s", &BcuParams::probe_first_s, 1.5f, 0.0f, 1.0e4f, "s", "no probe sooner than this after brake onset (sooner, the first probe cuts the wheels' first approach to the peak before the grip term has dropped enough to teach anything); the estimate asks for them (100 turns the probe off in an RTO)"),
     real_param("probe_period_s", &BcuParams::probe_period_s, 15.0f, 0.1f, 1.0e4f, "s", "between probes (one symmetric wheel pair each) when the estimate has not asked for one: a backstop for a slow drift; the estimate asks for them (probe_error_budget)"),
     real_param("probe_period_min_s", &BcuParams::probe_period_min_s, 1.0f, 0.1f, 1.0e4f, "s", "shortest time between probes the speed estimate asks for"),
     real_param("probe_error_budget", &BcuParams::probe_error_budget, 0.03f, 0.001f, 0.5f, "1", "the estimate asks for a probe when its likely error exceeds this share of the speed (the slip error it makes)"),
@@ -110,7 +110,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("probe_max_s", &BcuParams::probe_max_s, 0.12f, 0.0f, 1.0f, "s", "longest release of a probed pair"),
     real_param("probe_min_speed_mps", &BcuParams::probe_min_speed_mps, 20.0f, 0.0f, 150.0f, "m/s", "no probe (and no chain-test pulse) below this speed"),
     real_param("probe_resume_share", &BcuParams::probe_resume_share, 0.95f, 0.0f, 1.0f, "1", "a probed wheel resumes at this share of the torque it had: the probe then costs little braking"),
-    real_param("probe_resume_target_share", &BcuParams::probe_resume_target_share, 0.85f, 0.1f, 1.0f, "1", "after a probe the slip setpoint re-approaches this share of its target (from the peak it would overshoot into a skid)"),
+    real_param("probe_resume_target_share", &BcuParams::probe_resume_target_share, 0.8f, 0.1f, 1.0f, "1", "after a probe the slip setpoint re-approaches this share of its target (from the peak the re-application overshoots into a skid and an NDI cycle, which costs more than the creep back)"),
     real_param("probe_settle_s", &BcuParams::probe_settle_s, 1.0f, 0.0f, 10.0f, "s", "a skid this soon after a probe ends is not a friction-peak signal"),
     // --- Law selection and the incumbent baseline (control/BASELINE.md: the published scheme, how each was chosen) ---
     count_param("law_select", &BcuParams::law_select, 0.0f, 0.0f, 1.0f, "antiskid law: 0 the paper's slip law (flight set), 1 the incumbent PBM baseline (bcu_tune law=, scenario [bcu] law)"),

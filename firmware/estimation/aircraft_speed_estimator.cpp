@@ -35,6 +35,7 @@ void AircraftSpeedEstimator::reset() {
     scale_var_ = (a_.scale_prior_sigma * a_.scale_prior_sigma);
     discard_window();
     level_set_ = false;
+    anchor_requested_ = false;
 }
 
 void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_mps) {
@@ -105,6 +106,7 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         const Real v_free = clamp(free_wheel_speed_mps, 0.0f, kSpeedMax_mps) * (1.0f + a_.free_wheel_slip);
         anchor_error_mps = v_next - v_free;
         anchored = true;
+        anchor_requested_ = false;
         v_next -= a_.free_wheel_gain * anchor_error_mps;
     }
     track_anchor_episode(anchored, anchor_error_mps, v_next - predicted_mps);
@@ -168,7 +170,7 @@ bool AircraftSpeedEstimator::anchor_wanted(const Real error_budget_mps) const {
     // Standard deviation of the speed error the scale uncertainty has built up since the last anchor, against the
     // budget (squared: no square root in the tick).
     const Real d = anchor_drop_mps_;
-    return (scale_var_ * d * d) > (error_budget_mps * error_budget_mps);
+    return anchor_requested_ || ((scale_var_ * d * d) > (error_budget_mps * error_budget_mps));
 }
 
 Real slip_estimate(const Real wheel_speed_mps, const Real v_hat_mps, const Real speed_min_mps) {

@@ -71,6 +71,10 @@ public:
     // The grip sum of the window since the last anchor is not to be judged: a wheel left or joined it (a fault
     // found after its latency, with its corrupt grip already integrated). The window restarts, nothing learnt.
     void discard_window();
+    // The trusted wheels changed: a fault found after its latency may already have moved v_hat (a noisy speed
+    // reading lifts it through the fastest-wheel bound, a corrupt grip moment drags it), and nothing in the
+    // scale's spread says so. An anchor is wanted until a free-rolling wheel has given one.
+    void request_anchor() { anchor_requested_ = true; }
 
 private:
     Real window_decel_mps2() const;
@@ -88,7 +92,8 @@ private:
     Real grip_scale_{1.0f};
     Real anchor_drop_mps_{0.0f};   // grip-term speed drop predicted since the last anchor
     Real scale_var_{0.0f};         // variance of grip_scale_ (set by reset())
-    bool level_set_{false};        // the first anchor of this stop has set the level
+    bool level_set_{false};
+    bool anchor_requested_{false}; // request_anchor() since the last free-rolling anchor        // the first anchor of this stop has set the level
     bool episode_{false};          // an anchor episode is running (anchored on consecutive ticks)
     Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began (read while episode_)
     Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far (read while episode_)

@@ -198,9 +198,11 @@ INSTANTIATE_TEST_SUITE_P(
                       AircraftCase{"valve_slow.ini", 0.9, true, false},
                       AircraftCase{"transducer_low.ini", 0.1, true, false},
                       AircraftCase{"transducer_high.ini", 0.1, true, false},
-                      AircraftCase{"transducer_stuck.ini", 0.6, true, false},
+                      AircraftCase{"transducer_stuck.ini", 0.7, true, false},   // found when the command moves (FAULTS.md)
                       AircraftCase{"tick_overrun.ini", 0.1, true, true, kLockBound_s, kAlertBound_s, 2.0},
-                      // Not detected (tolerated by design); lock 0.049 s (0.994 s before main's estimator change).
+                      // Tolerated by design (a 0.6 gain needs no alert, so none is required here);
+                      // the brake-gain monitor finds it after 1.55 s. Lock 0.049 s (0.994 s before main's
+                      // estimator change).
                       AircraftCase{"brake_gain.ini", 0.0, false, false}),
     [](const ::testing::TestParamInfo<AircraftCase>& i) {
         std::string n = i.param.file;
