@@ -59,6 +59,26 @@ TEST(AircraftSpeedEstimator, NeverBelowTheFastestWheel) {
     EXPECT_FLOAT_EQ(e.speed_mps(), 49.9f);
 }
 
+TEST(AircraftSpeedEstimator, ARequestedAnchorIsWantedUntilAFreeRollingWheelGivesOne) {
+    bcu::AircraftSpeedEstimator e;
+    e.configure(kDt, kR, 0.07f, 1.0f);
+    e.update_free_rolling(60.0f);
+    e.start_braking();
+    e.update_braking(4.0f * 30000.0f, 64500.0f, 0.0f, -1.0f);
+    const float budget_mps = 100.0f;   // far above what the scale spread can build up in one tick
+    EXPECT_FALSE(e.anchor_wanted(budget_mps));
+    e.request_anchor();   // the trusted wheels changed
+    for (int k = 0; k < 50; ++k) {
+        e.update_braking(4.0f * 30000.0f, 64500.0f, 0.0f, -1.0f);   // fastest-wheel bound inactive, no free wheel
+        EXPECT_TRUE(e.anchor_wanted(budget_mps)) << k;
+    }
+    e.update_braking(4.0f * 30000.0f, 64500.0f, 0.0f, e.speed_mps());   // a free-rolling wheel anchors
+    EXPECT_FALSE(e.anchor_wanted(budget_mps));
+    e.request_anchor();
+    e.reset();
+    EXPECT_FALSE(e.anchor_wanted(budget_mps)) << "a new stop starts with no request";
+}
+
 TEST(GripMomentum, MomentumBalanceOfEquation2) {
     bcu::GripMomentum g;
     g.configure(40.0f, kDt, 120000.0f, 0.05f);
