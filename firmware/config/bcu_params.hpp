@@ -133,6 +133,8 @@ struct BcuParams {
     Real brake_gain_min_deficit_mps;
     Real brake_gain_firm_cmd_Nm;
     Real brake_gain_pair_match;
+    Real brake_gain_held_min_ratio;
+    Real brake_gain_cap_share;
     Real brake_gain_tau_s;
     Real brake_gain_steady_rate_Nm_s;
     uint32_t brake_gain_low_ticks;

@@ -46,7 +46,10 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const uint8_t partner = static_cast<uint8_t>(i ^ 1U);
         // Where the yaw limit holds the side, the commands are held alike and the weak brake shows in the deficit.
-        const bool held = bit_set(in.yaw_held_mask, i) && (cmd_Nm[partner] >= p.brake_gain_firm_cmd_Nm) &&
+        // ... and only where the wheel already asks more than its partner: two brakes held at about equal commands
+        // near a flat friction peak (a split runway) differ in slip for no fault of either.
+        const bool asks_more = cmd_Nm[i] >= (p.brake_gain_held_min_ratio * cmd_Nm[partner]);
+        const bool held = bit_set(in.yaw_held_mask, i) && asks_more && (cmd_Nm[partner] >= p.brake_gain_firm_cmd_Nm) &&
                           other_side_straight(i, p);
         const Real floor_mps = p.brake_gain_min_deficit_mps;
         // A command capped for another wheel's sake (a metered mirror, the alternate limit) is not at the friction

@@ -27,7 +27,7 @@ struct BrakeGainInputs {
     const Real (&deficit_mps)[kMaxWheels];   // v_ref - r omega of each wheel
     const bool (&steady)[kMaxWheels];        // under the PI law, not probed or released
     uint8_t yaw_held_mask;                   // wheels whose demand the yaw limit capped (last tick)
-    uint8_t capped_mask;                     // wheels whose demand anything capped (mirror, yaw, alternate)
+    uint8_t capped_mask;                     // wheels whose command reached a cap (mirror, yaw, alternate)
 };
 
 class BrakeGainMonitor {

@@ -200,7 +200,13 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
         // Only a healthy chain is judged: a transducer or valve fault changes the command for its own reasons.
         steady[i] = (i < wheels_) && wheel[i].steady && (wheel_faults(i) == 0U);
     }
-    gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, yaw_held_mask_, capped_mask_}, wheels_, p);
+    // A cap binds where the wheel's command reached it: the slip controller no longer sets that command.
+    uint8_t binding = 0U;
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        const bool at_cap = bit_set(capped_mask_, i) && (cmd_Nm[i] >= (p.brake_gain_cap_share * capped_demand_Nm_[i]));
+        binding = at_cap ? static_cast<uint8_t>(binding | (1U << i)) : binding;
+    }
+    gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, yaw_held_mask_, binding}, wheels_, p);
     yaw_held_mask_ = 0U;
     capped_mask_ = 0U;
     release_active_ = false;
@@ -215,6 +221,7 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     limit_yaw(wheel, v_ref, plan, p);
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         capped_mask_ = (plan[i].demand_Nm < demand_Nm_[i]) ? static_cast<uint8_t>(capped_mask_ | (1U << i)) : capped_mask_;
+        capped_demand_Nm_[i] = plan[i].demand_Nm;
     }
     chain_test_.update(braking_, v_ref, p);
     return v_ref;

@@ -104,6 +104,7 @@ private:
     bool release_active_{false};
     uint8_t yaw_held_mask_{0U};       // wheels whose demand the yaw limit capped (last tick)
     uint8_t capped_mask_{0U};         // wheels whose demand anything capped below the crew's (last tick)
+    Real capped_demand_Nm_[kMaxWheels]{};   // each wheel's demand after the caps (last tick)
     bool autobrake_limited_{false};   // a wheel under antiskid held below its autobrake demand (last tick)
     uint32_t limited_ticks_{0U};
     DecelMonitor decel_{};

@@ -26,8 +26,10 @@ void tick(BrakeGainMonitor& m, const Pair& s, bool steady = true) {
     const float cmd[kMaxWheels] = {s.cmd0_Nm, s.cmd_Nm, s.cmd_Nm, s.cmd_Nm};
     const float deficit[kMaxWheels] = {s.deficit0_mps, s.deficit_mps, s.deficit_mps, s.deficit_mps};
     const bool st[kMaxWheels] = {steady, steady, steady, steady};
+    // The yaw limit holds the left side's demands; wheel 0's command reached the cap, its partner's did not.
     const uint8_t held = s.held ? static_cast<uint8_t>(0x03U) : static_cast<uint8_t>(0U);
-    m.update(BrakeGainInputs{cmd, deficit, st, held, held}, 4U, P);
+    const uint8_t at_cap = s.held ? static_cast<uint8_t>(0x01U) : static_cast<uint8_t>(0U);
+    m.update(BrakeGainInputs{cmd, deficit, st, held, at_cap}, 4U, P);
 }
 
 // Ticks until the finding latched, or -1 within `ticks`.
@@ -49,10 +51,13 @@ TEST(BrakeGainMonitor, TwiceThePartnersCommandAtTheSameDeficitIsALowGain) {
 }
 
 TEST(BrakeGainMonitor, HeldByTheYawLimitTheWeakBrakeShowsAsHalfTheDeficitAtTheSameCommand) {
-    // The yaw limit holds both left commands alike: only the deficit tells the half-gain brake.
-    EXPECT_GE(latch_tick(Pair{25.0e3f, 25.0e3f, 1.5f, 3.0f, true}), static_cast<int>(P.brake_gain_low_ticks));
+    // The yaw limit holds wheel 0 at 1.28 x its partner's command, under the command ratio: only the deficit
+    // tells the half-gain brake.
+    EXPECT_GE(latch_tick(Pair{32.0e3f, 25.0e3f, 1.5f, 3.0f, true}), static_cast<int>(P.brake_gain_low_ticks));
     // The same deficits without the hold are the friction curve's business, not the brake's: not judged on them.
-    EXPECT_EQ(latch_tick(Pair{25.0e3f, 25.0e3f, 1.5f, 3.0f, false}), -1);
+    EXPECT_EQ(latch_tick(Pair{32.0e3f, 25.0e3f, 1.5f, 3.0f, false}), -1);
+    // Nor with about equal commands at the hold (a split runway's flat peak).
+    EXPECT_EQ(latch_tick(Pair{25.0e3f, 25.0e3f, 1.5f, 3.0f, true}), -1);
 }
 
 TEST(BrakeGainMonitor, APartnerHeldBelowItsPeakIsNoReference) {
@@ -69,6 +74,20 @@ TEST(BrakeGainMonitor, APartnerHeldBelowItsPeakIsNoReference) {
     EXPECT_EQ(m.low_mask(), 0U);
 }
 
+TEST(BrakeGainMonitor, TwoWheelsAtOneCapAreNotJudgedOnTheirDeficits) {
+    // A split runway: the yaw limit holds both left wheels at one command near a flat peak, where their slips
+    // differ for no fault of either brake.
+    BrakeGainMonitor m;
+    m.reset();
+    const float cmd[kMaxWheels] = {10.0e3f, 10.0e3f, 4.0e3f, 4.0e3f};
+    const float deficit[kMaxWheels] = {4.0f, 6.4f, 1.5f, 1.5f};
+    const bool st[kMaxWheels] = {true, true, true, true};
+    for (int k = 0; k < 2000; ++k) {
+        m.update(BrakeGainInputs{cmd, deficit, st, 0x03U, 0x03U}, 4U, P);
+    }
+    EXPECT_EQ(m.low_mask(), 0U);
+}
+
 TEST(BrakeGainMonitor, EqualBrakesAreNeverFoundWhateverTheDeficitNoise) {
     // Wheel 0's deficit jumps between half and one and a half times its partner's every tick (tooth-edge noise):
     // the deficits are filtered before their ratio, so the noise does not bias it over the threshold.
@@ -76,7 +95,7 @@ TEST(BrakeGainMonitor, EqualBrakesAreNeverFoundWhateverTheDeficitNoise) {
     m.reset();
     for (int k = 0; k < 5000; ++k) {
         const float d0 = ((k % 2) == 0) ? 1.0f : 3.0f;
-        tick(m, Pair{25.0e3f, 25.0e3f, d0, 2.0f, true});
+        tick(m, Pair{30.0e3f, 25.0e3f, d0, 2.0f, true});
     }
     EXPECT_EQ(m.low_mask(), 0U);
 }
@@ -84,7 +103,7 @@ TEST(BrakeGainMonitor, EqualBrakesAreNeverFoundWhateverTheDeficitNoise) {
 TEST(BrakeGainMonitor, SmallCommandsAreNotJudgedOnDeficits) {
     // Grip moments of a few kNm are ice, where the curve is flat past the peak and deficits do not follow grip.
     const float cmd = 0.5f * P.brake_gain_firm_cmd_Nm;
-    EXPECT_EQ(latch_tick(Pair{cmd, cmd, 1.0f, 3.0f, true}), -1);
+    EXPECT_EQ(latch_tick(Pair{1.3f * cmd, cmd, 1.0f, 3.0f, true}), -1);
 }
 
 TEST(BrakeGainMonitor, JudgedTicksCountAcrossUnsettledOnes) {
