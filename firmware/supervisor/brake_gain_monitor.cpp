@@ -56,8 +56,10 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
         // peak: it says nothing of the brake against its partner's. The yaw limit holds both wheels of a side.
         const uint8_t other_cap = static_cast<uint8_t>(in.capped_mask & static_cast<uint8_t>(~in.yaw_held_mask));
         const bool uncapped = !bit_set(other_cap, i) && !bit_set(other_cap, partner);
-        const bool judged = settled[i] && settled[partner] && uncapped && (cmd_Nm[partner] >= p.brake_gain_min_cmd_Nm) &&
-                            (!held || (deficit_mps_[partner] >= floor_mps));
+        // A held wheel's command follows its cap (the allowance less its partner's command), not a controller
+        // finding its level: it need not be settled, its filtered deficit is what is judged.
+        const bool judged = (settled[i] || (held && in.steady[i])) && settled[partner] && uncapped &&
+                            (cmd_Nm[partner] >= p.brake_gain_min_cmd_Nm) && (!held || (deficit_mps_[partner] >= floor_mps));
         if (!judged) {
             // On firm grip the count holds across unsettled ticks (on snow the PI/NDI cycles rarely leave both
             // wheels settled for a whole run of ticks); on ice the finding needs an unbroken run of judged ticks.

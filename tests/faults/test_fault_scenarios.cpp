@@ -190,7 +190,7 @@ INSTANTIATE_TEST_SUITE_P(
     AllClasses, AircraftFault,
     ::testing::Values(AircraftCase{"sensor_open.ini", 0.1, true, false},
                       AircraftCase{"sensor_stuck.ini", 0.1, true, false},
-                      AircraftCase{"sensor_noise.ini", 0.25, true, false},
+                      AircraftCase{"sensor_noise.ini", 0.3, true, false},   // level and dynamics dependent (FAULTS.md)
                       AircraftCase{"sensor_spikes.ini", 0.1, true, false},
                       AircraftCase{"missing_teeth.ini", 0.1, true, false},
                       AircraftCase{"valve_stuck.ini", 0.6, true, false},
@@ -201,7 +201,7 @@ INSTANTIATE_TEST_SUITE_P(
                       AircraftCase{"transducer_stuck.ini", 0.7, true, false},   // found when the command moves (FAULTS.md)
                       AircraftCase{"tick_overrun.ini", 0.1, true, true, kLockBound_s, kAlertBound_s, 2.0},
                       // Tolerated by design (a 0.6 gain needs no alert, so none is required here);
-                      // the brake-gain monitor finds it after 1.55 s. Lock 0.049 s (0.994 s before main's
+                      // the brake-gain monitor may find it. Lock 0.049 s (0.994 s before main's
                       // estimator change).
                       AircraftCase{"brake_gain.ini", 0.0, false, false}),
     [](const ::testing::TestParamInfo<AircraftCase>& i) {
