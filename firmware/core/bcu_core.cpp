@@ -142,10 +142,7 @@ void BcuCore::estimate_speed(const bool brake_request, const Real sum_psi_Nm, co
     }
     const uint8_t trusted = trusted_wheels();
     if (trusted != trusted_mask_) {
-        speed_.discard_window();
-        if (braking_) {
-            speed_.request_anchor();
-        }
+        speed_.trusted_wheels_changed();
     }
     trusted_mask_ = trusted;
     if (braking_) {

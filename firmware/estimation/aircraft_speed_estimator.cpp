@@ -78,6 +78,7 @@ void AircraftSpeedEstimator::start_braking() {
     kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
     discard_window();
     level_set_ = false;
+    anchor_requested_ = false;   // a change before braking: the stop's first probe anchors anyway
 }
 
 void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real mass_kg,
@@ -164,6 +165,11 @@ void AircraftSpeedEstimator::learn_scale(const Real drop_mps, const Real correct
 void AircraftSpeedEstimator::discard_window() {
     anchor_drop_mps_ = 0.0f;
     episode_ = false;
+}
+
+void AircraftSpeedEstimator::trusted_wheels_changed() {
+    discard_window();
+    anchor_requested_ = true;
 }
 
 bool AircraftSpeedEstimator::anchor_wanted(const Real error_budget_mps) const {

@@ -68,13 +68,12 @@ public:
     // The speed error that the grip-scale uncertainty may have built up since the last anchor exceeds
     // error_budget_mps: a reference probe is worth its cost now.
     bool anchor_wanted(Real error_budget_mps) const;
-    // The grip sum of the window since the last anchor is not to be judged: a wheel left or joined it (a fault
-    // found after its latency, with its corrupt grip already integrated). The window restarts, nothing learnt.
-    void discard_window();
-    // The trusted wheels changed: a fault found after its latency may already have moved v_hat (a noisy speed
-    // reading lifts it through the fastest-wheel bound, a corrupt grip moment drags it), and nothing in the
-    // scale's spread says so. An anchor is wanted until a free-rolling wheel has given one.
-    void request_anchor() { anchor_requested_ = true; }
+    // A wheel left or joined the trusted set: a fault found after its latency, with its corrupt grip already
+    // integrated, so the grip sum of the window since the last anchor is not to be judged (the window restarts,
+    // nothing learnt). The fault may also have moved v_hat already (a noisy speed reading lifts it through the
+    // fastest-wheel bound, a corrupt grip moment drags it), and nothing in the scale's spread says so: an anchor
+    // is wanted until a free-rolling wheel has given one.
+    void trusted_wheels_changed();
 
 private:
     Real window_decel_mps2() const;
@@ -92,12 +91,14 @@ private:
     Real grip_scale_{1.0f};
     Real anchor_drop_mps_{0.0f};   // grip-term speed drop predicted since the last anchor
     Real scale_var_{0.0f};         // variance of grip_scale_ (set by reset())
-    bool level_set_{false};
-    bool anchor_requested_{false}; // request_anchor() since the last free-rolling anchor        // the first anchor of this stop has set the level
+    bool level_set_{false};        // the first anchor of this stop has set the level
+    bool anchor_requested_{false}; // trusted_wheels_changed() since the last free-rolling anchor of this stop
     bool episode_{false};          // an anchor episode is running (anchored on consecutive ticks)
     Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began (read while episode_)
     Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far (read while episode_)
     void learn_scale(Real drop_mps, Real correction_mps);
+    // The window since the last anchor restarts (a new stop, or the trusted wheels changed).
+    void discard_window();
     // After the anchors of a tick: corr_mps is what they moved v_hat by.
     void track_anchor_episode(bool anchored, Real anchor_error_mps, Real corr_mps);
 };

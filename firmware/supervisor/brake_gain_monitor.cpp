@@ -45,12 +45,13 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
     }
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const uint8_t partner = static_cast<uint8_t>(i ^ 1U);
-        // Where the yaw limit holds the side, the commands are held alike and the weak brake shows in the deficit.
-        // ... and only where the wheel already asks more than its partner: two brakes held at about equal commands
-        // near a flat friction peak (a split runway) differ in slip for no fault of either.
+        // Where the yaw limit holds the side, it holds the weak wheel's command near its partner's and the weak
+        // brake shows in the deficit instead; but only where the wheel already asks more than its partner (two
+        // brakes held at about equal commands near a flat friction peak, a split runway, differ in slip for no
+        // fault of either), on firm grip, and with the aircraft running straight.
         const bool asks_more = cmd_Nm[i] >= (p.brake_gain_held_min_ratio * cmd_Nm[partner]);
-        const bool held = bit_set(in.yaw_held_mask, i) && asks_more && (cmd_Nm[partner] >= p.brake_gain_firm_cmd_Nm) &&
-                          other_side_straight(i, p);
+        const bool by_deficit = bit_set(in.yaw_held_mask, i) && asks_more &&
+                                (cmd_Nm[partner] >= p.brake_gain_firm_cmd_Nm) && other_side_straight(i, p);
         const Real floor_mps = p.brake_gain_min_deficit_mps;
         // A command capped for another wheel's sake (a metered mirror, the alternate limit) is not at the friction
         // peak: it says nothing of the brake against its partner's. The yaw limit holds both wheels of a side.
@@ -58,15 +59,16 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
         const bool uncapped = !bit_set(other_cap, i) && !bit_set(other_cap, partner);
         // A held wheel's command follows its cap (the allowance less its partner's command), not a controller
         // finding its level: it need not be settled, its filtered deficit is what is judged.
-        const bool judged = (settled[i] || (held && in.steady[i])) && settled[partner] && uncapped &&
-                            (cmd_Nm[partner] >= p.brake_gain_min_cmd_Nm) && (!held || (deficit_mps_[partner] >= floor_mps));
+        const bool judged = (settled[i] || (by_deficit && in.steady[i])) && settled[partner] && uncapped &&
+                            (cmd_Nm[partner] >= p.brake_gain_min_cmd_Nm) &&
+                            (!by_deficit || (deficit_mps_[partner] >= floor_mps));
         if (!judged) {
             // On firm grip the count holds across unsettled ticks (on snow the PI/NDI cycles rarely leave both
             // wheels settled for a whole run of ticks); on ice the finding needs an unbroken run of judged ticks.
             high_ticks_[i] = (cmd_Nm[partner] >= p.brake_gain_firm_cmd_Nm) ? high_ticks_[i] : static_cast<uint8_t>(0U);
             continue;
         }
-        const Real deficit_ratio = held ? (deficit_mps_[partner] / max_of(deficit_mps_[i], floor_mps)) : 1.0f;
+        const Real deficit_ratio = by_deficit ? (deficit_mps_[partner] / max_of(deficit_mps_[i], floor_mps)) : 1.0f;
         const Real ratio = clamp((cmd_Nm[i] / cmd_Nm[partner]) * deficit_ratio, 0.0f, 10.0f);
         ratio_[i] += gain * (ratio - ratio_[i]);
         high_ticks_[i] = count_run(ratio_[i] > p.brake_gain_low_ratio, high_ticks_[i], kTickRunMax);

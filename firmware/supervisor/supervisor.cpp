@@ -16,6 +16,8 @@ uint32_t min_u32(const uint32_t a, const uint32_t b) { return (a < b) ? a : b; }
 bool brakes_allowed(const BrakeMode m) {
     return (m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed) || (m == BrakeMode::kDegraded);
 }
+// The "cap" of a wheel whose demand nothing capped: above any command the torque limit allows.
+constexpr Real kNoCapTorqueFactor = 2.0f;
 }  // namespace
 
 void Supervisor::configure(const BcuParams& p, const bool params_ok, const Real torque_max_Nm,
@@ -39,11 +41,13 @@ void Supervisor::configure(const BcuParams& p, const bool params_ok, const Real 
         monitor_[i].configure(p);
         protect_[i].reset();
         demand_Nm_[i] = 0.0f;
+        cap_Nm_[i] = kNoCapTorqueFactor * torque_max_Nm_;
         omega_valid_[i] = 0.0f;
         pressure_Pa_[i] = 0.0f;
     }
     decel_.configure(p);
     fastest_valid_mps_ = 0.0f;
+    yaw_held_mask_ = 0U;
     braking_ = false;
     unit_faults_ = 0U;
     status_faults_ = 0U;
@@ -194,21 +198,17 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     Real cmd_Nm[kMaxWheels]{};
     Real deficit_mps[kMaxWheels]{};
     bool steady[kMaxWheels]{};
+    uint8_t at_cap = 0U;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         cmd_Nm[i] = wheel[i].torque_cmd_Nm;
-        deficit_mps[i] = clamp(v_ref - (wheel[i].omega_rad_s * p.rolling_radius_m), 0.0f, v_ref);
+        deficit_mps[i] = clamp(v_ref - (wheel[i].omega_rad_s * r), 0.0f, v_ref);
         // Only a healthy chain is judged: a transducer or valve fault changes the command for its own reasons.
         steady[i] = (i < wheels_) && wheel[i].steady && (wheel_faults(i) == 0U);
+        // A cap binds where the wheel's command reached it: the slip controller no longer sets that command.
+        at_cap = (cmd_Nm[i] >= (p.brake_gain_cap_share * cap_Nm_[i])) ? static_cast<uint8_t>(at_cap | (1U << i))
+                                                                       : at_cap;
     }
-    // A cap binds where the wheel's command reached it: the slip controller no longer sets that command.
-    uint8_t binding = 0U;
-    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        const bool at_cap = bit_set(capped_mask_, i) && (cmd_Nm[i] >= (p.brake_gain_cap_share * capped_demand_Nm_[i]));
-        binding = at_cap ? static_cast<uint8_t>(binding | (1U << i)) : binding;
-    }
-    gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, yaw_held_mask_, binding}, wheels_, p);
-    yaw_held_mask_ = 0U;
-    capped_mask_ = 0U;
+    gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, yaw_held_mask_, at_cap}, wheels_, p);
     release_active_ = false;
     bool limited = false;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
@@ -220,8 +220,7 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     autobrake_limited_ = limited_ticks_ >= p.autobrake_limited_ticks;
     limit_yaw(wheel, v_ref, plan, p);
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        capped_mask_ = (plan[i].demand_Nm < demand_Nm_[i]) ? static_cast<uint8_t>(capped_mask_ | (1U << i)) : capped_mask_;
-        capped_demand_Nm_[i] = plan[i].demand_Nm;
+        cap_Nm_[i] = (plan[i].demand_Nm < demand_Nm_[i]) ? plan[i].demand_Nm : (kNoCapTorqueFactor * torque_max_Nm_);
     }
     chain_test_.update(braking_, v_ref, p);
     return v_ref;
@@ -249,6 +248,7 @@ void Supervisor::limit_yaw(const WheelState wheel[kMaxWheels], const Real v_ref_
                            const BcuParams& p) {
     // Split friction: hold the side torque difference to what the pilot can hold (yaw_limit.hpp). Wheels under
     // antiskid or open loop only; a metered wheel is already held with its mirror.
+    yaw_held_mask_ = 0U;
     Real cmd[kMaxWheels]{};
     Real demand[kMaxWheels]{};
     bool eligible = (modes_.mode() == BrakeMode::kGround) || (modes_.mode() == BrakeMode::kLowSpeed);

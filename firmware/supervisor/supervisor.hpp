@@ -103,8 +103,7 @@ private:
     uint32_t overruns_total_{0U};
     bool release_active_{false};
     uint8_t yaw_held_mask_{0U};       // wheels whose demand the yaw limit capped (last tick)
-    uint8_t capped_mask_{0U};         // wheels whose demand anything capped below the crew's (last tick)
-    Real capped_demand_Nm_[kMaxWheels]{};   // each wheel's demand after the caps (last tick)
+    Real cap_Nm_[kMaxWheels]{};       // each wheel's demand where something capped it below the crew's (last tick)
     bool autobrake_limited_{false};   // a wheel under antiskid held below its autobrake demand (last tick)
     uint32_t limited_ticks_{0U};
     DecelMonitor decel_{};

@@ -67,15 +67,20 @@ TEST(AircraftSpeedEstimator, ARequestedAnchorIsWantedUntilAFreeRollingWheelGives
     e.update_braking(4.0f * 30000.0f, 64500.0f, 0.0f, -1.0f);
     const float budget_mps = 100.0f;   // far above what the scale spread can build up in one tick
     EXPECT_FALSE(e.anchor_wanted(budget_mps));
-    e.request_anchor();   // the trusted wheels changed
+    e.trusted_wheels_changed();
     for (int k = 0; k < 50; ++k) {
         e.update_braking(4.0f * 30000.0f, 64500.0f, 0.0f, -1.0f);   // fastest-wheel bound inactive, no free wheel
         EXPECT_TRUE(e.anchor_wanted(budget_mps)) << k;
     }
     e.update_braking(4.0f * 30000.0f, 64500.0f, 0.0f, e.speed_mps());   // a free-rolling wheel anchors
     EXPECT_FALSE(e.anchor_wanted(budget_mps));
-    e.request_anchor();
+    e.trusted_wheels_changed();
     e.reset();
+    EXPECT_FALSE(e.anchor_wanted(budget_mps)) << "a power-up starts with no request";
+    e.update_free_rolling(60.0f);
+    e.trusted_wheels_changed();   // before braking: the stop's first probe anchors anyway
+    e.start_braking();
+    e.update_braking(4.0f * 30000.0f, 64500.0f, 0.0f, -1.0f);
     EXPECT_FALSE(e.anchor_wanted(budget_mps)) << "a new stop starts with no request";
 }
 

@@ -60,32 +60,33 @@ TEST(BrakeGainMonitor, HeldByTheYawLimitTheWeakBrakeShowsAsHalfTheDeficitAtTheSa
     EXPECT_EQ(latch_tick(Pair{25.0e3f, 25.0e3f, 1.5f, 3.0f, true}), -1);
 }
 
+// Findings after 2000 steady ticks of four wheels at fixed commands and deficits.
+uint8_t low_mask_after(const float (&cmd)[kMaxWheels], const float (&deficit)[kMaxWheels], uint8_t yaw_held,
+                       uint8_t at_cap) {
+    BrakeGainMonitor m;
+    m.reset();
+    const bool st[kMaxWheels] = {true, true, true, true};
+    for (int k = 0; k < 2000; ++k) {
+        m.update(BrakeGainInputs{cmd, deficit, st, yaw_held, at_cap}, 4U, P);
+    }
+    return m.low_mask();
+}
+
 TEST(BrakeGainMonitor, APartnerHeldBelowItsPeakIsNoReference) {
     // Wheel 1 held at a mirror's command (a metered wheel across): wheel 0, at its peak, needs more than wheel 1
     // gets, which says nothing about wheel 0's brake.
-    BrakeGainMonitor m;
-    m.reset();
     const float cmd[kMaxWheels] = {40.0e3f, 20.0e3f, 40.0e3f, 40.0e3f};
     const float deficit[kMaxWheels] = {3.0f, 3.0f, 3.0f, 3.0f};
-    const bool st[kMaxWheels] = {true, true, true, true};
-    for (int k = 0; k < 2000; ++k) {
-        m.update(BrakeGainInputs{cmd, deficit, st, 0U, 0x02U}, 4U, P);
-    }
-    EXPECT_EQ(m.low_mask(), 0U);
+    EXPECT_EQ(low_mask_after(cmd, deficit, 0U, 0x02U), 0U);
+    EXPECT_EQ(low_mask_after(cmd, deficit, 0U, 0U), 0x01U) << "uncapped, the same commands are a finding";
 }
 
 TEST(BrakeGainMonitor, TwoWheelsAtOneCapAreNotJudgedOnTheirDeficits) {
     // A split runway: the yaw limit holds both left wheels at one command near a flat peak, where their slips
     // differ for no fault of either brake.
-    BrakeGainMonitor m;
-    m.reset();
     const float cmd[kMaxWheels] = {10.0e3f, 10.0e3f, 4.0e3f, 4.0e3f};
     const float deficit[kMaxWheels] = {4.0f, 6.4f, 1.5f, 1.5f};
-    const bool st[kMaxWheels] = {true, true, true, true};
-    for (int k = 0; k < 2000; ++k) {
-        m.update(BrakeGainInputs{cmd, deficit, st, 0x03U, 0x03U}, 4U, P);
-    }
-    EXPECT_EQ(m.low_mask(), 0U);
+    EXPECT_EQ(low_mask_after(cmd, deficit, 0x03U, 0x03U), 0U);
 }
 
 TEST(BrakeGainMonitor, EqualBrakesAreNeverFoundWhateverTheDeficitNoise) {
