@@ -37,6 +37,7 @@ struct BcuParams {
     Real grip_trust_tau_s;
     Real free_grip_share;
     Real free_grip_floor_Nm;
+    Real free_spinup_max_mps2;
     Real grip_peak_tau_s;
     // --- Aircraft speed and slip estimation, eqs. 43-46 ---
     Real kd_window_s;

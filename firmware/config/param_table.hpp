@@ -56,6 +56,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("grip_trust_tau_s", &BcuParams::grip_trust_tau_s, 0.05f, 0.007f, 1.0f, "s", "filter of the trusted grip moment: a few tooth-quantisation periods of J dw/dt"),
     real_param("free_grip_share", &BcuParams::free_grip_share, 0.08f, 0.01f, 0.5f, "1", "a wheel rolls unbraked when grip and brake torque are below this share of its recent peak grip"),
     real_param("free_grip_floor_Nm", &BcuParams::free_grip_floor_Nm, 1000.0f, 0.0f, 1.0e5f, "Nm", "floor of the grip a wheel must have shown before its unbraked-rolling test means anything (an ice peak is ~2.5 kNm)"),
+    real_param("free_spinup_max_mps2", &BcuParams::free_spinup_max_mps2, 20.0f, 0.5f, 100.0f, "m/s^2", "a tread accelerating faster is still spinning up from a skid (an unbraked rolling wheel decelerates with the aircraft; sliding on ice at 45 t spins up at ~34)"),
     real_param("grip_peak_tau_s", &BcuParams::grip_peak_tau_s, 1.0f, 0.05f, 100.0f, "s", "decay of the recent peak grip (the friction level changes along the runway)"),
     // --- Aircraft speed and slip estimation, eqs. 43-46 ---
     real_param("kd_window_s", &BcuParams::kd_window_s, 0.2f, 0.01f, 1.0f, "s", "eq. 46 deceleration window (paper: e.g. 10 Ts); the estimator caps it at its buffer"),
@@ -108,7 +109,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("probe_error_budget", &BcuParams::probe_error_budget, 0.03f, 0.001f, 0.5f, "1", "the estimate asks for a probe when its likely error exceeds this share of the speed (the slip error it makes)"),
     real_param("probe_error_budget_max_mps", &BcuParams::probe_error_budget_max_mps, 1.5f, 0.05f, 50.0f, "m/s", "cap of that budget at high speed"),
     real_param("probe_max_s", &BcuParams::probe_max_s, 0.12f, 0.0f, 1.0f, "s", "longest release of a probed pair"),
-    real_param("probe_min_speed_mps", &BcuParams::probe_min_speed_mps, 20.0f, 0.0f, 150.0f, "m/s", "no probe (and no chain-test pulse) below this speed"),
+    real_param("probe_min_speed_mps", &BcuParams::probe_min_speed_mps, 25.0f, 0.0f, 150.0f, "m/s", "no probe (and no chain-test pulse) below this speed"),
     real_param("probe_resume_share", &BcuParams::probe_resume_share, 0.95f, 0.0f, 1.0f, "1", "a probed wheel resumes at this share of the torque it had: the probe then costs little braking"),
     real_param("probe_resume_target_share", &BcuParams::probe_resume_target_share, 0.8f, 0.1f, 1.0f, "1", "after a probe the slip setpoint re-approaches this share of its target (from the peak the re-application overshoots into a skid and an NDI cycle, which costs more than the creep back)"),
     real_param("probe_settle_s", &BcuParams::probe_settle_s, 1.0f, 0.0f, 10.0f, "s", "a skid this soon after a probe ends is not a friction-peak signal"),

@@ -55,6 +55,7 @@ bool BcuCore::configure(const BcuParams& p) {
                                           p_.probe_min_speed_mps},
                      p_.tick_s);
     grip_peak_decay_ = 1.0f - clamp(p_.tick_s / p_.grip_peak_tau_s, 0.0f, 1.0f);
+    spinup_max_Nm_ = (p_.wheel_inertia_kgm2 * p_.free_spinup_max_mps2) / p_.rolling_radius_m;
     speed_.configure(p_.tick_s, p_.rolling_radius_m, p_.kd_window_s, p_.speed_est_min_mps, speed_anchor_config(p_));
     // An invalid table fails the power-up test (the defaults then run in the degraded mode).
     supervisor_.configure(p_, ok, torque_max_Nm_, wheel_[0].observer.phi());
@@ -71,7 +72,11 @@ bool BcuCore::wheel_free(const uint8_t i) const {
     // and would anchor v_hat at its own slipping speed for the monitor's latency. And it is not released by the
     // spin-down protection: such a wheel spins back up on a slippery strip under a grip below the free
     // threshold, still far below the aircraft speed.
+    // Nor does it still spin up (J omega' = Psi - T_b): after a skid on ice the sliding grip is itself below the
+    // free share of the dry grip seen before the step, and the wheel would anchor v_hat at its slipping speed.
+    const bool spinning_up = (w.momentum.psi_Nm() - w.torque_applied_Nm) > spinup_max_Nm_;
     return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) && (w.torque_cmd_Nm < free_Nm) &&
+           !spinning_up &&
            (w.mode != WheelMode::kReleased) && (w.slip_hat < p_.skid_slip) && (w.omega_rad_s > 0.0f) &&
            supervisor_.wheel_antiskid_ok(i);
 }

@@ -84,6 +84,7 @@ private:
     bool braking_{false};
     Real torque_max_Nm_{0.0f};
     Real grip_peak_decay_{1.0f};   // set by configure()
+    Real spinup_max_Nm_{0.0f};     // J a / r of free_spinup_max_mps2: set by configure()
     bool free_rolling_[kMaxWheels]{};
     uint8_t trusted_mask_{0U};     // wheels whose grip moment fed the speed estimate last tick
 };

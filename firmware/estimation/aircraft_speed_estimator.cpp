@@ -98,6 +98,7 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     const Real fastest = clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps);
     Real anchor_error_mps = 0.0f;   // v_hat - anchor: > 0 when the model under-predicted the deceleration
     bool anchored = false;
+    bool free_anchor = false;
     if (v_next < fastest) {
         anchor_error_mps = v_next - fastest;
         anchored = true;
@@ -107,47 +108,54 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         const Real v_free = clamp(free_wheel_speed_mps, 0.0f, kSpeedMax_mps) * (1.0f + a_.free_wheel_slip);
         anchor_error_mps = v_next - v_free;
         anchored = true;
+        free_anchor = true;
         anchor_requested_ = false;
         v_next -= a_.free_wheel_gain * anchor_error_mps;
     }
-    track_anchor_episode(anchored, anchor_error_mps, v_next - predicted_mps);
+    track_anchor_episode(anchored, free_anchor, anchor_error_mps, v_next - predicted_mps);
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
     scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
 }
 
-void AircraftSpeedEstimator::track_anchor_episode(const bool anchored, const Real anchor_error_mps,
-                                                  const Real corr_mps) {
-    // Learn the grip scale from the speed drop the model predicted before an anchor episode and what the whole
-    // episode moved v_hat by: true drop = predicted drop - correction, so c_true / c = (D - corr) / D. A probed
-    // wheel reads free-rolling while it still spins up the last of its slip, and a wheel that bounds v_hat from
-    // below lifts it over several ticks: the first anchored tick alone sees a fraction of the error (the scale
-    // then learnt a few per cent of a 30 % brake-gain error per probe).
-    if (anchored && !episode_) {
+void AircraftSpeedEstimator::track_anchor_episode(const bool anchored, const bool free_anchor,
+                                                  const Real anchor_error_mps, const Real corr_mps) {
+    // Learn the grip scale over a window between free-rolling anchors: the speed drop the model predicted over it,
+    // against what the anchors moved v_hat by in it, so c_true / c = (D - corr) / D. The window's corrections
+    // are the fastest-wheel bound's lifts (a braked wheel slips: it says the aircraft is at least that fast, and
+    // closes nothing) and the whole episode of the free-rolling anchor that closes it (a probed wheel reads
+    // free-rolling while it still spins up the last of its slip: the first anchored tick alone sees a fraction
+    // of the error). Were the bound's lifts taken as consistent anchors, v_hat riding a slipping wheel (a low
+    // brake gain on dry) would restart the window each tick: nothing learnt, no probe asked for.
+    const Real corr = anchored ? corr_mps : 0.0f;
+    if (free_anchor && !episode_) {
         if (anchor_drop_mps_ > a_.anchor_min_drop_mps) {
             episode_ = true;
             episode_drop_mps_ = anchor_drop_mps_;
-            episode_corr_mps_ = corr_mps;
+            episode_corr_mps_ = clamp(window_corr_mps_ + corr, -kSpeedMax_mps, kSpeedMax_mps);
             anchor_drop_mps_ = 0.0f;
+            window_corr_mps_ = 0.0f;
         } else if (abs_of(anchor_error_mps) < a_.anchor_settled_mps) {
             anchor_drop_mps_ = 0.0f;   // consistent anchor: restart the comparison window from here
+            window_corr_mps_ = 0.0f;
         } else {
-            // keep integrating the window
+            window_corr_mps_ = clamp(window_corr_mps_ + corr, -kSpeedMax_mps, kSpeedMax_mps);
         }
-    } else if (anchored) {
-        episode_corr_mps_ = clamp(episode_corr_mps_ + corr_mps, -kSpeedMax_mps, kSpeedMax_mps);
+    } else if (free_anchor) {
+        episode_corr_mps_ = clamp(episode_corr_mps_ + corr, -kSpeedMax_mps, kSpeedMax_mps);
         anchor_drop_mps_ = 0.0f;
-    } else if (episode_) {
-        episode_ = false;
-        if (!level_set_) {
-            // The first anchor of a stop sets the level: brake application shifts the load from the main gear to
-            // the nose and the loaded rolling radius with it, a step in r omega that says nothing about the grip
-            // scale.
-            level_set_ = true;
-        } else {
-            learn_scale(episode_drop_mps_, episode_corr_mps_);
-        }
     } else {
-        // no anchor: keep integrating the window
+        if (episode_) {
+            episode_ = false;
+            if (!level_set_) {
+                // The first anchor of a stop sets the level: brake application shifts the load from the main gear
+                // to the nose and the loaded rolling radius with it, a step in r omega that says nothing about the
+                // grip scale.
+                level_set_ = true;
+            } else {
+                learn_scale(episode_drop_mps_, episode_corr_mps_);
+            }
+        }
+        window_corr_mps_ = clamp(window_corr_mps_ + corr, -kSpeedMax_mps, kSpeedMax_mps);
     }
 }
 
@@ -164,6 +172,7 @@ void AircraftSpeedEstimator::learn_scale(const Real drop_mps, const Real correct
 
 void AircraftSpeedEstimator::discard_window() {
     anchor_drop_mps_ = 0.0f;
+    window_corr_mps_ = 0.0f;
     episode_ = false;
 }
 
@@ -176,7 +185,10 @@ bool AircraftSpeedEstimator::anchor_wanted(const Real error_budget_mps) const {
     // Standard deviation of the speed error the scale uncertainty has built up since the last anchor, against the
     // budget (squared: no square root in the tick).
     const Real d = anchor_drop_mps_;
-    return anchor_requested_ || ((scale_var_ * d * d) > (error_budget_mps * error_budget_mps));
+    // Or the fastest-wheel bound has lifted v_hat by more than the budget since the last free-rolling anchor:
+    // evidence of at least that much model error, while the truth lies higher by the slip of a braked wheel.
+    return anchor_requested_ || (window_corr_mps_ > error_budget_mps) ||
+           ((scale_var_ * d * d) > (error_budget_mps * error_budget_mps));
 }
 
 Real slip_estimate(const Real wheel_speed_mps, const Real v_hat_mps, const Real speed_min_mps) {

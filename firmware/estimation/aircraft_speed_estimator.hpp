@@ -90,6 +90,7 @@ private:
     Real kd_over_m_1_m_{0.0f};
     Real grip_scale_{1.0f};
     Real anchor_drop_mps_{0.0f};   // grip-term speed drop predicted since the last anchor
+    Real window_corr_mps_{0.0f};   // what the fastest-wheel bound has moved v_hat by in that window
     Real scale_var_{0.0f};         // variance of grip_scale_ (set by reset())
     bool level_set_{false};        // the first anchor of this stop has set the level
     bool anchor_requested_{false}; // trusted_wheels_changed() since the last free-rolling anchor of this stop
@@ -100,7 +101,8 @@ private:
     // The window since the last anchor restarts (a new stop, or the trusted wheels changed).
     void discard_window();
     // After the anchors of a tick: corr_mps is what they moved v_hat by.
-    void track_anchor_episode(bool anchored, Real anchor_error_mps, Real corr_mps);
+    // free_anchor: a free-rolling wheel anchored (else only the fastest-wheel lower bound, if anchored).
+    void track_anchor_episode(bool anchored, bool free_anchor, Real anchor_error_mps, Real corr_mps);
 };
 
 // Eq. 45: lambda_hat = 1 - r omega_m / v_hat, bounded to [0, 1]; 0 below speed_min_mps (undefined there).
