@@ -93,6 +93,7 @@ struct BcuParams {
     Real probe_min_speed_mps;
     Real probe_resume_share;
     Real probe_resume_target_share;
+    Real setpoint_onset_backoff;
     Real probe_settle_s;
     // --- Law selection and the incumbent baseline (control/BASELINE.md) ---
     uint32_t law_select;   // LawSelect: 0 slip law, 1 baseline

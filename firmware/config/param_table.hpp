@@ -112,6 +112,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("probe_min_speed_mps", &BcuParams::probe_min_speed_mps, 25.0f, 0.0f, 150.0f, "m/s", "no probe (and no chain-test pulse) below this speed"),
     real_param("probe_resume_share", &BcuParams::probe_resume_share, 0.95f, 0.0f, 1.0f, "1", "a probed wheel resumes at this share of the torque it had: the probe then costs little braking"),
     real_param("probe_resume_target_share", &BcuParams::probe_resume_target_share, 0.8f, 0.1f, 1.0f, "1", "after a probe the slip setpoint re-approaches this share of its target (from the peak the re-application overshoots into a skid and an NDI cycle, which costs more than the creep back)"),
+    real_param("setpoint_onset_backoff", &BcuParams::setpoint_onset_backoff, 0.85f, 0.1f, 1.0f, "1", "setpoint_backoff of the first skid of a stop while lambda_c still approaches lambda_c0 (the servo lag overshoots there)"),
     real_param("probe_settle_s", &BcuParams::probe_settle_s, 1.0f, 0.0f, 10.0f, "s", "a skid this soon after a probe ends is not a friction-peak signal"),
     // --- Law selection and the incumbent baseline (control/BASELINE.md: the published scheme, how each was chosen) ---
     count_param("law_select", &BcuParams::law_select, 0.0f, 0.0f, 1.0f, "antiskid law: 0 the paper's slip law (flight set), 1 the incumbent PBM baseline (bcu_tune law=, scenario [bcu] law)"),

@@ -30,7 +30,7 @@ bool BcuCore::configure(const BcuParams& p) {
                                 p_.hysteresis_slip,    p_.hysteresis_ratio,       p_.setpoint_ceiling_ratio,
                                 p_.setpoint_ceiling_relax_per_s, p_.probe_settle_s,
                                 p_.setpoint_step_up_ratio,     p_.setpoint_step_up_creep_per_s,
-                                p_.probe_resume_target_share};
+                                p_.probe_resume_target_share,  p_.setpoint_onset_backoff};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         WheelChannel& w = wheel_[i];
         w.speedometer.configure(p_.teeth_per_rev, p_.wheel_speed_max_rad_s, p_.tooth_interval_max_us);

@@ -17,6 +17,7 @@ void SlipSetpoint::configure(const SlipSetpointConfig& c, const Real dt_s) {
     c_.step_up_ratio = clamp(c.step_up_ratio, 1.0f, 100.0f);
     c_.step_up_creep_per_s = clamp(c.step_up_creep_per_s, 0.0f, 1.0f);
     c_.resume_target_share = clamp(c.resume_target_share, 0.1f, 1.0f);
+    c_.onset_backoff = clamp(c.onset_backoff, 0.1f, 1.0f);
     dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
     // Forward-Euler first-order lag; dt / tau <= 1 keeps it monotone.
     approach_per_tick_ = clamp(dt_s_ / c_.tau_s, 0.0f, 1.0f);
@@ -31,6 +32,7 @@ void SlipSetpoint::start() {
     skid_pending_ = false;
     reseeking_ = false;
     skid_grip_Nm_ = 0.0f;
+    onset_ = true;
 }
 
 void SlipSetpoint::resume_from(const Real slip) {
@@ -39,6 +41,7 @@ void SlipSetpoint::resume_from(const Real slip) {
     target_ = max_of(c_.min_slip, c_.resume_target_share * target_);
     value_ = clamp(slip, 0.0f, target_);
     since_resume_s_ = 0.0f;
+    onset_ = false;
 }
 
 void SlipSetpoint::observe_switch(const bool entered_ndi) {
@@ -67,7 +70,11 @@ Real SlipSetpoint::update(const Real grip_Nm) {
         reseeking_ = false;
         const Real skid_setpoint = min_of(target_, value_);
         ceiling_ = max_of(c_.min_slip, skid_setpoint * c_.ceiling_ratio);
-        target_ = max_of(c_.min_slip, skid_setpoint * c_.backoff_factor);
+        // A skid while the torque still builds from zero is as often the servo lag's overshoot as a peak below
+        // lambda_c: cut less, and let a second skid cut the full factor.
+        const Real backoff = onset_ ? c_.onset_backoff : c_.backoff_factor;
+        onset_ = false;
+        target_ = max_of(c_.min_slip, skid_setpoint * backoff);
         value_ = min_of(value_, target_);
     } else {
         ceiling_ = min_of(ceiling_ + (c_.ceiling_relax_per_s * dt_s_), c_.max_slip);

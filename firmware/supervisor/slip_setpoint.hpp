@@ -6,7 +6,9 @@
 //  - while the PI holds the wheel, lambda_c creeps up at a fixed rate, towards the peak;
 //  - a skid (the switch hands the wheel to NDI: lambda_hat >= lambda_c + h, i.e. the PI could not hold the slip,
 //    section 3.3) means the peak lies below lambda_c + h: lambda_c is cut to a fraction of its value, and the
-//    creep stops just below the setpoint that skidded (a ceiling that relaxes slowly upward).
+//    creep stops just below the setpoint that skidded (a ceiling that relaxes slowly upward). The first skid of a
+//    stop (before any probe) cuts by a milder factor: while the torque still builds from zero the servo lag's
+//    overshoot skids as often as a peak below lambda_c, and a second skid cuts the full factor.
 // Near the peak the friction curve is flat (dry: mu(0.7 lambda_opt) = 0.99 mu_max), so riding the sawtooth just
 // below the instability boundary is close to optimal, and the same rule serves dry, wet, snow and ice and follows
 // a mu step, with one parameter set. The hysteresis h scales with lambda_c so that on ice (lambda_opt ~ 0.015) a
@@ -33,6 +35,7 @@ struct SlipSetpointConfig {
     Real step_up_ratio;    // grip above this multiple of the grip at the last skid: the friction has stepped up
     Real step_up_creep_per_s; // creep rate while re-seeking the peak after a friction step-up
     Real resume_target_share; // after a probe the target is re-approached at this share of its value
+    Real onset_backoff;       // backoff_factor of a skid while lambda_c still approaches lambda_c0 at brake onset
 };
 
 class SlipSetpoint {
@@ -54,7 +57,7 @@ public:
     Real hysteresis() const;
 
 private:
-    SlipSetpointConfig c_{0.07f, 0.3f, 0.01f, 0.7f, 0.005f, 0.10f, 0.03f, 1.0f, 0.95f, 0.005f, 1.0f, 1.5f, 0.05f, 0.85f};
+    SlipSetpointConfig c_{0.07f, 0.3f, 0.01f, 0.7f, 0.005f, 0.10f, 0.03f, 1.0f, 0.95f, 0.005f, 1.0f, 1.5f, 0.05f, 0.85f, 0.7f};
     Real ceiling_{0.10f};
     Real dt_s_{0.007f};
     Real approach_per_tick_{0.023f};   // dt / tau
@@ -63,6 +66,7 @@ private:
     Real since_resume_s_{0.0f};        // time since resume_from(), saturated past resume_settle_s
     bool skid_pending_{false};
     bool reseeking_{false};            // a friction step-up was seen since the last skid
+    bool onset_{true};                 // no skid and no probe since start(): the first probe ends it
     Real skid_grip_Nm_{0.0f};          // grip moment at the last skid (0: none yet)
 };
 

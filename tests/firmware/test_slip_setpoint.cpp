@@ -12,7 +12,7 @@ constexpr float kDt = 0.007f;
 // initial, tau, creep, backoff, min, max, h max, h ratio, ceiling ratio, ceiling relax, resume settle,
 // step-up ratio, step-up creep, resume target share
 const bcu::SlipSetpointConfig kCfg{0.07f, 0.3f, 0.01f, 0.7f, 0.005f, 0.10f, 0.03f, 1.0f, 0.95f, 0.005f, 1.0f,
-                                   1.5f, 0.05f, 0.85f};
+                                   1.5f, 0.05f, 0.85f, 0.7f};
 
 bcu::SlipSetpoint started() {
     bcu::SlipSetpoint s;
@@ -54,6 +54,33 @@ TEST(SlipSetpoint, SkidBacksOffAndCapsTheCreepJustBelowTheSkiddingSetpoint) {
     run(s, 1500, v);                // creep resumes, stops at 0.95 x 0.10 plus the slow relaxation
     EXPECT_LT(v, 0.095f + 0.005f * 1500 * kDt + 1e-4f);
     EXPECT_GT(v, 0.09f);
+}
+
+TEST(SlipSetpoint, TheFirstSkidOfAStopCutsByTheOnsetFactorTheNextByTheFullOne) {
+    bcu::SlipSetpointConfig cfg = kCfg;
+    cfg.onset_backoff = 0.85f;
+    bcu::SlipSetpoint s;
+    s.configure(cfg, kDt);
+    s.start();
+    float v = 0.0f;
+    run(s, 1500, v);          // at the 0.10 ceiling
+    s.observe_switch(true);   // first skid of the stop
+    v = s.update(0.0f);
+    EXPECT_NEAR(v, 0.085f, 1e-4f);
+    run(s, 200, v);
+    const float before = v;
+    s.observe_switch(true);   // second skid
+    v = s.update(0.0f);
+    EXPECT_NEAR(v, 0.7f * before, 1e-4f);
+    // A probe's resumption ends the onset too: its first skid afterwards takes the full factor.
+    s.start();
+    run(s, 1500, v);
+    s.resume_from(v);
+    run(s, 400, v);           // past resume_settle_s
+    const float resumed = v;
+    s.observe_switch(true);
+    v = s.update(0.0f);
+    EXPECT_NEAR(v, 0.7f * resumed, 2e-4f);
 }
 
 TEST(SlipSetpoint, ASkidRightAfterAResumptionIsNotAPeakSignal) {
