@@ -93,7 +93,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("hysteresis_ratio", &BcuParams::hysteresis_ratio, 1.0f, 0.01f, 10.0f, "1", "h_lambda = min(hysteresis_slip, ratio x lambda_c)"),
     // --- Setpoint (supervisor/slip_setpoint.hpp: creep and back off) ---
     real_param("slip_setpoint", &BcuParams::slip_setpoint, 0.07f, 0.001f, 0.3f, "1", "initial slip setpoint lambda_c0"),
-    real_param("setpoint_tau_s", &BcuParams::setpoint_tau_s, 0.3f, 0.001f, 10.0f, "s", "setpoint approach at brake onset (finding 1)"),
+    real_param("setpoint_tau_s", &BcuParams::setpoint_tau_s, 0.18f, 0.001f, 10.0f, "s", "setpoint approach at brake onset (finding 1)"),
     real_param("setpoint_creep_per_s", &BcuParams::setpoint_creep_per_s, 0.02f, 0.0f, 1.0f, "1/s", "creep toward the peak while the PI holds the wheel (0.01 took ~8 s back to the dry peak after a probe or an ice patch; 0.03 overshoots it more often on the mixed RTO)"),
     real_param("setpoint_backoff", &BcuParams::setpoint_backoff, 0.7f, 0.05f, 1.0f, "1", "lambda_c multiplied by this at each skid"),
     real_param("setpoint_min", &BcuParams::setpoint_min, 0.005f, 1.0e-4f, 0.1f, "1", "setpoint floor (ice peak ~0.015)"),
