@@ -140,6 +140,8 @@ struct BcuParams {
     Real brake_gain_tau_s;
     Real brake_gain_steady_rate_Nm_s;
     uint32_t brake_gain_low_ticks;
+    Real brake_gain_avg_tau_s;
+    uint32_t brake_gain_avg_ticks;
     Real yaw_diff_max_Nm;
     Real autobrake_limited_share;
     uint32_t autobrake_limited_ticks;

@@ -159,6 +159,8 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("brake_gain_tau_s", &BcuParams::brake_gain_tau_s, 0.3f, 0.007f, 10.0f, "s", "filter of that command ratio"),
     real_param("brake_gain_steady_rate_Nm_s", &BcuParams::brake_gain_steady_rate_Nm_s, 10000.0f, 0.0f, 1.0e6f, "Nm/s", "brake-gain monitor: commands moving faster than this are still finding their level, not judged"),
     count_param("brake_gain_low_ticks", &BcuParams::brake_gain_low_ticks, 72.0f, 1.0f, 200.0f, "ticks the filtered ratio must stay above it (0.5 s) before the fault is latched"),
+    real_param("brake_gain_avg_tau_s", &BcuParams::brake_gain_avg_tau_s, 1.0f, 0.05f, 10.0f, "s", "brake-gain monitor, cycling wheels: average of each wheel's command under the PI law, over a few PI/NDI cycles (a weak brake on snow or ice cycles its command far more than its partner, never settled)"),
+    count_param("brake_gain_avg_ticks", &BcuParams::brake_gain_avg_ticks, 144.0f, 1.0f, 200.0f, "ticks that average must stay above brake_gain_low_ratio times its partner's (1 s) before the fault is latched"),
     real_param("yaw_diff_max_Nm", &BcuParams::yaw_diff_max_Nm, 10000.0f, 0.0f, 1.0e9f, "Nm", "left/right brake torque difference the pilot can hold at standstill, x (1 + (v/70)^2) (supervisor/yaw_limit.hpp, LANDING.md)"),
     real_param("autobrake_limited_share", &BcuParams::autobrake_limited_share, 0.9f, 0.1f, 1.0f, "1", "an antiskid command below this share of the autobrake demand ..."),
     count_param("autobrake_limited_ticks", &BcuParams::autobrake_limited_ticks, 29.0f, 1.0f, 10000.0f, "... for this many ticks (0.2 s, past the PI's rise after an engage): the autobrake is limited"),

@@ -14,6 +14,8 @@ void BrakeGainMonitor::reset() {
         high_ticks_[i] = 0U;
         prev_cmd_Nm_[i] = 0.0f;
         deficit_mps_[i] = 0.0f;
+        avg_cmd_Nm_[i] = 0.0f;
+        avg_high_ticks_[i] = 0U;
     }
     low_mask_ = 0U;
 }
@@ -35,6 +37,7 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
     }
     const Real gain = clamp(p.tick_s / p.brake_gain_tau_s, 0.0f, 1.0f);
     const Real rate_max_Nm = p.brake_gain_steady_rate_Nm_s * p.tick_s;
+    const Real avg_gain = clamp(p.tick_s / p.brake_gain_avg_tau_s, 0.0f, 1.0f);
     bool settled[kMaxWheels]{};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         // Tooth-edge noise on one wheel would bias a ratio of raw deficits: each is filtered before the ratio.
@@ -42,6 +45,7 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
         // A command still ramping is a controller finding its level, not a brake holding one.
         settled[i] = in.steady[i] && (abs_of(cmd_Nm[i] - prev_cmd_Nm_[i]) <= rate_max_Nm);
         prev_cmd_Nm_[i] = cmd_Nm[i];
+        avg_cmd_Nm_[i] += in.steady[i] ? (avg_gain * (cmd_Nm[i] - avg_cmd_Nm_[i])) : 0.0f;
     }
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const uint8_t partner = static_cast<uint8_t>(i ^ 1U);
@@ -59,6 +63,14 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
         const bool uncapped = !bit_set(other_cap, i) && !bit_set(other_cap, partner);
         // A held wheel's command follows its cap (the allowance less its partner's command), not a controller
         // finding its level: it need not be settled, its filtered deficit is what is judged.
+        const bool avg_judged = in.steady[i] && in.steady[partner] && uncapped &&
+                                (avg_cmd_Nm_[partner] >= p.brake_gain_min_cmd_Nm);
+        // The averages hold through the NDI intervals; so does the count.
+        const bool avg_high = avg_cmd_Nm_[i] > (p.brake_gain_low_ratio * avg_cmd_Nm_[partner]);
+        avg_high_ticks_[i] = avg_judged ? count_run(avg_high, avg_high_ticks_[i], kTickRunMax) : avg_high_ticks_[i];
+        if (avg_high_ticks_[i] >= p.brake_gain_avg_ticks) {
+            low_mask_ = static_cast<uint8_t>(low_mask_ | (1U << i));
+        }
         const bool judged = (settled[i] || (by_deficit && in.steady[i])) && settled[partner] && uncapped &&
                             (cmd_Nm[partner] >= p.brake_gain_min_cmd_Nm) &&
                             (!by_deficit || (deficit_mps_[partner] >= floor_mps));

@@ -10,7 +10,9 @@
 // Judged only while both wheels are under the PI law, neither probed nor released, their commands settled (moving
 // less than brake_gain_steady_rate_Nm_s), the partner's command is at least brake_gain_min_cmd_Nm and its deficit
 // at least brake_gain_min_deficit_mps; the index is filtered over brake_gain_tau_s and must hold for
-// brake_gain_low_ticks. The finding is latched (fault::kBrakeGainLow, alert BRAKE PRESS).
+// brake_gain_low_ticks. Where PI/NDI cycles never leave a command settled (a weak brake on snow or ice cycles far
+// more than its partner), the ratio of the two wheels' commands averaged over their PI ticks stands in, for
+// brake_gain_avg_ticks. The finding is latched (fault::kBrakeGainLow, alert BRAKE PRESS).
 #ifndef BCU_SUPERVISOR_BRAKE_GAIN_MONITOR_HPP
 #define BCU_SUPERVISOR_BRAKE_GAIN_MONITOR_HPP
 
@@ -45,6 +47,8 @@ private:
     uint8_t high_ticks_[kMaxWheels]{};
     Real prev_cmd_Nm_[kMaxWheels]{};
     Real deficit_mps_[kMaxWheels]{};   // filtered v_ref - r omega
+    Real avg_cmd_Nm_[kMaxWheels]{};    // command averaged over the ticks under the PI law (brake_gain_avg_tau_s)
+    uint8_t avg_high_ticks_[kMaxWheels]{};
     uint8_t low_mask_{0U};
 };
 

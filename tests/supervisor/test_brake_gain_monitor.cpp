@@ -122,18 +122,61 @@ TEST(BrakeGainMonitor, JudgedTicksCountAcrossUnsettledOnes) {
     EXPECT_GE(judged, static_cast<int>(P.brake_gain_low_ticks));
 }
 
-TEST(BrakeGainMonitor, OnIceTheFindingNeedsAnUnbrokenRunOfJudgedTicks) {
-    // Commands of a few kNm: PI/NDI cycles make their ratio noisy, so an interrupted run starts again.
+TEST(BrakeGainMonitor, OnIceAnInterruptedRunIsFoundByTheAveragedCommandsNotTheSettledRatio) {
+    // Commands of a few kNm, judged ticks interrupted every brake_gain_low_ticks: the settled ratio's run starts
+    // again each time, so only the commands averaged over the PI ticks can find it, after brake_gain_avg_ticks
+    // judged ticks.
     const float partner_Nm = 0.5f * P.brake_gain_firm_cmd_Nm;
     ASSERT_GE(partner_Nm, P.brake_gain_min_cmd_Nm);
+    ASSERT_GT(P.brake_gain_avg_ticks, P.brake_gain_low_ticks);
     BrakeGainMonitor m;
     m.reset();
-    for (int k = 0; k < 5000; ++k) {
+    int judged = 0;
+    int k = 0;
+    for (; (k < 5000) && (m.low_mask() == 0U); ++k) {
         const bool steady = (k % static_cast<int>(P.brake_gain_low_ticks)) != 0;
+        judged += steady ? 1 : 0;
         tick(m, Pair{2.0f * partner_Nm, partner_Nm, 1.0f, 1.0f, false}, steady);
     }
-    EXPECT_EQ(m.low_mask(), 0U);
-    EXPECT_GE(latch_tick(Pair{2.0f * partner_Nm, partner_Nm, 1.0f, 1.0f, false}), 0) << "unbroken, it is found";
+    EXPECT_EQ(m.low_mask(), 1U);
+    // No sooner than brake_gain_avg_ticks judged ticks, and no later than that plus the averages' rise past
+    // brake_gain_min_cmd_Nm (about one brake_gain_avg_tau_s).
+    EXPECT_GE(judged, static_cast<int>(P.brake_gain_avg_ticks));
+    EXPECT_LE(judged, static_cast<int>(P.brake_gain_avg_ticks) + static_cast<int>(P.brake_gain_avg_tau_s / P.tick_s));
+}
+
+TEST(BrakeGainMonitor, AWeakBrakeCyclingOnIceIsFoundAndHealthyCyclesAreNot) {
+    // The weak wheel's command rises from 4 to 13.5 kNm under the PI law and falls back to 0.5 kNm under NDI in
+    // cycles of about 0.55 s, its partner holds 3.8 kNm (matrix_ice_brake_gain.ini, wheel 0 at half gain).
+    const int cycle = 78;
+    auto cmd_at = [cycle](int k, float lo_Nm, float hi_Nm) {
+        const float x = static_cast<float>(k % cycle) / static_cast<float>(cycle);
+        return lo_Nm + ((hi_Nm - lo_Nm) * x);
+    };
+    BrakeGainMonitor weak;
+    weak.reset();
+    BrakeGainMonitor healthy;
+    healthy.reset();
+    for (int k = 0; k < 1500; ++k) {
+        const int phase = k % cycle;
+        const int rise = (2 * cycle) / 3;
+        const bool pi = phase < rise;
+        const float cmd0 = pi ? (4000.0f + ((9500.0f * static_cast<float>(phase)) / static_cast<float>(rise)))
+                              : (13500.0f - ((13000.0f * static_cast<float>(phase - rise)) /
+                                             static_cast<float>(cycle - rise)));
+        const float cmd[kMaxWheels] = {cmd0, 3800.0f, 3800.0f, 3800.0f};
+        const float deficit[kMaxWheels] = {1.0f, 1.0f, 1.0f, 1.0f};
+        const bool st[kMaxWheels] = {pi, true, true, true};
+        weak.update(BrakeGainInputs{cmd, deficit, st, 0U, 0U}, 4U, P);
+        // Both wheels of a side cycling alike, out of phase: their averages agree.
+        const float a = cmd_at(k, 1000.0f, 7000.0f);
+        const float b = cmd_at(k + (cycle / 2), 1000.0f, 7000.0f);
+        const float cmd_h[kMaxWheels] = {a, b, a, b};
+        const bool st_h[kMaxWheels] = {pi, ((k + (cycle / 2)) % cycle) < ((2 * cycle) / 3), pi, true};
+        healthy.update(BrakeGainInputs{cmd_h, deficit, st_h, 0U, 0U}, 4U, P);
+    }
+    EXPECT_EQ(weak.low_mask(), 1U);
+    EXPECT_EQ(healthy.low_mask(), 0U);
 }
 
 }  // namespace
