@@ -74,9 +74,8 @@ bool BcuCore::wheel_free(const uint8_t i) const {
     // threshold, still far below the aircraft speed.
     // Nor does it still spin up (J omega' = Psi - T_b): after a skid on ice the sliding grip is itself below the
     // free share of the dry grip seen before the step, and the wheel would anchor v_hat at its slipping speed.
-    const bool spinning_up = (w.momentum.psi_Nm() - w.torque_applied_Nm) > spinup_max_Nm_;
     return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) && (w.torque_cmd_Nm < free_Nm) &&
-           !spinning_up &&
+           ((w.momentum.psi_Nm() - w.torque_applied_Nm) <= spinup_max_Nm_) &&
            (w.mode != WheelMode::kReleased) && (w.slip_hat < p_.skid_slip) && (w.omega_rad_s > 0.0f) &&
            supervisor_.wheel_antiskid_ok(i);
 }

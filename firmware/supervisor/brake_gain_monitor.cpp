@@ -61,30 +61,27 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
         // peak: it says nothing of the brake against its partner's. The yaw limit holds both wheels of a side.
         const uint8_t other_cap = static_cast<uint8_t>(in.capped_mask & static_cast<uint8_t>(~in.yaw_held_mask));
         const bool uncapped = !bit_set(other_cap, i) && !bit_set(other_cap, partner);
+        // The averages hold through the NDI intervals; so does their count.
+        if (in.steady[i] && in.steady[partner] && uncapped && (avg_cmd_Nm_[partner] >= p.brake_gain_min_cmd_Nm)) {
+            const bool avg_high = avg_cmd_Nm_[i] > (p.brake_gain_low_ratio * avg_cmd_Nm_[partner]);
+            avg_high_ticks_[i] = count_run(avg_high, avg_high_ticks_[i], kTickRunMax);
+        }
         // A held wheel's command follows its cap (the allowance less its partner's command), not a controller
         // finding its level: it need not be settled, its filtered deficit is what is judged.
-        const bool avg_judged = in.steady[i] && in.steady[partner] && uncapped &&
-                                (avg_cmd_Nm_[partner] >= p.brake_gain_min_cmd_Nm);
-        // The averages hold through the NDI intervals; so does the count.
-        const bool avg_high = avg_cmd_Nm_[i] > (p.brake_gain_low_ratio * avg_cmd_Nm_[partner]);
-        avg_high_ticks_[i] = avg_judged ? count_run(avg_high, avg_high_ticks_[i], kTickRunMax) : avg_high_ticks_[i];
-        if (avg_high_ticks_[i] >= p.brake_gain_avg_ticks) {
-            low_mask_ = static_cast<uint8_t>(low_mask_ | (1U << i));
-        }
         const bool judged = (settled[i] || (by_deficit && in.steady[i])) && settled[partner] && uncapped &&
                             (cmd_Nm[partner] >= p.brake_gain_min_cmd_Nm) &&
                             (!by_deficit || (deficit_mps_[partner] >= floor_mps));
-        if (!judged) {
+        if (judged) {
+            const Real deficit_ratio = by_deficit ? (deficit_mps_[partner] / max_of(deficit_mps_[i], floor_mps)) : 1.0f;
+            const Real ratio = clamp((cmd_Nm[i] / cmd_Nm[partner]) * deficit_ratio, 0.0f, 10.0f);
+            ratio_[i] += gain * (ratio - ratio_[i]);
+            high_ticks_[i] = count_run(ratio_[i] > p.brake_gain_low_ratio, high_ticks_[i], kTickRunMax);
+        } else {
             // On firm grip the count holds across unsettled ticks (on snow the PI/NDI cycles rarely leave both
             // wheels settled for a whole run of ticks); on ice the finding needs an unbroken run of judged ticks.
             high_ticks_[i] = (cmd_Nm[partner] >= p.brake_gain_firm_cmd_Nm) ? high_ticks_[i] : static_cast<uint8_t>(0U);
-            continue;
         }
-        const Real deficit_ratio = by_deficit ? (deficit_mps_[partner] / max_of(deficit_mps_[i], floor_mps)) : 1.0f;
-        const Real ratio = clamp((cmd_Nm[i] / cmd_Nm[partner]) * deficit_ratio, 0.0f, 10.0f);
-        ratio_[i] += gain * (ratio - ratio_[i]);
-        high_ticks_[i] = count_run(ratio_[i] > p.brake_gain_low_ratio, high_ticks_[i], kTickRunMax);
-        if (high_ticks_[i] >= p.brake_gain_low_ticks) {
+        if ((high_ticks_[i] >= p.brake_gain_low_ticks) || (avg_high_ticks_[i] >= p.brake_gain_avg_ticks)) {
             low_mask_ = static_cast<uint8_t>(low_mask_ | (1U << i));
         }
     }
