@@ -49,26 +49,25 @@ void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_
 }
 
 Real AircraftSpeedEstimator::window_decel_mps2() const {
-    // Least-squares slope of the window samples against time (oldest first).
+    // Least-squares slope of the window samples against time (oldest first). The sample times are centred, so any
+    // constant may be taken off the speeds without changing the slope: the oldest sample, close to all of them,
+    // keeps the products small (no cancellation) and spares a pass for the mean. Sum (k - mean_k)^2 over
+    // k = 0..n-1 is n (n^2 - 1) / 12.
     if (window_fill_ < 3U) {
         return 0.0f;
     }
     const uint8_t n = window_fill_;
-    const uint8_t oldest = (window_fill_ < window_len_) ? 0U : window_head_;
+    uint8_t idx = (window_fill_ < window_len_) ? 0U : window_head_;
+    const Real v_ref = window_mps_[idx];
     const Real mean_k = 0.5f * static_cast<Real>(n - 1U);
-    Real mean_v = 0.0f;
-    for (uint8_t k = 0U; k < n; ++k) {
-        mean_v += window_mps_[(oldest + k) % window_len_];
-    }
-    mean_v /= static_cast<Real>(n);
     Real sxy = 0.0f;
-    Real sxx = 0.0f;
     for (uint8_t k = 0U; k < n; ++k) {
-        const Real dk = static_cast<Real>(k) - mean_k;
-        sxy += dk * (window_mps_[(oldest + k) % window_len_] - mean_v);
-        sxx += dk * dk;
+        sxy += (static_cast<Real>(k) - mean_k) * (window_mps_[idx] - v_ref);
+        idx = (static_cast<uint8_t>(idx + 1U) < window_len_) ? static_cast<uint8_t>(idx + 1U) : static_cast<uint8_t>(0U);
     }
-    const Real slope_mps_per_tick = sxy / sxx;   // sxx >= 2 for n >= 3
+    const Real nf = static_cast<Real>(n);
+    const Real sxx = (nf * ((nf * nf) - 1.0f)) / 12.0f;   // >= 2 for n >= 3
+    const Real slope_mps_per_tick = sxy / sxx;
     return -slope_mps_per_tick / tick_s_;
 }
 
