@@ -319,8 +319,9 @@ Real BcuCore::plan(WheelPlan (&plan)[kMaxWheels]) {
     WheelState state[kMaxWheels]{};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const WheelChannel& w = wheel_[i];
-        state[i] = WheelState{w.omega_rad_s, w.torque_cmd_Nm,
-                              (w.mode == WheelMode::kAntiskid) && (w.law == ActiveLaw::kPiLaw) && !w.probing};
+        const bool antiskid = (w.mode == WheelMode::kAntiskid) && !w.probing;
+        state[i] = WheelState{w.omega_rad_s, w.torque_cmd_Nm, antiskid && (w.law == ActiveLaw::kPiLaw),
+                              antiskid && ((w.law == ActiveLaw::kPiLaw) || (w.law == ActiveLaw::kNdiLaw))};
     }
     const Real v_ref = supervisor_.plan_wheels(speed_.speed_mps(), state, plan, p_);
     apply_probe(v_ref, plan);

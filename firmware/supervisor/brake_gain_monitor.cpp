@@ -15,6 +15,7 @@ void BrakeGainMonitor::reset() {
         prev_cmd_Nm_[i] = 0.0f;
         deficit_mps_[i] = 0.0f;
         avg_cmd_Nm_[i] = 0.0f;
+        avg_pi_cmd_Nm_[i] = 0.0f;
         avg_high_ticks_[i] = 0U;
     }
     low_mask_ = 0U;
@@ -45,7 +46,8 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
         // A command still ramping is a controller finding its level, not a brake holding one.
         settled[i] = in.steady[i] && (abs_of(cmd_Nm[i] - prev_cmd_Nm_[i]) <= rate_max_Nm);
         prev_cmd_Nm_[i] = cmd_Nm[i];
-        avg_cmd_Nm_[i] += in.steady[i] ? (avg_gain * (cmd_Nm[i] - avg_cmd_Nm_[i])) : 0.0f;
+        avg_cmd_Nm_[i] += bit_set(in.controlled_mask, i) ? (avg_gain * (cmd_Nm[i] - avg_cmd_Nm_[i])) : 0.0f;
+        avg_pi_cmd_Nm_[i] += in.steady[i] ? (avg_gain * (cmd_Nm[i] - avg_pi_cmd_Nm_[i])) : 0.0f;
     }
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const uint8_t partner = static_cast<uint8_t>(i ^ 1U);
@@ -61,9 +63,11 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
         // peak: it says nothing of the brake against its partner's. The yaw limit holds both wheels of a side.
         const uint8_t other_cap = static_cast<uint8_t>(in.capped_mask & static_cast<uint8_t>(~in.yaw_held_mask));
         const bool uncapped = !bit_set(other_cap, i) && !bit_set(other_cap, partner);
-        // The averages hold through the NDI intervals; so does their count.
-        if (in.steady[i] && in.steady[partner] && uncapped && (avg_cmd_Nm_[partner] >= p.brake_gain_min_cmd_Nm)) {
-            const bool avg_high = avg_cmd_Nm_[i] > (p.brake_gain_low_ratio * avg_cmd_Nm_[partner]);
+        // The averages hold through probes and releases; so does their count.
+        if (bit_set(in.controlled_mask, i) && bit_set(in.controlled_mask, partner) && uncapped &&
+            (avg_cmd_Nm_[partner] >= p.brake_gain_min_cmd_Nm)) {
+            const bool avg_high = (avg_cmd_Nm_[i] > (p.brake_gain_low_ratio * avg_cmd_Nm_[partner])) &&
+                                  (avg_pi_cmd_Nm_[i] > (p.brake_gain_low_ratio * avg_pi_cmd_Nm_[partner]));
             avg_high_ticks_[i] = count_run(avg_high, avg_high_ticks_[i], kTickRunMax);
         }
         // A held wheel's command follows its cap (the allowance less its partner's command), not a controller

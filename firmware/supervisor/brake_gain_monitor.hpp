@@ -11,8 +11,12 @@
 // less than brake_gain_steady_rate_Nm_s), the partner's command is at least brake_gain_min_cmd_Nm and its deficit
 // at least brake_gain_min_deficit_mps; the index is filtered over brake_gain_tau_s and must hold for
 // brake_gain_low_ticks. Where PI/NDI cycles never leave a command settled (a weak brake on snow or ice cycles far
-// more than its partner), the ratio of the two wheels' commands averaged over their PI ticks stands in, for
-// brake_gain_avg_ticks. The finding is latched (fault::kBrakeGainLow, alert BRAKE PRESS).
+// more than its partner), the ratio of the two wheels' commands averaged over their PI and NDI ticks stands in, for
+// brake_gain_avg_ticks: over whole cycles a command averages the torque the wheel's grip takes, which a healthy
+// cycling wheel shares with its steady partner and a weak brake asks twice of (averaged over PI ticks only, the
+// re-application ramps of a healthy cycling wheel on ice read 1.6 x its partner's). The average over PI ticks must
+// agree: over whole cycles, a friction step that one wheel of a side follows faster than the other reads high for
+// a second as well. The finding is latched (fault::kBrakeGainLow, alert BRAKE PRESS).
 #ifndef BCU_SUPERVISOR_BRAKE_GAIN_MONITOR_HPP
 #define BCU_SUPERVISOR_BRAKE_GAIN_MONITOR_HPP
 
@@ -30,6 +34,7 @@ struct BrakeGainInputs {
     const bool (&steady)[kMaxWheels];        // under the PI law, not probed or released
     uint8_t yaw_held_mask;                   // wheels whose demand the yaw limit capped (last tick)
     uint8_t capped_mask;                     // wheels whose command reached a cap (mirror, yaw, alternate)
+    uint8_t controlled_mask;                 // wheels under slip control, PI or NDI, not probed or released
 };
 
 class BrakeGainMonitor {
@@ -47,7 +52,8 @@ private:
     uint8_t high_ticks_[kMaxWheels]{};
     Real prev_cmd_Nm_[kMaxWheels]{};
     Real deficit_mps_[kMaxWheels]{};   // filtered v_ref - r omega
-    Real avg_cmd_Nm_[kMaxWheels]{};    // command averaged over the ticks under the PI law (brake_gain_avg_tau_s)
+    Real avg_cmd_Nm_[kMaxWheels]{};    // command averaged over the ticks under slip control (brake_gain_avg_tau_s)
+    Real avg_pi_cmd_Nm_[kMaxWheels]{}; // the same over the ticks under the PI law only
     uint8_t avg_high_ticks_[kMaxWheels]{};
     uint8_t low_mask_{0U};
 };

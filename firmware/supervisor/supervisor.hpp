@@ -33,6 +33,7 @@ struct WheelState {
     Real omega_rad_s;       // validated speed
     Real torque_cmd_Nm;     // command of the previous tick
     bool steady;            // under the PI law, neither probed nor released (brake-gain monitor)
+    bool controlled;        // under slip control (PI or NDI), neither probed nor released (the monitor's averages)
 };
 
 // The supervisor keeps no copy of the parameter set: the core passes its (validated) set to every call that
