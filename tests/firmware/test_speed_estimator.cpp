@@ -84,6 +84,70 @@ TEST(AircraftSpeedEstimator, ARequestedAnchorIsWantedUntilAFreeRollingWheelGives
     EXPECT_FALSE(e.anchor_wanted(budget_mps)) << "a new stop starts with no request";
 }
 
+// A brake gain of 0.7: the model's deceleration is 1 / 0.7 of the truth, so v_hat rides the fastest wheel, which
+// slips 5 %. Its lifts must neither restart the comparison window nor go unlearnt.
+struct LowGainStop {
+    static constexpr float kSumPsi_Nm = 4.0f * 30000.0f;
+    static constexpr float kMass_kg = 64500.0f;
+    bcu::AircraftSpeedEstimator e;
+    float v = 60.0f;
+    explicit LowGainStop(const bcu::SpeedAnchorConfig& a) {
+        e.configure(kDt, kR, 0.07f, 1.0f, a);
+        e.update_free_rolling(v);
+        e.start_braking();
+    }
+    void tick(bool free_wheel, bool bound = true) {
+        v -= 0.7f * kSumPsi_Nm / (kR * kMass_kg) * kDt;
+        e.update_braking(kSumPsi_Nm, kMass_kg, bound ? (0.95f * v) : 0.0f, free_wheel ? v : -1.0f);
+    }
+    void free_episode() {
+        for (int k = 0; k < 3; ++k) {
+            tick(true);
+        }
+        tick(false);
+    }
+};
+
+TEST(AircraftSpeedEstimator, FastestWheelLiftsPastTheBudgetAskForAProbe) {
+    // No scale spread: only the bound's lifts can ask.
+    bcu::SpeedAnchorConfig a = bcu::speed_anchor_config(bcu::kDefaultParams);
+    a.scale_prior_sigma = 0.001f;
+    a.scale_sigma_min = 0.0f;
+    a.scale_drift_sigma = 0.0f;
+    LowGainStop s(a);
+    const float budget_mps = 1.0f;
+    int asked_at = -1;
+    for (int k = 0; (k < 2000) && (asked_at < 0); ++k) {
+        s.tick(false);
+        asked_at = s.e.anchor_wanted(budget_mps) ? k : -1;
+    }
+    ASSERT_GE(asked_at, 0) << "the bound's lifts never asked for a probe";
+    EXPECT_NEAR(s.e.speed_mps(), 0.95f * s.v, 0.05f) << "v_hat rides the slipping wheel";
+    // It reached the bound when the model error was 5 % of the speed, then the lifts took ~1 s to pass the budget.
+    const float a_err_mps2 = 0.3f * LowGainStop::kSumPsi_Nm / (kR * LowGainStop::kMass_kg);
+    EXPECT_NEAR(static_cast<float>(asked_at) * kDt, (3.0f + budget_mps) / a_err_mps2, 0.5f);
+}
+
+TEST(AircraftSpeedEstimator, TheBoundsLiftsTeachTheScaleWithTheNextFreeAnchor) {
+    LowGainStop s(bcu::speed_anchor_config(bcu::kDefaultParams));
+    for (int k = 0; k < 214; ++k) {   // 1.5 s to the first probe: a predicted drop worth an episode
+        s.tick(false);
+    }
+    s.free_episode();                  // the stop's first free-rolling episode sets the level
+    for (int k = 0; k < 700; ++k) {    // 4.9 s: v_hat reaches the bound and rides it
+        s.tick(false);
+    }
+    s.free_episode();                  // this one closes the window: lifts + anchor teach the scale
+    const float v_start = s.v;
+    const float vhat_start = s.e.speed_mps();
+    for (int k = 0; k < 286; ++k) {    // 2 s without an anchor and with the bound out of reach
+        s.tick(false, false);
+    }
+    const float model_drop = vhat_start - s.e.speed_mps();
+    const float true_drop = v_start - s.v;
+    EXPECT_NEAR(model_drop / true_drop, 1.0f, 0.05f) << "the learnt scale predicts the true deceleration";
+}
+
 TEST(GripMomentum, MomentumBalanceOfEquation2) {
     bcu::GripMomentum g;
     g.configure(40.0f, kDt, 120000.0f, 0.05f);
