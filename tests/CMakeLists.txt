@@ -26,6 +26,7 @@ add_executable(sim_tests
   faults/test_fault_scenarios.cpp
   faults/test_fault_matrix.cpp
   sim/test_aircraft_rto.cpp
+  sim/test_speed_estimate_recovery.cpp
   sim/test_family.cpp
   sim/test_landing.cpp
   sim/test_landing_keys.cpp

@@ -1,0 +1,39 @@
+// The aircraft-speed estimate after every wheel locked at a step onto ice (issue 11): the wheels slide back up on
+// the ice's grip, and none may pass for free rolling (and anchor v_hat) before it has spun up.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "config/param_table.hpp"
+#include "link/firmware_link.hpp"
+#include "runner/lockstep_runner.hpp"
+#include "scenario/scenario.hpp"
+
+namespace {
+
+sim::RunResult run(const bcu::BcuParams* params) {
+    sim::Scenario sc;
+    std::string err;
+    EXPECT_TRUE(sim::load_scenario(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/envelope/lock_on_ice_low_gain.ini",
+                                   sc, err))
+        << err;
+    const std::unique_ptr<sim::FirmwareLink> link =
+        params ? sim::make_host_link(sim::scenario_firmware_params(sc, *params)) : sim::make_host_link();
+    return sim::run_closed_loop(sc, sim::link_firmware_step(*link), false);
+}
+
+TEST(SpeedEstimateRecovery, AWheelSpinningUpFromALockOnIceDoesNotAnchorTheSpeed) {
+    const sim::RunResult r = run(nullptr);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(r.reached_v_end);
+    EXPECT_LT(r.max_speed_error_pct, 10.0);   // 5.4 %
+    // The test it holds: without it (a spin-up bound no wheel reaches), the same run reads 38.7 % low.
+    bcu::BcuParams p = bcu::kDefaultParams;
+    p.free_spinup_max_mps2 = 100.0f;
+    const sim::RunResult without = run(&p);
+    ASSERT_TRUE(without.ok) << without.error;
+    EXPECT_GT(without.max_speed_error_pct, 30.0);
+}
+
+}  // namespace
