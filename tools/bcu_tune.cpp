@@ -120,11 +120,11 @@ int main(int argc, char** argv) {
                     sc.name.c_str(), r.efficiency_pct, r.stopping_distance_m, r.min_distance_m,
                     r.min_distance_m > 0 ? r.stopping_distance_m / r.min_distance_m : 0.0, r.max_lock_s, max_slip,
                     100.0 * sim::mean_ndi_share(r), r.max_speed_error_pct, r.reached_v_end ? "" : "  NOT STOPPED");
-        if (r.fault_time_s >= 0.0) {
-            std::printf("%-32s fault at %.3f s  alert %s\n", "", r.fault_time_s,
-                        (r.alert_time_s >= 0.0)
-                            ? (std::to_string(r.alert_time_s - r.fault_time_s) + " s after it").c_str()
-                            : "none");
+        if ((r.fault_time_s >= 0.0) && (r.alert_time_s >= 0.0)) {
+            std::printf("%-32s fault at %.3f s  alert %.3f s after it\n", "", r.fault_time_s,
+                        r.alert_time_s - r.fault_time_s);
+        } else if (r.fault_time_s >= 0.0) {
+            std::printf("%-32s fault at %.3f s  alert none\n", "", r.fault_time_s);
         }
         if (r.landing.landing) {
             std::printf("%-32s lateral %.2f m  heading %.2f deg  off-runway %.2f s  decel %.3f (target %.2f)\n", "",

@@ -95,66 +95,61 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     // Anchors: a speed the aircraft certainly has (a free-rolling wheel) or at least has (the fastest wheel).
     const Real predicted_mps = v_next;
     const Real fastest = clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps);
-    Real anchor_error_mps = 0.0f;   // v_hat - anchor: > 0 when the model under-predicted the deceleration
-    bool anchored = false;
+    Real anchor_error_mps = 0.0f;   // v_hat - free-rolling anchor: > 0 when the model under-predicted the deceleration
     bool free_anchor = false;
     if (v_next < fastest) {
-        anchor_error_mps = v_next - fastest;
-        anchored = true;
         v_next = fastest;
     }
     if (free_wheel_speed_mps > 0.0f) {
         const Real v_free = clamp(free_wheel_speed_mps, 0.0f, kSpeedMax_mps) * (1.0f + a_.free_wheel_slip);
         anchor_error_mps = v_next - v_free;
-        anchored = true;
         free_anchor = true;
         anchor_requested_ = false;
         v_next -= a_.free_wheel_gain * anchor_error_mps;
     }
-    track_anchor_episode(anchored, free_anchor, anchor_error_mps, v_next - predicted_mps);
+    track_anchor_episode(free_anchor, anchor_error_mps, v_next - predicted_mps);
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
     scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
 }
 
-void AircraftSpeedEstimator::track_anchor_episode(const bool anchored, const bool free_anchor,
-                                                  const Real anchor_error_mps, const Real corr_mps) {
+void AircraftSpeedEstimator::track_anchor_episode(const bool free_anchor, const Real anchor_error_mps,
+                                                  const Real corr_mps) {
     // Learn the grip scale over a window between free-rolling anchors: the speed drop the model predicted over it,
     // against what the anchors moved v_hat by in it, so c_true / c = (D - corr) / D. The window's corrections
     // are the fastest-wheel bound's lifts (a braked wheel slips: it says the aircraft is at least that fast, and
     // closes nothing) and the whole episode of the free-rolling anchor that closes it (a probed wheel reads
     // free-rolling while it still spins up the last of its slip: the first anchored tick alone sees a fraction
     // of the error). Were the bound's lifts taken as consistent anchors, v_hat riding a slipping wheel (a low
-    // brake gain on dry) would restart the window each tick: nothing learnt, no probe asked for.
-    const Real corr = anchored ? corr_mps : 0.0f;
-    if (free_anchor && !episode_) {
-        if (anchor_drop_mps_ > a_.anchor_min_drop_mps) {
-            episode_ = true;
-            episode_drop_mps_ = anchor_drop_mps_;
-            episode_corr_mps_ = clamp(window_corr_mps_ + corr, -kSpeedMax_mps, kSpeedMax_mps);
+    // brake gain on dry) would restart the window each tick: nothing learnt, no probe asked for. corr_mps is
+    // zero on a tick without an anchor (v_hat is then the prediction).
+    if (episode_) {
+        if (free_anchor) {
+            episode_corr_mps_ = clamp(episode_corr_mps_ + corr_mps, -kSpeedMax_mps, kSpeedMax_mps);
             anchor_drop_mps_ = 0.0f;
-            window_corr_mps_ = 0.0f;
-        } else if (abs_of(anchor_error_mps) < a_.anchor_settled_mps) {
-            anchor_drop_mps_ = 0.0f;   // consistent anchor: restart the comparison window from here
-            window_corr_mps_ = 0.0f;
+            return;
+        }
+        episode_ = false;
+        if (!level_set_) {
+            // The first anchor of a stop sets the level: brake application shifts the load from the main gear to
+            // the nose and the loaded rolling radius with it, a step in r omega that says nothing about the grip
+            // scale.
+            level_set_ = true;
         } else {
-            window_corr_mps_ = clamp(window_corr_mps_ + corr, -kSpeedMax_mps, kSpeedMax_mps);
+            learn_scale(episode_drop_mps_, episode_corr_mps_);
         }
-    } else if (free_anchor) {
-        episode_corr_mps_ = clamp(episode_corr_mps_ + corr, -kSpeedMax_mps, kSpeedMax_mps);
+    }
+    const Real window_corr_mps = clamp(window_corr_mps_ + corr_mps, -kSpeedMax_mps, kSpeedMax_mps);
+    if (free_anchor && (anchor_drop_mps_ > a_.anchor_min_drop_mps)) {
+        episode_ = true;
+        episode_drop_mps_ = anchor_drop_mps_;
+        episode_corr_mps_ = window_corr_mps;
         anchor_drop_mps_ = 0.0f;
+        window_corr_mps_ = 0.0f;
+    } else if (free_anchor && (abs_of(anchor_error_mps) < a_.anchor_settled_mps)) {
+        anchor_drop_mps_ = 0.0f;   // consistent anchor: restart the comparison window from here
+        window_corr_mps_ = 0.0f;
     } else {
-        if (episode_) {
-            episode_ = false;
-            if (!level_set_) {
-                // The first anchor of a stop sets the level: brake application shifts the load from the main gear
-                // to the nose and the loaded rolling radius with it, a step in r omega that says nothing about the
-                // grip scale.
-                level_set_ = true;
-            } else {
-                learn_scale(episode_drop_mps_, episode_corr_mps_);
-            }
-        }
-        window_corr_mps_ = clamp(window_corr_mps_ + corr, -kSpeedMax_mps, kSpeedMax_mps);
+        window_corr_mps_ = window_corr_mps;
     }
 }
 

@@ -101,8 +101,8 @@ private:
     // The window since the last anchor restarts (a new stop, or the trusted wheels changed).
     void discard_window();
     // After the anchors of a tick: corr_mps is what they moved v_hat by.
-    // free_anchor: a free-rolling wheel anchored (else only the fastest-wheel lower bound, if anchored).
-    void track_anchor_episode(bool anchored, bool free_anchor, Real anchor_error_mps, Real corr_mps);
+    // free_anchor: a free-rolling wheel anchored this tick (else at most the fastest-wheel lower bound did).
+    void track_anchor_episode(bool free_anchor, Real anchor_error_mps, Real corr_mps);
 };
 
 // Eq. 45: lambda_hat = 1 - r omega_m / v_hat, bounded to [0, 1]; 0 below speed_min_mps (undefined there).

@@ -39,15 +39,20 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
     const Real gain = clamp(p.tick_s / p.brake_gain_tau_s, 0.0f, 1.0f);
     const Real rate_max_Nm = p.brake_gain_steady_rate_Nm_s * p.tick_s;
     const Real avg_gain = clamp(p.tick_s / p.brake_gain_avg_tau_s, 0.0f, 1.0f);
+    const Real floor_mps = p.brake_gain_min_deficit_mps;
+    // A command capped for another wheel's sake (a metered mirror, the alternate limit) is not at the friction
+    // peak: it says nothing of the brake against its partner's. The yaw limit holds both wheels of a side.
+    const uint8_t other_cap = static_cast<uint8_t>(in.capped_mask & static_cast<uint8_t>(~in.yaw_held_mask));
     bool settled[kMaxWheels]{};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         // Tooth-edge noise on one wheel would bias a ratio of raw deficits: each is filtered before the ratio.
         deficit_mps_[i] += gain * (clamp(finite_or(in.deficit_mps[i], 0.0f), 0.0f, kDeficitMax_mps) - deficit_mps_[i]);
         // A command still ramping is a controller finding its level, not a brake holding one.
-        settled[i] = in.steady[i] && (abs_of(cmd_Nm[i] - prev_cmd_Nm_[i]) <= rate_max_Nm);
+        const bool steady = bit_set(in.steady_mask, i);
+        settled[i] = steady && (abs_of(cmd_Nm[i] - prev_cmd_Nm_[i]) <= rate_max_Nm);
         prev_cmd_Nm_[i] = cmd_Nm[i];
         avg_cmd_Nm_[i] += bit_set(in.controlled_mask, i) ? (avg_gain * (cmd_Nm[i] - avg_cmd_Nm_[i])) : 0.0f;
-        avg_pi_cmd_Nm_[i] += in.steady[i] ? (avg_gain * (cmd_Nm[i] - avg_pi_cmd_Nm_[i])) : 0.0f;
+        avg_pi_cmd_Nm_[i] += steady ? (avg_gain * (cmd_Nm[i] - avg_pi_cmd_Nm_[i])) : 0.0f;
     }
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const uint8_t partner = static_cast<uint8_t>(i ^ 1U);
@@ -58,10 +63,6 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
         const bool asks_more = cmd_Nm[i] >= (p.brake_gain_held_min_ratio * cmd_Nm[partner]);
         const bool by_deficit = bit_set(in.yaw_held_mask, i) && asks_more &&
                                 (cmd_Nm[partner] >= p.brake_gain_firm_cmd_Nm) && other_side_straight(i, p);
-        const Real floor_mps = p.brake_gain_min_deficit_mps;
-        // A command capped for another wheel's sake (a metered mirror, the alternate limit) is not at the friction
-        // peak: it says nothing of the brake against its partner's. The yaw limit holds both wheels of a side.
-        const uint8_t other_cap = static_cast<uint8_t>(in.capped_mask & static_cast<uint8_t>(~in.yaw_held_mask));
         const bool uncapped = !bit_set(other_cap, i) && !bit_set(other_cap, partner);
         // The averages hold through probes and releases; so does their count.
         if (bit_set(in.controlled_mask, i) && bit_set(in.controlled_mask, partner) && uncapped &&
@@ -72,7 +73,7 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
         }
         // A held wheel's command follows its cap (the allowance less its partner's command), not a controller
         // finding its level: it need not be settled, its filtered deficit is what is judged.
-        const bool judged = (settled[i] || (by_deficit && in.steady[i])) && settled[partner] && uncapped &&
+        const bool judged = (settled[i] || (by_deficit && bit_set(in.steady_mask, i))) && settled[partner] && uncapped &&
                             (cmd_Nm[partner] >= p.brake_gain_min_cmd_Nm) &&
                             (!by_deficit || (deficit_mps_[partner] >= floor_mps));
         if (judged) {

@@ -31,10 +31,10 @@ namespace bcu {
 struct BrakeGainInputs {
     const Real (&cmd_Nm)[kMaxWheels];        // each wheel's torque command (last tick)
     const Real (&deficit_mps)[kMaxWheels];   // v_ref - r omega of each wheel
-    const bool (&steady)[kMaxWheels];        // under the PI law, not probed or released
+    uint8_t steady_mask;                     // wheels under the PI law, not probed or released
+    uint8_t controlled_mask;                 // wheels under slip control, PI or NDI, not probed or released
     uint8_t yaw_held_mask;                   // wheels whose demand the yaw limit capped (last tick)
     uint8_t capped_mask;                     // wheels whose command reached a cap (mirror, yaw, alternate)
-    uint8_t controlled_mask;                 // wheels under slip control, PI or NDI, not probed or released
 };
 
 class BrakeGainMonitor {

@@ -197,21 +197,21 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
 
     Real cmd_Nm[kMaxWheels]{};
     Real deficit_mps[kMaxWheels]{};
-    bool steady[kMaxWheels]{};
-    uint8_t at_cap = 0U;
+    uint8_t steady = 0U;
     uint8_t controlled = 0U;
+    uint8_t at_cap = 0U;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         cmd_Nm[i] = wheel[i].torque_cmd_Nm;
         deficit_mps[i] = clamp(v_ref - (wheel[i].omega_rad_s * r), 0.0f, v_ref);
         // Only a healthy chain is judged: a transducer or valve fault changes the command for its own reasons.
         const bool healthy = (i < wheels_) && (wheel_faults(i) == 0U);
-        steady[i] = healthy && wheel[i].steady;
+        steady = (healthy && wheel[i].steady) ? static_cast<uint8_t>(steady | (1U << i)) : steady;
         controlled = (healthy && wheel[i].controlled) ? static_cast<uint8_t>(controlled | (1U << i)) : controlled;
         // A cap binds where the wheel's command reached it: the slip controller no longer sets that command.
         at_cap = (cmd_Nm[i] >= (p.brake_gain_cap_share * cap_Nm_[i])) ? static_cast<uint8_t>(at_cap | (1U << i))
                                                                        : at_cap;
     }
-    gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, yaw_held_mask_, at_cap, controlled}, wheels_, p);
+    gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, controlled, yaw_held_mask_, at_cap}, wheels_, p);
     release_active_ = false;
     bool limited = false;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {

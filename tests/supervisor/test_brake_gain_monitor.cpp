@@ -25,12 +25,11 @@ struct Pair {
 void tick(BrakeGainMonitor& m, const Pair& s, bool steady = true) {
     const float cmd[kMaxWheels] = {s.cmd0_Nm, s.cmd_Nm, s.cmd_Nm, s.cmd_Nm};
     const float deficit[kMaxWheels] = {s.deficit0_mps, s.deficit_mps, s.deficit_mps, s.deficit_mps};
-    const bool st[kMaxWheels] = {steady, steady, steady, steady};
     // The yaw limit holds the left side's demands; wheel 0's command reached the cap, its partner's did not.
     const uint8_t held = s.held ? static_cast<uint8_t>(0x03U) : static_cast<uint8_t>(0U);
     const uint8_t at_cap = s.held ? static_cast<uint8_t>(0x01U) : static_cast<uint8_t>(0U);
-    const uint8_t controlled = steady ? static_cast<uint8_t>(0x0FU) : static_cast<uint8_t>(0U);
-    m.update(BrakeGainInputs{cmd, deficit, st, held, at_cap, controlled}, 4U, P);
+    const uint8_t all = steady ? static_cast<uint8_t>(0x0FU) : static_cast<uint8_t>(0U);
+    m.update(BrakeGainInputs{cmd, deficit, all, all, held, at_cap}, 4U, P);
 }
 
 // Ticks until the finding latched, or -1 within `ticks`.
@@ -66,9 +65,8 @@ uint8_t low_mask_after(const float (&cmd)[kMaxWheels], const float (&deficit)[kM
                        uint8_t at_cap) {
     BrakeGainMonitor m;
     m.reset();
-    const bool st[kMaxWheels] = {true, true, true, true};
     for (int k = 0; k < 2000; ++k) {
-        m.update(BrakeGainInputs{cmd, deficit, st, yaw_held, at_cap, 0x0FU}, 4U, P);
+        m.update(BrakeGainInputs{cmd, deficit, 0x0FU, 0x0FU, yaw_held, at_cap}, 4U, P);
     }
     return m.low_mask();
 }
@@ -167,16 +165,16 @@ TEST(BrakeGainMonitor, AWeakBrakeCyclingOnIceIsFoundAndHealthyCyclesAreNot) {
                                              static_cast<float>(cycle - rise)));
         const float cmd[kMaxWheels] = {cmd0, 3800.0f, 3800.0f, 3800.0f};
         const float deficit[kMaxWheels] = {1.0f, 1.0f, 1.0f, 1.0f};
-        const bool st[kMaxWheels] = {pi, true, true, true};
-        weak.update(BrakeGainInputs{cmd, deficit, st, 0U, 0U, 0x0FU}, 4U, P);
+        const uint8_t pi_mask = pi ? static_cast<uint8_t>(0x0FU) : static_cast<uint8_t>(0x0EU);   // wheel 0 cycles
+        weak.update(BrakeGainInputs{cmd, deficit, pi_mask, 0x0FU, 0U, 0U}, 4U, P);
         // A healthy wheel cycling beside a steady partner on ice (envelope seed 3, run 826: 0.2-6.5 kNm against
         // 2.5 kNm): over whole cycles it takes the grip's torque too, so the averages agree.
         const float a = pi ? (1000.0f + ((5500.0f * static_cast<float>(phase)) / static_cast<float>(rise)))
                            : (6500.0f - ((6300.0f * static_cast<float>(phase - rise)) / static_cast<float>(cycle - rise)));
         const float a_mean_Nm = 0.5f * ((2.0f * (1000.0f + 6500.0f) / 3.0f) + ((6500.0f + 200.0f) / 3.0f));
         const float cmd_h[kMaxWheels] = {a, a_mean_Nm, a, a_mean_Nm};
-        const bool st_h[kMaxWheels] = {pi, true, pi, true};
-        healthy.update(BrakeGainInputs{cmd_h, deficit, st_h, 0U, 0U, 0x0FU}, 4U, P);
+        const uint8_t pi_mask_h = pi ? static_cast<uint8_t>(0x0FU) : static_cast<uint8_t>(0x0AU);   // wheels 0, 2 cycle
+        healthy.update(BrakeGainInputs{cmd_h, deficit, pi_mask_h, 0x0FU, 0U, 0U}, 4U, P);
     }
     EXPECT_EQ(weak.low_mask(), 1U);
     EXPECT_EQ(healthy.low_mask(), 0U);
