@@ -40,6 +40,7 @@ add_executable(sim_tests
 )
 target_link_libraries(sim_tests PRIVATE sim_core GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(sim_tests PROPERTIES LABELS sim)
 
 # Campaign tool: spec parser, draws, and the command line (jobs, shards, merge, resume, replay, Slurm, parallel).

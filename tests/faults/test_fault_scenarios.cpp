@@ -12,18 +12,12 @@
 #include "runner/lockstep_runner.hpp"
 #include "scenario/scenario.hpp"
 #include "supervisor/supervisor_types.hpp"
+#include "sim/shipped_scenario.hpp"
 
 namespace {
 
 constexpr double kDistanceBound = 2.0;   // single fault, braked distance at most twice the fault-free run
 constexpr double kAlertBound_s = 1.0;
-
-sim::Scenario load(const std::string& rel) {
-    sim::Scenario sc;
-    std::string err;
-    EXPECT_TRUE(sim::load_scenario(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/" + rel, sc, err)) << err;
-    return sc;
-}
 
 sim::Scenario from_text(const std::string& text) {
     sim::Scenario sc;
@@ -74,7 +68,7 @@ class FaultScenario : public ::testing::TestWithParam<FaultCase> {};
 
 TEST_P(FaultScenario, R11_R13_R14_DetectedAnnouncedAndStopsWithinBound) {
     const FaultCase fc = GetParam();
-    const FaultRun f = run_with_baseline(load(std::string("faults/") + fc.file));
+    const FaultRun f = run_with_baseline(sim_test::shipped_scenario(std::string("faults/") + fc.file));
     ASSERT_TRUE(f.r.reached_v_end);
     const sim::RunResult& base = f.base;
     const sim::RunResult& r = f.r;
@@ -135,7 +129,7 @@ class AircraftFault : public ::testing::TestWithParam<AircraftCase> {};
 
 TEST_P(AircraftFault, R11_R13_R14_OnlyTheFaultyWheelRevertsNoLockDistanceBound) {
     const AircraftCase fc = GetParam();
-    const sim::Scenario sc = load(std::string("faults/aircraft/") + fc.file);
+    const sim::Scenario sc = sim_test::shipped_scenario(std::string("faults/aircraft/") + fc.file);
     ASSERT_EQ(sc.plant.model, sim::PlantConfig::Model::kAircraft);
     const FaultRun f = run_with_baseline(sc);
     ASSERT_TRUE(f.r.reached_v_end);
@@ -328,7 +322,7 @@ TEST(Crew, PedalBelowThePeakBrakesAsAsked) {
 }
 
 TEST(Determinism, R15_FaultRunsAreBitIdentical) {
-    const sim::Scenario sc = load("faults/sensor_noise.ini");
+    const sim::Scenario sc = sim_test::shipped_scenario("faults/sensor_noise.ini");
     const sim::RunResult a = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
     const sim::RunResult b = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
     ASSERT_EQ(a.trace.size(), b.trace.size());

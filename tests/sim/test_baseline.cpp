@@ -9,6 +9,7 @@
 #include "core/bcu_io.hpp"
 #include "runner/lockstep_runner.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/shipped_scenario.hpp"
 
 namespace {
 
@@ -19,18 +20,11 @@ struct Bar {
     double lock_max_s;
 };
 
-sim::Scenario load(const std::string& rel) {
-    sim::Scenario sc;
-    std::string err;
-    EXPECT_TRUE(sim::load_scenario(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/" + rel, sc, err)) << err;
-    return sc;
-}
-
 class BaselineClosedLoop : public ::testing::TestWithParam<Bar> {};
 
 TEST_P(BaselineClosedLoop, BrakesWithoutLockAtItsEfficiencyAndDistance) {
     const Bar bar = GetParam();
-    sim::Scenario sc = load(bar.file);
+    sim::Scenario sc = sim_test::shipped_scenario(bar.file);
     sc.law = sim::BcuLaw::kBaseline;
     sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(sc), false);
     ASSERT_TRUE(r.ok) << r.error;
@@ -76,7 +70,7 @@ INSTANTIATE_TEST_SUITE_P(
         Bar{"family/rto_m75t_g1.1_snow.ini", 90.0, 1.08, 0.25}));
 
 TEST(BaselineSelection, TheScenarioLawReachesTheFirmwareAndOnlyWhenAsked) {
-    sim::Scenario sc = load("rto_dry.ini");
+    sim::Scenario sc = sim_test::shipped_scenario("rto_dry.ini");
     ASSERT_EQ(sc.law, sim::BcuLaw::kSlip);
     EXPECT_FALSE(bcu::baseline_selected(sim::scenario_firmware_params(sc)));
     const sim::RunResult slip = sim::run_closed_loop(sc, sim::make_host_firmware_step(sc), true);

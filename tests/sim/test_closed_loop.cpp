@@ -5,18 +5,12 @@
 
 #include "runner/lockstep_runner.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/shipped_scenario.hpp"
 
 namespace {
 
-sim::Scenario load(const std::string& name) {
-    sim::Scenario sc;
-    std::string err;
-    EXPECT_TRUE(sim::load_scenario(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/" + name, sc, err)) << err;
-    return sc;
-}
-
 TEST(ClosedLoop, SingleWheelDryRtoStopsEfficientlyWithoutLock) {
-    const sim::Scenario sc = load("rto_single_wheel_dry.ini");
+    const sim::Scenario sc = sim_test::shipped_scenario("rto_single_wheel_dry.ini");
     sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_TRUE(r.reached_v_end);
@@ -33,7 +27,7 @@ TEST(ClosedLoop, SingleWheelDryRtoStopsEfficientlyWithoutLock) {
 }
 
 TEST(ClosedLoop, RunsAreDeterministic) {
-    const sim::Scenario sc = load("rto_single_wheel_dry.ini");
+    const sim::Scenario sc = sim_test::shipped_scenario("rto_single_wheel_dry.ini");
     const sim::RunResult a = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
     const sim::RunResult b = sim::run_closed_loop(sc, sim::make_host_firmware_step(), true);
     ASSERT_EQ(a.trace.size(), b.trace.size());

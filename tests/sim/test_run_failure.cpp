@@ -10,6 +10,7 @@
 #include "runner/lockstep_runner.hpp"
 #include "runner/run_outputs.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/shipped_scenario.hpp"
 
 namespace {
 
@@ -44,12 +45,7 @@ private:
     int ticks_ = 0;
 };
 
-sim::Scenario dry_aircraft() {
-    sim::Scenario sc;
-    std::string err;
-    EXPECT_TRUE(sim::load_scenario(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/rto_dry.ini", sc, err)) << err;
-    return sc;
-}
+sim::Scenario dry_aircraft() { return sim_test::shipped_scenario("rto_dry.ini"); }
 
 TEST(RunFailure, NonFinitePlantStateStopsTheRunAtOnceAndIsNamed) {
     const sim::Scenario sc = dry_aircraft();

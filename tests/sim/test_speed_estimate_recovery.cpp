@@ -9,15 +9,12 @@
 #include "link/firmware_link.hpp"
 #include "runner/lockstep_runner.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/shipped_scenario.hpp"
 
 namespace {
 
 sim::RunResult run(const bcu::BcuParams* params) {
-    sim::Scenario sc;
-    std::string err;
-    EXPECT_TRUE(sim::load_scenario(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/envelope/lock_on_ice_low_gain.ini",
-                                   sc, err))
-        << err;
+    const sim::Scenario sc = sim_test::shipped_scenario("envelope/lock_on_ice_low_gain.ini");
     const std::unique_ptr<sim::FirmwareLink> link =
         params ? sim::make_host_link(sim::scenario_firmware_params(sc, *params)) : sim::make_host_link();
     return sim::run_closed_loop(sc, sim::link_firmware_step(*link), false);

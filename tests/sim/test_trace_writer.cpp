@@ -21,6 +21,7 @@
 #include "runner/trace_csv_writer.hpp"
 #include "runner/trace_text.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/shipped_scenario.hpp"
 
 namespace {
 
@@ -162,16 +163,9 @@ TEST(TraceWriter, StreamedRowsArePrintfG7OfEveryColumnForAnyNumberOfRows) {
     }
 }
 
-sim::Scenario load(const std::string& file) {
-    sim::Scenario sc;
-    std::string err;
-    EXPECT_TRUE(sim::load_scenario(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/" + file, sc, err)) << err;
-    return sc;
-}
-
 TEST(TraceWriter, StreamedRunIsTheTextOfTheKeptRowsAndTheSameRun) {
     for (const char* file : {"rto_dry.ini", "rto_single_wheel_dry.ini", "landing/split_pilot.ini"}) {
-        const sim::Scenario sc = load(file);
+        const sim::Scenario sc = sim_test::shipped_scenario(file);
         const sim::RunResult kept = sim::run_closed_loop(sc, sim::make_host_firmware_step(sc), true);
         const std::string dir = temp_dir();
         std::string error;

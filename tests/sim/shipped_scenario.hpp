@@ -1,0 +1,24 @@
+// A scenario shipped under sim_host/scenarios/, loaded for a test: a file that does not parse fails the test with
+// the parser's message (file, line, what was expected).
+#ifndef BCU_TESTS_SIM_SHIPPED_SCENARIO_HPP
+#define BCU_TESTS_SIM_SHIPPED_SCENARIO_HPP
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "scenario/scenario.hpp"
+
+namespace sim_test {
+
+inline sim::Scenario shipped_scenario(const std::string& relative_path) {
+    sim::Scenario sc;
+    std::string err;
+    EXPECT_TRUE(sim::load_scenario(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/" + relative_path, sc, err))
+        << err;
+    return sc;
+}
+
+}  // namespace sim_test
+
+#endif  // BCU_TESTS_SIM_SHIPPED_SCENARIO_HPP
