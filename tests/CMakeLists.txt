@@ -27,6 +27,8 @@ add_executable(sim_tests
   faults/test_fault_matrix.cpp
   sim/test_aircraft_rto.cpp
   sim/test_speed_estimate_recovery.cpp
+  sim/test_ice_step_lock_bound.cpp
+  sim/test_reference_stop.cpp
   sim/test_family.cpp
   sim/test_landing.cpp
   sim/test_landing_keys.cpp

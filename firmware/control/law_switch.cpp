@@ -12,13 +12,14 @@ void LawSwitch::engage(const Real torque_now_Nm) {
     law_ = ActiveLaw::kPiLaw;
     pi_.start(torque_now_Nm);
     u_Nm_ = pi_.output_Nm();
+    last_slip_hat_ = -1.0f;
 }
 
 Real LawSwitch::update(const SlipControlInput& in) {
     const Real h = clamp(in.hysteresis_slip, 0.0f, 0.5f);
     if ((law_ == ActiveLaw::kPiLaw) && (in.slip_hat >= (in.slip_setpoint + h))) {
         law_ = ActiveLaw::kNdiLaw;
-        ndi_.start(u_Nm_);
+        ndi_.start(u_Nm_, last_slip_hat_);
     } else if ((law_ == ActiveLaw::kNdiLaw) && (in.slip_hat <= in.slip_setpoint)) {
         law_ = ActiveLaw::kPiLaw;
         pi_.start(u_Nm_);
@@ -30,6 +31,7 @@ Real LawSwitch::update(const SlipControlInput& in) {
     } else {
         u_Nm_ = pi_.update(in.slip_setpoint, in.slip_hat, in.speed_mps, in.torque_limit_Nm, in.grip_scale);
     }
+    last_slip_hat_ = in.slip_hat;
     return u_Nm_;
 }
 

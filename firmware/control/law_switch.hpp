@@ -36,6 +36,7 @@ private:
     NdiRelease ndi_{};
     ActiveLaw law_{ActiveLaw::kPiLaw};
     Real u_Nm_{0.0f};
+    Real last_slip_hat_{-1.0f};   // lambda_hat of the previous tick under this switch (< 0: none since engage)
 };
 
 }  // namespace bcu

@@ -18,16 +18,16 @@ void NdiRelease::configure(const Real gamma_Nm_per_m, const Real transition_tau_
     const Real num = 1.0f - (0.5f * x) + (x * x / 12.0f);
     const Real den = 1.0f + (0.5f * x) + (x * x / 12.0f);
     blend_decay_ = clamp(num / den, 0.0f, 1.0f);
-    start(0.0f);
+    start(0.0f, -1.0f);
 }
 
-void NdiRelease::start(const Real torque_at_switch_Nm) {
+void NdiRelease::start(const Real torque_at_switch_Nm, const Real slip_before_switch) {
     u_k_Nm_ = clamp(torque_at_switch_Nm, 0.0f, torque_max_Nm_);
     blend_ = 1.0f;
     elapsed_s_ = 0.0f;
     u_Nm_ = u_k_Nm_;
     dumped_ = false;
-    prev_slip_ = -1.0f;
+    prev_slip_ = (slip_before_switch >= 0.0f) ? clamp(finite_or(slip_before_switch, 1.0f), 0.0f, 1.0f) : -1.0f;
 }
 
 Real NdiRelease::update(const Real psi_hat_Nm, const Real speed_mps, const Real torque_limit_Nm,

@@ -17,7 +17,9 @@ public:
     // spin up (0: off).
     void configure(Real gamma_Nm_per_m, Real transition_tau_s, Real dump_slip, Real dump_rate_per_s, Real torque_max_Nm,
                    Real dt_s);
-    void start(Real torque_at_switch_Nm);
+    // slip_before_switch: lambda_hat of the tick before the switch (< 0: none), so that the entry tick itself can
+    // see a friction drop; at a dry-to-ice step one tick of vent time decides whether the wheel reaches lock.
+    void start(Real torque_at_switch_Nm, Real slip_before_switch);
     // u = T(u(t_k), Psi_hat) - Gamma v (t - t_k)   (eq. 39)
     // Eq. 39 rests on |Psi_hat - Psi| staying bounded (eq. 30). A wheel spinning down towards lock breaks that
     // premise: no tooth edges arrive and the brake holds it still, so the ESO's Psi_hat converges to the brake

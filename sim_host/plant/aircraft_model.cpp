@@ -47,9 +47,9 @@ void AircraftModel::set_valve_command(int wheel, double pressure_cmd_Pa) {
     }
 }
 
-void AircraftModel::set_peak_hold(bool on) {
+void AircraftModel::set_peak_hold(bool on, double share_of_peak) {
     for (BrakedWheel& w : wheels_) {
-        w.set_peak_hold(on);
+        w.set_peak_hold(on, share_of_peak);
     }
 }
 

@@ -27,7 +27,7 @@ public:
     void set_valve_command(int wheel, double pressure_cmd_Pa) override;
     void advance(double dt_s) override;
     void mark_brake_onset() override { onset_m_ = airframe_.state()[Airframe::kPath]; }
-    void set_peak_hold(bool on) override;
+    void set_peak_hold(bool on, double share_of_peak) override;
     void set_faults(int wheel, const WheelFaults& faults) override;
 
     double time_s() const override { return static_cast<double>(time_ns_) * 1e-9; }

@@ -80,7 +80,7 @@ inline BrakedWheel::Eval BrakedWheel::eval(double t, double omega, double v, dou
     if (peak_hold_) {
         // Minimum-distance reference: slip held at lambda_opt, F_x = F_z mu_max(v) (the wheel row is kinematic).
         e.slip = curve_->slip_opt();
-        e.mu = s * curve_->shape_peak();
+        e.mu = peak_share_ * s * curve_->shape_peak();
         e.fx_N = fz * e.mu;
     } else if (!coupled && v < params::kCreepSpeed_mps) {
         // Creep (aircraft below 3 m/s): the wheel rolls with the axle and passes the brake torque to the ground,
@@ -132,7 +132,7 @@ void BrakedWheel::substep_peak_hold(int k) {
     }
     // As eval(): F_x = F_z mu_max(v); the axle speed is the prescribed ramp and the wheel follows at lambda_opt.
     const double fz = std::max(in_.fz0_N + in_.dfz_Nps * t, 0.0);
-    const double fx = fz * (speed_factor_at(t) * curve_->shape_peak());
+    const double fx = fz * (speed_factor_at(t) * (peak_share_ * curve_->shape_peak()));
     if (k == 0) {
         fx_first_ = fx;
     }

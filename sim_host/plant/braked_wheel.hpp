@@ -5,6 +5,7 @@
 #ifndef SIM_PLANT_BRAKED_WHEEL_HPP
 #define SIM_PLANT_BRAKED_WHEEL_HPP
 
+#include <algorithm>
 #include <cstdint>
 
 #include "plant/aircraft_params.hpp"
@@ -53,7 +54,10 @@ public:
     void set_side(RunwaySide side) { side_ = side; }
     void set_command(double p_cmd_Pa) { valve_.set_command(p_cmd_Pa); }
     void set_faults(const WheelFaults& faults, double now_ns);
-    void set_peak_hold(bool on) { peak_hold_ = on; }
+    void set_peak_hold(bool on, double share_of_peak) {
+        peak_hold_ = on;
+        peak_share_ = std::clamp(share_of_peak, 0.0, 1.0);
+    }
 
     // Outer step: begin, n sub-steps of length h (wheels of one aircraft are interleaved by the caller), end.
     void begin_step(const WheelStepInputs& in, const Runway& runway, int n, double h_s, double t0_ns);
@@ -113,6 +117,7 @@ private:
     PressureTransducer transducer_;
     Speedometer speedometer_;
     bool peak_hold_ = false;
+    double peak_share_ = 1.0;  // grip held in peak hold, as a share of mu_max
     RunwaySide side_ = RunwaySide::kLeft;
 
     double omega_ = 0.0;

@@ -129,7 +129,7 @@ bool BrakedWheel::peak_hold_x4_applies(const BrakedWheel* wheels, int count) {
     const auto load_surface = [&](int i) {
         s0[i] = w[i].s0_;
         ds[i] = w[i].ds_;
-        peak[i] = w[i].curve_->shape_peak();
+        peak[i] = w[i].peak_share_ * w[i].curve_->shape_peak();
         next_change[i] = w[i].next_change_m_;
     };
     for (int i = 0; i < kLanes; ++i) {

@@ -103,8 +103,9 @@ public:
     virtual void advance(double dt_s) = 0;
     // Runway segment distances are measured from the point where this is called.
     virtual void mark_brake_onset() = 0;
-    // Minimum-distance reference: every braked wheel held at its friction peak from now on.
-    virtual void set_peak_hold(bool on) = 0;
+    // Minimum-distance reference: every braked wheel held at its friction peak from now on, its grip scaled by
+    // share_of_peak (1 for the minimum; below 1 for a stop of uniform efficiency, eq. 47 equal to the share).
+    virtual void set_peak_hold(bool on, double share_of_peak) = 0;
     virtual void set_faults(int wheel, const WheelFaults& faults) = 0;
 
     virtual double time_s() const = 0;

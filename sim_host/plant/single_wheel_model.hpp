@@ -20,7 +20,7 @@ public:
     void set_valve_command(int wheel, double pressure_cmd_Pa) override;
     void advance(double dt_s) override;
     void mark_brake_onset() override { onset_m_ = distance_m_; }
-    void set_peak_hold(bool on) override { wheel_.set_peak_hold(on); }
+    void set_peak_hold(bool on, double share_of_peak) override { wheel_.set_peak_hold(on, share_of_peak); }
     void set_faults(int wheel, const WheelFaults& faults) override;
 
     double time_s() const override { return static_cast<double>(time_ns_) * 1e-9; }

@@ -309,14 +309,16 @@ double mean_ndi_share(const RunResult& r) {
     return r.wheel.empty() ? 0.0 : share / static_cast<double>(r.wheel.size());
 }
 
-double run_min_distance(const Scenario& sc) {
+double run_min_distance(const Scenario& sc) { return run_uniform_share_distance(sc, 1.0); }
+
+double run_uniform_share_distance(const Scenario& sc, double share_of_peak) {
     std::unique_ptr<Plant> plant = make_plant(sc.plant);
     const uint64_t onset_tick = static_cast<uint64_t>(std::llround(sc.brake_onset_s / kTick_s));
     const uint64_t max_ticks = static_cast<uint64_t>(std::llround(sc.max_time_s / kTick_s));
     for (uint64_t tick = 0; tick < max_ticks; ++tick) {
         if (tick == onset_tick) {
             plant->mark_brake_onset();
-            plant->set_peak_hold(true);
+            plant->set_peak_hold(true, share_of_peak);
         }
         if (tick >= onset_tick && plant->speed_mps() <= sc.v_end_mps) {
             break;

@@ -119,6 +119,9 @@ RunResult run_closed_loop_on(std::unique_ptr<Plant> plant, const Scenario& sc, c
 double mean_ndi_share(const RunResult& r);
 // Minimum attainable distance: same plant and runway, wheels held at the friction peak from brake onset.
 double run_min_distance(const Scenario& sc);
+// The same stop with every wheel's grip held at share_of_peak of the peak (a stop of uniform efficiency: eq. 47
+// equals the share). Its distance over run_min_distance is what that efficiency costs on this runway layout.
+double run_uniform_share_distance(const Scenario& sc, double share_of_peak);
 
 }  // namespace sim
 

@@ -102,7 +102,7 @@ TEST(NdiRelease, ReachesTheSetpointInTheTimeOfEquation34) {
     for (double v : {20.0, 45.0, 70.0}) {
         const double psi = 30000.0, lam_c = 0.07, h = 0.03;
         double lam = lam_c + h;
-        ndi.start(static_cast<float>(psi));
+        ndi.start(static_cast<float>(psi), -1.0f);
         int k = 0;
         for (; k < 1000 && lam > lam_c; ++k) {
             const double u = ndi.update(static_cast<float>(psi), static_cast<float>(v), kTmax, static_cast<float>(lam));
@@ -116,7 +116,7 @@ TEST(NdiRelease, ReachesTheSetpointInTheTimeOfEquation34) {
 TEST(NdiRelease, TransitionStartsFromTheSwitchTorque) {
     bcu::NdiRelease ndi;
     ndi.configure(300.0f, 0.02f, 0.4f, 0.0f, kTmax, kDt);
-    ndi.start(40000.0f);
+    ndi.start(40000.0f, -1.0f);
     const float u1 = ndi.update(20000.0f, 50.0f, kTmax, 0.1f);
     // First tick: blend e^{-dt/tau} ~ 0.70 of u(t_k) + 0.30 of Psi_hat, minus the ramp Gamma v dt.
     EXPECT_NEAR(u1, 0.7047f * 40000.0f + 0.2953f * 20000.0f - 300.0f * 50.0f * kDt, 60.0f);
@@ -127,23 +127,49 @@ TEST(NdiRelease, TransitionStartsFromTheSwitchTorque) {
 }
 
 TEST(NdiRelease, AFrictionDropIsDumpedAtOnceASlowSkidIsNot) {
-    // The slip of a wheel running onto ice grows by ~0.1 per tick: dumped at the second NDI tick (the first
-    // gives the rate), far below dump_slip. A skid growing slower than the rate keeps eq. 39.
+    // The slip of a wheel running onto ice grows by ~0.1 per tick: dumped at the second NDI tick when the switch
+    // gave no slip before it, far below dump_slip. A skid growing slower than the rate keeps eq. 39.
     const float rate_per_s = 6.0f;
     bcu::NdiRelease fast;
     fast.configure(300.0f, 0.02f, 0.4f, rate_per_s, kTmax, kDt);
-    fast.start(40000.0f);
+    fast.start(40000.0f, -1.0f);
     EXPECT_GT(fast.update(20000.0f, 30.0f, kTmax, 0.13f), 0.0f);
     EXPECT_EQ(fast.update(20000.0f, 30.0f, kTmax, 0.13f + 1.5f * rate_per_s * kDt), 0.0f);
     EXPECT_EQ(fast.update(20000.0f, 30.0f, kTmax, 0.10f), 0.0f);   // stays dumped for the interval
     bcu::NdiRelease slow;
     slow.configure(300.0f, 0.02f, 0.4f, rate_per_s, kTmax, kDt);
-    slow.start(40000.0f);
+    slow.start(40000.0f, 0.13f);
     float lam = 0.13f;
     for (int k = 0; k < 10; ++k) {   // to 0.34, below dump_slip
         lam += 0.5f * rate_per_s * kDt;
         EXPECT_GT(slow.update(20000.0f, 30.0f, kTmax, lam), 0.0f) << k;
     }
+}
+
+TEST(NdiRelease, GivenTheSlipBeforeTheSwitchTheEntryTickItselfDumpsAFrictionDrop) {
+    // At a dry-to-ice step the vent of one tick decides whether the wheel reaches lock (IceStepLockBound).
+    const float rate_per_s = 6.0f;
+    bcu::NdiRelease ndi;
+    ndi.configure(300.0f, 0.02f, 0.4f, rate_per_s, kTmax, kDt);
+    ndi.start(40000.0f, 0.08f);
+    EXPECT_EQ(ndi.update(20000.0f, 40.0f, kTmax, 0.08f + 1.1f * rate_per_s * kDt), 0.0f);
+    ndi.start(40000.0f, 0.08f);
+    EXPECT_GT(ndi.update(20000.0f, 40.0f, kTmax, 0.08f + 0.9f * rate_per_s * kDt), 0.0f);
+}
+
+TEST(LawSwitch, AFrictionDropIsDumpedOnTheTickTheWheelEntersNdi) {
+    bcu::NdiRelease ndi;
+    ndi.configure(300.0f, 0.02f, 0.4f, 6.0f, kTmax, kDt);
+    bcu::LawSwitch s;
+    s.configure(make_pi(), ndi);
+    s.engage(40000.0f);
+    const float lc = 0.09f;
+    auto step = [&](float lam) { return s.update(bcu::SlipControlInput{lc, lam, 40.0f, 40000.0f, kTmax, 0.03f, 1.0f}); };
+    EXPECT_GT(step(0.08f), 0.0f);
+    EXPECT_EQ(step(0.125f), 0.0f);   // 0.045 in one tick: 6.4 /s
+    EXPECT_EQ(s.law(), bcu::ActiveLaw::kNdiLaw);
+    s.engage(40000.0f);               // no slip before a fresh engage: the rate needs a second tick
+    EXPECT_GT(step(0.125f), 0.0f);
 }
 
 bcu::LawSwitch make_switch() {

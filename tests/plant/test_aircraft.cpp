@@ -140,7 +140,7 @@ struct StopResult {
 StopResult peak_hold_stop(const std::vector<RunwaySegment>& runway) {
     AircraftModel p(aircraft_config(runway));
     p.mark_brake_onset();
-    p.set_peak_hold(true);
+    p.set_peak_hold(true, 1.0);
     StopResult r{0.0, 0.0, 0.0, 1e9, -1.0, true};
     double last_mu = p.wheel(0).mu_peak;
     double prev_d = 0.0;

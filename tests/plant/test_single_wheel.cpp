@@ -49,7 +49,7 @@ TEST(SingleWheel, PeakHoldStopMatchesDirectIntegrationOfMuMax) {
     PlantConfig c = dry_config();
     SingleWheelModel p(c, params::kSingleWheelDrag_Ns2pm2);
     p.mark_brake_onset();
-    p.set_peak_hold(true);
+    p.set_peak_hold(true, 1.0);
     const FrictionCurve& dry = friction_curve(RunwayCondition::kDry);
     const auto accel = [&](double v) {
         return -params::kGravity_mps2 * dry.peak(v).mu - params::kSingleWheelDrag_Ns2pm2 * v * v / kMass_kg;

@@ -58,7 +58,7 @@ void run_case(const Case& c) {
         together.emplace_back(c.seed + static_cast<uint32_t>(i), i == 2 ? 1.2 : 1.0);   // one brake 20 % strong
         together.back().set_side(i < 2 ? RunwaySide::kLeft : RunwaySide::kRight);
         together.back().reset(c.v0_mps, params::kRollingRadius_m, 140e3, runway, 1.5 * i);
-        together.back().set_peak_hold(c.peak_hold);
+        together.back().set_peak_hold(c.peak_hold, 1.0);
     }
     WheelFaults stuck;
     stuck.valve = WheelFaults::Valve::kStuck;

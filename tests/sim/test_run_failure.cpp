@@ -25,7 +25,7 @@ public:
         ++ticks_;
     }
     void mark_brake_onset() override { p_->mark_brake_onset(); }
-    void set_peak_hold(bool on) override { p_->set_peak_hold(on); }
+    void set_peak_hold(bool on, double share_of_peak) override { p_->set_peak_hold(on, share_of_peak); }
     void set_faults(int w, const sim::WheelFaults& f) override { p_->set_faults(w, f); }
     double time_s() const override { return p_->time_s(); }
     double speed_mps() const override { return p_->speed_mps(); }

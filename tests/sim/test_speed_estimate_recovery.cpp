@@ -25,12 +25,13 @@ TEST(SpeedEstimateRecovery, AWheelSpinningUpFromALockOnIceDoesNotAnchorTheSpeed)
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_TRUE(r.reached_v_end);
     EXPECT_LT(r.max_speed_error_pct, 10.0);   // 5.4 %
-    // The test it holds: without it (a spin-up bound no wheel reaches), the same run reads 38.7 % low.
+    // The test it holds: without it (a spin-up bound no wheel reaches), the same run reads 28.1 % low (38.7 % before
+    // the NDI dumped a friction drop on its entry tick).
     bcu::BcuParams p = bcu::kDefaultParams;
     p.free_spinup_max_mps2 = 100.0f;
     const sim::RunResult without = run(&p);
     ASSERT_TRUE(without.ok) << without.error;
-    EXPECT_GT(without.max_speed_error_pct, 30.0);
+    EXPECT_GT(without.max_speed_error_pct, 20.0);
 }
 
 }  // namespace

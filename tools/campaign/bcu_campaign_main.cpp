@@ -157,7 +157,7 @@ private:
 };
 
 void print_summary(const campaign::Table& t, const std::string& dir) {
-    std::vector<double> eff, ratio;
+    std::vector<double> eff, ratio, uniform;
     int64_t failed = 0;
     int64_t locks = 0;
     const int c_rc = t.column("rc");
@@ -167,6 +167,8 @@ void print_summary(const campaign::Table& t, const std::string& dir) {
         failed += f[static_cast<size_t>(c_rc)] != "0" ? 1 : 0;
         if (campaign::parse_double(f[static_cast<size_t>(t.column("efficiency_pct"))], v)) eff.push_back(v);
         if (campaign::parse_double(f[static_cast<size_t>(t.column("distance_ratio"))], v)) ratio.push_back(v);
+        const int c_uniform = t.column("uniform_share_ratio");
+        if (c_uniform >= 0 && campaign::parse_double(f[static_cast<size_t>(c_uniform)], v) && v > 0.0) uniform.push_back(v);
         if (campaign::parse_double(f[static_cast<size_t>(t.column("longest_lock_s"))], v) && v > campaign::kLockLimit_s) {
             ++locks;
         }
@@ -178,6 +180,11 @@ void print_summary(const campaign::Table& t, const std::string& dir) {
                     campaign::percentile(eff, 1), campaign::percentile(eff, 5), campaign::percentile(eff, 50));
         std::printf("  distance ratio median %.4f  p95 %.4f  p99 %.4f  max %.4f\n", campaign::percentile(ratio, 50),
                     campaign::percentile(ratio, 95), campaign::percentile(ratio, 99), campaign::percentile(ratio, 100));
+    }
+    if (!uniform.empty()) {
+        std::printf("  the same runways braked at %.0f %% of the peak throughout: ratio median %.4f  p99 %.4f  max %.4f\n",
+                    100.0 * campaign::kUniformShareOfPeak, campaign::percentile(uniform, 50), campaign::percentile(uniform, 99),
+                    campaign::percentile(uniform, 100));
     }
     std::printf("  outputs in %s/ (runs.csv, campaign.json, worst/)\n", dir.c_str());
 }

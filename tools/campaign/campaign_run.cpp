@@ -22,7 +22,8 @@ const char* const kSummaryColumns[] = {"rc",           "error",          "effici
                                        "stopping_distance_m", "min_distance_m", "longest_lock_s", "speed_err_max_pct",
                                        "speed_err_max_mps",   "reached_v_end",  "runway_class",   "gain_band",
                                        "alerts",              "braking_time_s", "ndi_share",      "final_speed_mps",
-                                       "fault_alert_delay_s", "ticks"};
+                                       "fault_alert_delay_s", "ticks",          "uniform_share_ratio"};
+
 
 // Brake-gain bands of width kGainBandWidth, named by their edges ("1.1-1.2").
 constexpr double kGainBandWidth = 0.1;
@@ -112,14 +113,14 @@ std::string RunEngine::crashed_row(int64_t index, const std::string& why) const 
     return failed_row(index, kRcCrashed, why);
 }
 
-double RunEngine::min_distance(const sim::Scenario& sc) {
-    const std::string key = reference_key(sc);
-    const auto it = min_distance_cache_.find(key);
-    if (it != min_distance_cache_.end()) {
+double RunEngine::reference_distance(const sim::Scenario& sc, double share_of_peak) {
+    const std::string key = reference_key(sc) + " " + fmt(share_of_peak);
+    const auto it = reference_cache_.find(key);
+    if (it != reference_cache_.end()) {
         return it->second;
     }
-    const double d = sim::run_min_distance(sc);
-    min_distance_cache_.emplace(key, d);
+    const double d = sim::run_uniform_share_distance(sc, share_of_peak);
+    reference_cache_.emplace(key, d);
     return d;
 }
 
@@ -137,7 +138,8 @@ std::string RunEngine::row(int64_t index) {
             return failed_row(index, kRcBadScenario, "parameter set fails params_valid()");
         }
         sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), false);
-        r.min_distance_m = min_distance(sc);
+        r.min_distance_m = reference_distance(sc, 1.0);
+        const double uniform_distance_m = reference_distance(sc, kUniformShareOfPeak);
         const int rc = (r.ok && r.reached_v_end) ? kRcOk : kRcFailed;
         const double ratio = r.min_distance_m > 0.0 ? r.stopping_distance_m / r.min_distance_m : 0.0;
         const double alert_delay = (r.alert_time_s >= 0.0 && r.fault_time_s >= 0.0) ? r.alert_time_s - r.fault_time_s
@@ -150,7 +152,8 @@ std::string RunEngine::row(int64_t index) {
              runway_class(sc, r.min_distance_m) + "," + gain_band(sc.plant.brake_gain_factor) + "," +
              fmt(r.failure_alerts_seen);
         s += "," + fmt(r.braking_time_s) + "," + fmt(sim::mean_ndi_share(r)) + "," + fmt(r.final_speed_mps) + "," +
-             fmt(alert_delay) + "," + fmt(r.ticks);
+             fmt(alert_delay) + "," + fmt(r.ticks) + "," +
+             fmt(r.min_distance_m > 0.0 ? uniform_distance_m / r.min_distance_m : 0.0);
         return s;
     } catch (const std::exception& e) {
         return failed_row(index, kRcBadScenario, std::string("exception: ") + e.what());

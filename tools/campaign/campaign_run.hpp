@@ -25,6 +25,11 @@ constexpr int kRcFailed = 1;      // did not reach v_end, or the firmware link f
 constexpr int kRcBadScenario = 2; // the drawn scenario does not parse (or an exception)
 constexpr int kRcCrashed = 3;     // the worker process died in this run
 
+// The share of the friction peak of the uniform-efficiency reference stop in column uniform_share_ratio: the
+// distance ratio a controller holding eq. 47 at this share on every wheel all the way would reach on the run's
+// runway. Where a slippery stretch starts just past the minimum stop, it is far above 1 / share.
+constexpr double kUniformShareOfPeak = 0.98;
+
 class RunEngine {
 public:
     explicit RunEngine(const Spec& spec);
@@ -35,11 +40,12 @@ public:
 
 private:
     std::string failed_row(int64_t index, int rc, const std::string& error) const;
-    double min_distance(const sim::Scenario& sc);
+    // Distance of the reference stop held at share_of_peak of the friction peak (1: the minimum distance).
+    double reference_distance(const sim::Scenario& sc, double share_of_peak);
 
     const Spec& spec_;
     bcu::BcuParams params_;
-    std::map<std::string, double> min_distance_cache_;   // same plant and runway, same reference stop
+    std::map<std::string, double> reference_cache_;   // same plant, runway and share, same reference stop
 };
 
 // Text safe inside one CSV field (no separators, quotes or line breaks).

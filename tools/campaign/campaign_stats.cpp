@@ -11,13 +11,13 @@ namespace campaign {
 namespace {
 
 struct Col {
-    int rc, eff, ratio, lock, err_pct, err_mps, reached, cls, band;
+    int rc, eff, ratio, lock, err_pct, err_mps, reached, cls, band, uniform;
 };
 
 Col columns(const Table& t) {
     return Col{t.column("rc"), t.column("efficiency_pct"), t.column("distance_ratio"), t.column("longest_lock_s"),
                t.column("speed_err_max_pct"), t.column("speed_err_max_mps"), t.column("reached_v_end"),
-               t.column("runway_class"), t.column("gain_band")};
+               t.column("runway_class"), t.column("gain_band"), t.column("uniform_share_ratio")};
 }
 
 double num(const std::vector<std::string>& f, int col, bool& ok) {
@@ -59,7 +59,7 @@ std::string group_body(const Table& t, const std::vector<const std::string*>& ro
     int64_t failed = 0;
     int64_t locks = 0;
     int64_t not_reached = 0;
-    std::vector<double> eff, ratio, err_pct, err_mps, lock;
+    std::vector<double> eff, ratio, err_pct, err_mps, lock, uniform;
     for (const std::string* line : rows) {
         const std::vector<std::string> f = split_row(*line);
         bool ok = false;
@@ -76,6 +76,7 @@ std::string group_body(const Table& t, const std::vector<const std::string*>& ro
         if ((x = num(f, c.ratio, ok)), ok && x > 0.0) ratio.push_back(x);
         if ((x = num(f, c.err_pct, ok)), ok) err_pct.push_back(x);
         if ((x = num(f, c.err_mps, ok)), ok) err_mps.push_back(x);
+        if ((x = num(f, c.uniform, ok)), ok && x > 0.0) uniform.push_back(x);
     }
     const std::vector<std::pair<const char*, double>> tail = {{"median", 50}, {"p95", 95}, {"p99", 99}, {"max", 100}};
     std::string s;
@@ -86,6 +87,7 @@ std::string group_body(const Table& t, const std::vector<const std::string*>& ro
     s += indent + "  \"efficiency_pct\": " +
          block(eff, {{"p1", 1}, {"p5", 5}, {"median", 50}}, true, true) + ",\n";
     s += indent + "  \"distance_ratio\": " + block(ratio, tail, false, false) + ",\n";
+    s += indent + "  \"uniform_share_ratio\": " + block(uniform, tail, false, false) + ",\n";
     s += indent + "  \"longest_lock_s\": " + block(lock, tail, false, false) + ",\n";
     s += indent + "  \"speed_err_max_pct\": " + block(err_pct, tail, false, false) + ",\n";
     s += indent + "  \"speed_err_max_mps\": " + block(err_mps, tail, false, false);
