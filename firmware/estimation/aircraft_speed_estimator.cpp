@@ -34,7 +34,6 @@ void AircraftSpeedEstimator::reset() {
     grip_scale_ = 1.0f;
     scale_var_ = (a_.scale_prior_sigma * a_.scale_prior_sigma);
     discard_window();
-    level_set_ = false;
     anchor_requested_ = false;
 }
 
@@ -76,7 +75,6 @@ void AircraftSpeedEstimator::start_braking() {
     const Real v0 = max_of(v_hat_mps_, speed_min_mps_);
     kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
     discard_window();
-    level_set_ = false;
     anchor_requested_ = false;   // a change before braking: the stop's first probe anchors anyway
 }
 
@@ -129,14 +127,11 @@ void AircraftSpeedEstimator::track_anchor_episode(const bool free_anchor, const 
             return;
         }
         episode_ = false;
-        if (!level_set_) {
-            // The first anchor of a stop sets the level: brake application shifts the load from the main gear to
-            // the nose and the loaded rolling radius with it, a step in r omega that says nothing about the grip
-            // scale.
-            level_set_ = true;
-        } else {
-            learn_scale(episode_drop_mps_, episode_corr_mps_);
-        }
+        // The first anchor of a stop teaches the scale too: with the first probe probe_first_s after onset the
+        // load transfer of brake application (a step in the loaded rolling radius, so in r omega) is complete and
+        // small beside anchor_noise_mps; taken as a level only, it left the scale at its prior spread and the
+        // estimate asked for a second probe at once (estimation/DESIGN.md, fifth round).
+        learn_scale(episode_drop_mps_, episode_corr_mps_);
     }
     const Real window_corr_mps = clamp(window_corr_mps_ + corr_mps, -kSpeedMax_mps, kSpeedMax_mps);
     if (free_anchor && (anchor_drop_mps_ > a_.anchor_min_drop_mps)) {

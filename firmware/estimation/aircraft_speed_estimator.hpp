@@ -92,7 +92,6 @@ private:
     Real anchor_drop_mps_{0.0f};   // grip-term speed drop predicted since the last anchor
     Real window_corr_mps_{0.0f};   // what the fastest-wheel bound has moved v_hat by in that window
     Real scale_var_{0.0f};         // variance of grip_scale_ (set by reset())
-    bool level_set_{false};        // the first anchor of this stop has set the level
     bool anchor_requested_{false}; // trusted_wheels_changed() since the last free-rolling anchor of this stop
     bool episode_{false};          // an anchor episode is running (anchored on consecutive ticks)
     Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began (read while episode_)

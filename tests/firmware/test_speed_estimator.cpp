@@ -133,7 +133,7 @@ TEST(AircraftSpeedEstimator, TheBoundsLiftsTeachTheScaleWithTheNextFreeAnchor) {
     for (int k = 0; k < 214; ++k) {   // 1.5 s to the first probe: a predicted drop worth an episode
         s.tick(false);
     }
-    s.free_episode();                  // the stop's first free-rolling episode sets the level
+    s.free_episode();                  // the stop's first free-rolling episode (it teaches the scale too)
     for (int k = 0; k < 700; ++k) {    // 4.9 s: v_hat reaches the bound and rides it
         s.tick(false);
     }
@@ -182,6 +182,24 @@ TEST(SlipEstimate, Equation45AndItsBounds) {
     EXPECT_FLOAT_EQ(bcu::slip_estimate(0.0f, 5.0f, 1.0f), 1.0f);   // locked wheel
     EXPECT_FLOAT_EQ(bcu::slip_estimate(NAN, 70.0f, 1.0f), 1.0f);
     EXPECT_FLOAT_EQ(bcu::slip_estimate(10.0f, NAN, 1.0f), 0.0f);
+}
+
+TEST(AircraftSpeedEstimator, TheFirstAnchorOfAStopTeachesTheScaleSoNoSecondProbeIsAskedAtOnce) {
+    // A brake gain of 0.7 without the fastest-wheel bound: only the first probe's anchor can show the model error.
+    LowGainStop s(bcu::speed_anchor_config(bcu::kDefaultParams));
+    for (int k = 0; k < 214; ++k) {   // 1.5 s to the first probe
+        s.tick(false, false);
+    }
+    s.free_episode();
+    const float budget_mps = 0.03f * s.v;   // probe_error_budget of the speed
+    const float v_start = s.v;
+    const float vhat_start = s.e.speed_mps();
+    for (int k = 0; k < 143; ++k) {   // probe_period_min_s later, when a second probe could come
+        s.tick(false, false);
+        EXPECT_FALSE(s.e.anchor_wanted(budget_mps)) << k;
+    }
+    const float model_drop = vhat_start - s.e.speed_mps();
+    EXPECT_NEAR(model_drop / (v_start - s.v), 1.0f, 0.05f) << "the learnt scale predicts the true deceleration";
 }
 
 }  // namespace
