@@ -53,6 +53,7 @@ struct BcuParams {
     Real scale_sigma_min;
     Real anchor_noise_mps;
     Real scale_drift_sigma;
+    Real anchor_radius_share_per_N;
     Real speed_est_min_mps;
     Real gross_weight_default_kg;
     Real gross_weight_min_kg;

@@ -72,6 +72,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("scale_sigma_min", &BcuParams::scale_sigma_min, 0.02f, 0.0f, 1.0f, "1", "floor of that spread after anchors"),
     real_param("anchor_noise_mps", &BcuParams::anchor_noise_mps, 0.3f, 0.01f, 10.0f, "m/s", "error of one anchor: loaded rolling radius and residual slip of the unbraked wheel"),
     real_param("scale_drift_sigma", &BcuParams::scale_drift_sigma, 0.01f, 0.0f, 1.0f, "1/sqrt(s)", "growth of the scale spread between anchors (brake heating)"),
+    real_param("anchor_radius_share_per_N", &BcuParams::anchor_radius_share_per_N, 1.94e-8f, 0.0f, 1.0e-6f, "1/N", "rise of a main wheel's rolling radius per newton of braking force m a, as a share of r: load moves to the nose gear and the main tyres deflect less, so a probed wheel's r omega reads low (data sheet: CG height / wheelbase over four main tyres' stiffness, 1/3 of the deflection, over r)"),
     real_param("speed_est_min_mps", &BcuParams::speed_est_min_mps, 1.0f, 0.1f, 10.0f, "m/s", "floor of v_hat in the eq. 45 divisions"),
     real_param("gross_weight_default_kg", &BcuParams::gross_weight_default_kg, 64500.0f, 1000.0f, 1.0e6f, "kg", "A320 max landing weight class (data sheet): used when the bus weight is invalid"),
     real_param("gross_weight_min_kg", &BcuParams::gross_weight_min_kg, 10000.0f, 1000.0f, 1.0e6f, "kg", "lightest plausible bus weight (single-wheel equivalent masses are ~16 t)"),

@@ -99,7 +99,11 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         v_next = fastest;
     }
     if (free_wheel_speed_mps > 0.0f) {
-        const Real v_free = clamp(free_wheel_speed_mps, 0.0f, kSpeedMax_mps) * (1.0f + a_.free_wheel_slip);
+        // The braking force m a moves load to the nose gear: the main tyres deflect less and roll on a larger
+        // radius, so the probed wheel's r omega (nominal r) reads low by that share.
+        const Real force_N = clamp(m * ((grip_drop_mps + drag_drop_mps) / tick_s_), 0.0f, m * kDecelMax_mps2);
+        const Real radius_share = clamp(a_.radius_share_per_N * force_N, 0.0f, 0.05f);
+        const Real v_free = clamp(free_wheel_speed_mps, 0.0f, kSpeedMax_mps) * ((1.0f + a_.free_wheel_slip) + radius_share);
         anchor_error_mps = v_next - v_free;
         free_anchor = true;
         anchor_requested_ = false;

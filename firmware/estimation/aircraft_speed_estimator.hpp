@@ -27,12 +27,14 @@ struct SpeedAnchorConfig {
     Real scale_sigma_min;       // floor of that spread
     Real anchor_noise_mps;      // error of one anchor (rolling-radius and residual-slip effects)
     Real scale_drift_sigma;     // growth of the spread per square-root second
+    Real radius_share_per_N;    // a free-rolling main wheel's r omega reads low by this share per newton of m a
 };
 
 constexpr SpeedAnchorConfig speed_anchor_config(const BcuParams& p) {
     return SpeedAnchorConfig{p.free_wheel_slip,     p.free_wheel_gain,   p.anchor_min_drop_mps, p.anchor_settled_mps,
                              p.scale_ratio_min,     p.scale_ratio_max,   p.grip_scale_est_min,  p.grip_scale_est_max,
-                             p.scale_prior_sigma,   p.scale_sigma_min,   p.anchor_noise_mps,    p.scale_drift_sigma};
+                             p.scale_prior_sigma,   p.scale_sigma_min,   p.anchor_noise_mps,    p.scale_drift_sigma,
+                             p.anchor_radius_share_per_N};
 }
 
 class AircraftSpeedEstimator {

@@ -202,4 +202,34 @@ TEST(AircraftSpeedEstimator, TheFirstAnchorOfAStopTeachesTheScaleSoNoSecondProbe
     EXPECT_NEAR(model_drop / (v_start - s.v), 1.0f, 0.05f) << "the learnt scale predicts the true deceleration";
 }
 
+TEST(AircraftSpeedEstimator, AProbedWheelIsReadOnTheRadiusTheLoadTransferGivesIt) {
+    // Braking moves load to the nose gear: a main wheel rolls on a larger radius, so its r omega on the nominal r
+    // reads low by anchor_radius_share_per_N x m a. The anchor takes that off; without it v_hat follows the low
+    // reading.
+    const float mass_kg = 64500.0f;
+    const float sum_psi_Nm = 4.0f * 36000.0f;
+    const float decel_mps2 = sum_psi_Nm / (kR * mass_kg);
+    for (const bool corrected : {true, false}) {
+        bcu::SpeedAnchorConfig a = bcu::speed_anchor_config(bcu::kDefaultParams);
+        a.radius_share_per_N = corrected ? bcu::kDefaultParams.anchor_radius_share_per_N : 0.0f;
+        bcu::AircraftSpeedEstimator e;
+        e.configure(kDt, kR, 0.07f, 1.0f, a);
+        e.update_free_rolling(60.0f);
+        e.start_braking();
+        float v = 60.0f;
+        const float read_low = bcu::kDefaultParams.anchor_radius_share_per_N * mass_kg * decel_mps2;
+        for (int k = 0; k < 10; ++k) {
+            v -= decel_mps2 * kDt;
+            const float wheel_mps = v * (1.0f - read_low) / (1.0f + a.free_wheel_slip);
+            e.update_braking(sum_psi_Nm, mass_kg, 0.0f, wheel_mps);
+        }
+        if (corrected) {
+            EXPECT_NEAR(e.speed_mps(), v, 0.01f);
+        } else {
+            EXPECT_NEAR(e.speed_mps(), v * (1.0f - read_low), 0.01f);
+            EXPECT_GT(v * read_low, 0.25f);   // ~0.5 % of the speed at a dry deceleration
+        }
+    }
+}
+
 }  // namespace
