@@ -19,12 +19,7 @@ namespace {
 constexpr double kDistanceBound = 2.0;   // single fault, braked distance at most twice the fault-free run
 constexpr double kAlertBound_s = 1.0;
 
-sim::Scenario from_text(const std::string& text) {
-    sim::Scenario sc;
-    std::string err;
-    EXPECT_TRUE(sim::parse_scenario_text("inline.ini", text, sc, err)) << err;
-    return sc;
-}
+sim::Scenario from_text(const std::string& text) { return sim_test::scenario_from_text("inline.ini", text); }
 
 void expect_commands_valid(const sim::RunResult& r) {
     for (const sim::TraceRow& row : r.trace) {

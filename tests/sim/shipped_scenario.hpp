@@ -19,6 +19,14 @@ inline sim::Scenario shipped_scenario(const std::string& relative_path) {
     return sc;
 }
 
+// A scenario written inline by a test; one that does not parse fails the test with the parser's message.
+inline sim::Scenario scenario_from_text(const std::string& name, const std::string& text) {
+    sim::Scenario sc;
+    std::string err;
+    EXPECT_TRUE(sim::parse_scenario_text(name, text, sc, err)) << err;
+    return sc;
+}
+
 }  // namespace sim_test
 
 #endif  // BCU_TESTS_SIM_SHIPPED_SCENARIO_HPP

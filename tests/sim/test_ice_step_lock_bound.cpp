@@ -17,6 +17,8 @@
 #include "plant/plant.hpp"
 #include "runner/lockstep_runner.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/forwarding_plant.hpp"
+#include "sim/shipped_scenario.hpp"
 
 namespace {
 
@@ -28,25 +30,25 @@ constexpr double kValveLimitedBelow_mps = 22.0;
 // The firmware's step lock over that of the oracle a tick late: one tick (it equals it in every cell of the sweep).
 constexpr double kFirmwareMargin_s = 0.007;
 
-class OracleDumpPlant : public sim::Plant {
+class OracleDumpPlant : public sim_test::ForwardingPlant {
 public:
-    OracleDumpPlant(std::unique_ptr<sim::Plant> p, int delay_ticks) : p_(std::move(p)), delay_ticks_(delay_ticks) {
-        const int n = p_->braked_wheels();
+    OracleDumpPlant(std::unique_ptr<sim::Plant> p, int delay_ticks)
+        : ForwardingPlant(std::move(p)), delay_ticks_(delay_ticks) {
+        const int n = inner().braked_wheels();
         since_step_.assign(static_cast<size_t>(n), -1);
         last_peak_.assign(static_cast<size_t>(n), 0.0);
         for (int i = 0; i < n; ++i) {
-            last_peak_[static_cast<size_t>(i)] = p_->wheel(i).mu_peak;
+            last_peak_[static_cast<size_t>(i)] = inner().wheel(i).mu_peak;
         }
     }
-    int braked_wheels() const override { return p_->braked_wheels(); }
     void set_valve_command(int w, double c) override {
         const int since = since_step_[static_cast<size_t>(w)];
-        p_->set_valve_command(w, (since >= 0 && since >= delay_ticks_) ? 0.0 : c);
+        inner().set_valve_command(w, (since >= 0 && since >= delay_ticks_) ? 0.0 : c);
     }
     void advance(double dt) override {
-        p_->advance(dt);
-        for (int i = 0; i < p_->braked_wheels(); ++i) {
-            const sim::WheelTruth t = p_->wheel(i);
+        inner().advance(dt);
+        for (int i = 0; i < inner().braked_wheels(); ++i) {
+            const sim::WheelTruth t = inner().wheel(i);
             const size_t k = static_cast<size_t>(i);
             if (since_step_[k] >= 0) {
                 ++since_step_[k];
@@ -56,19 +58,8 @@ public:
             last_peak_[k] = t.mu_peak;
         }
     }
-    void mark_brake_onset() override { p_->mark_brake_onset(); }
-    void set_peak_hold(bool on, double share_of_peak) override { p_->set_peak_hold(on, share_of_peak); }
-    void set_faults(int w, const sim::WheelFaults& f) override { p_->set_faults(w, f); }
-    double time_s() const override { return p_->time_s(); }
-    double speed_mps() const override { return p_->speed_mps(); }
-    double distance_m() const override { return p_->distance_m(); }
-    double distance_since_onset_m() const override { return p_->distance_since_onset_m(); }
-    sim::WheelTruth wheel(int i) const override { return p_->wheel(i); }
-    sim::ToothEdges tooth_edges(int i) const override { return p_->tooth_edges(i); }
-    double pressure_transducer_Pa(int i) const override { return p_->pressure_transducer_Pa(i); }
 
 private:
-    std::unique_ptr<sim::Plant> p_;
     int delay_ticks_;
     std::vector<int> since_step_;   // ticks since this wheel's step down (-1: none yet)
     std::vector<double> last_peak_;
@@ -95,12 +86,7 @@ std::string scenario_text(const Cell& c, double ice_start_m) {
     return s;
 }
 
-sim::Scenario parse(const std::string& text) {
-    sim::Scenario sc;
-    std::string err;
-    EXPECT_TRUE(sim::parse_scenario_text("ice_step_lock_bound", text, sc, err)) << err;
-    return sc;
-}
+sim::Scenario parse(const std::string& text) { return sim_test::scenario_from_text("ice_step_lock_bound.ini", text); }
 
 // Where the firmware's dry stop passes step_speed_mps, measured from brake onset.
 double distance_at_speed(const Cell& c) {

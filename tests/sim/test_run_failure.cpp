@@ -10,37 +10,26 @@
 #include "runner/lockstep_runner.hpp"
 #include "runner/run_outputs.hpp"
 #include "scenario/scenario.hpp"
+#include "sim/forwarding_plant.hpp"
 #include "sim/shipped_scenario.hpp"
 
 namespace {
 
 // A real plant whose wheel 2 speed turns NaN from the given tick on.
-class PoisonedPlant : public sim::Plant {
+class PoisonedPlant : public sim_test::ForwardingPlant {
 public:
-    PoisonedPlant(std::unique_ptr<sim::Plant> p, int from_tick) : p_(std::move(p)), from_(from_tick) {}
-    int braked_wheels() const override { return p_->braked_wheels(); }
-    void set_valve_command(int w, double c) override { p_->set_valve_command(w, c); }
+    PoisonedPlant(std::unique_ptr<sim::Plant> p, int from_tick) : ForwardingPlant(std::move(p)), from_(from_tick) {}
     void advance(double dt) override {
-        p_->advance(dt);
+        inner().advance(dt);
         ++ticks_;
     }
-    void mark_brake_onset() override { p_->mark_brake_onset(); }
-    void set_peak_hold(bool on, double share_of_peak) override { p_->set_peak_hold(on, share_of_peak); }
-    void set_faults(int w, const sim::WheelFaults& f) override { p_->set_faults(w, f); }
-    double time_s() const override { return p_->time_s(); }
-    double speed_mps() const override { return p_->speed_mps(); }
-    double distance_m() const override { return p_->distance_m(); }
-    double distance_since_onset_m() const override { return p_->distance_since_onset_m(); }
     sim::WheelTruth wheel(int i) const override {
-        sim::WheelTruth w = p_->wheel(i);
+        sim::WheelTruth w = inner().wheel(i);
         if (i == 2 && ticks_ >= from_) w.omega_rad_s = std::nan("");
         return w;
     }
-    sim::ToothEdges tooth_edges(int i) const override { return p_->tooth_edges(i); }
-    double pressure_transducer_Pa(int i) const override { return p_->pressure_transducer_Pa(i); }
 
 private:
-    std::unique_ptr<sim::Plant> p_;
     int from_;
     int ticks_ = 0;
 };

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "scenario/scenario.hpp"
+#include "sim/shipped_scenario.hpp"
 #include "scenario/value_text.hpp"
 
 namespace {
@@ -21,12 +22,7 @@ std::string error_of(const std::string& text) {
     return err;
 }
 
-sim::Scenario parsed(const std::string& text) {
-    sim::Scenario s;
-    std::string err;
-    EXPECT_TRUE(sim::parse_scenario_text("x.ini", text, s, err)) << err;
-    return s;
-}
+sim::Scenario parsed(const std::string& text) { return sim_test::scenario_from_text("x.ini", text); }
 
 TEST(NumberGrammar, PlainDecimalWithOptionalExponentOnly) {
     double v = 0.0;
