@@ -69,7 +69,7 @@ struct BcuParams {
     Real ndi_gamma_Nm_per_m;
     Real ndi_transition_tau_s;
     Real ndi_dump_slip;
-    Real ndi_dump_rate_per_s;
+    Real ndi_dump_decel_mps2;
     // --- Switching (section 3.3) ---
     Real hysteresis_slip;
     Real hysteresis_ratio;

@@ -88,9 +88,9 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("ndi_gamma_Nm_per_m", &BcuParams::ndi_gamma_Nm_per_m, 300.0f, 1.0f, 1.0e5f, "Nm s/m", "Gamma of K(v) = Gamma v (eq. 37); control/DESIGN.md"),
     real_param("ndi_transition_tau_s", &BcuParams::ndi_transition_tau_s, 0.02f, 0.001f, 10.0f, "s", "time constant of the eq. 39 transition operator T(u(t_k), Psi_hat)"),
     real_param("ndi_dump_slip", &BcuParams::ndi_dump_slip, 0.6f, 0.05f, 1.0f, "1", "past this slip the NDI dumps the brake (the ESO cannot see a lock)"),
-    real_param("ndi_dump_rate_per_s", &BcuParams::ndi_dump_rate_per_s, 6.0f, 0.0f, 1000.0f, "1/s", "a slip growing faster than this in NDI is a friction drop: the brake is dumped at once (0: off)"),
+    real_param("ndi_dump_decel_mps2", &BcuParams::ndi_dump_decel_mps2, 240.0f, 0.0f, 1.0e4f, "m/s^2", "a wheel falling behind the aircraft faster than this in NDI (slip rate x v) is a friction drop: the brake is dumped at once (0: off)"),
     // --- Switching (section 3.3) ---
-    real_param("hysteresis_slip", &BcuParams::hysteresis_slip, 0.03f, 0.001f, 0.2f, "1", "h_lambda of section 3.3 (paper) at large setpoints"),
+    real_param("hysteresis_slip", &BcuParams::hysteresis_slip, 0.07f, 0.001f, 0.2f, "1", "h_lambda of section 3.3 at large setpoints (the paper: 0.03; control/DESIGN.md)"),
     real_param("hysteresis_ratio", &BcuParams::hysteresis_ratio, 1.0f, 0.01f, 10.0f, "1", "h_lambda = min(hysteresis_slip, ratio x lambda_c)"),
     // --- Setpoint (supervisor/slip_setpoint.hpp: creep and back off) ---
     real_param("slip_setpoint", &BcuParams::slip_setpoint, 0.07f, 0.001f, 0.3f, "1", "initial slip setpoint lambda_c0"),

@@ -7,11 +7,11 @@ constexpr Real kElapsedMax_s = 10.0f;   // the ramp term saturates the command l
 }
 
 void NdiRelease::configure(const Real gamma_Nm_per_m, const Real transition_tau_s, const Real dump_slip,
-                           const Real dump_rate_per_s, const Real torque_max_Nm, const Real dt_s) {
+                           const Real dump_decel_mps2, const Real torque_max_Nm, const Real dt_s) {
     dump_slip_ = clamp(dump_slip, 0.05f, 1.0f);
     gamma_Nm_per_m_ = clamp(gamma_Nm_per_m, 0.0f, 1.0e6f);
     dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
-    dump_rate_per_tick_ = clamp(dump_rate_per_s, 0.0f, 1000.0f) * dt_s_;
+    dump_decel_per_tick_mps_ = clamp(dump_decel_mps2, 0.0f, 1.0e4f) * dt_s_;
     torque_max_Nm_ = clamp(torque_max_Nm, 0.0f, 1.0e6f);
     // exp(-x) by its [2/2] Pade approximant (no libm: same bits on host and target); x = dt / tau.
     const Real x = clamp(dt_s_ / clamp(transition_tau_s, 1.0e-4f, 100.0f), 0.0f, 4.0f);
@@ -30,11 +30,20 @@ void NdiRelease::start(const Real torque_at_switch_Nm, const Real slip_before_sw
     prev_slip_ = (slip_before_switch >= 0.0f) ? clamp(finite_or(slip_before_switch, 1.0f), 0.0f, 1.0f) : -1.0f;
 }
 
+bool NdiRelease::friction_drop(const Real slip_before, const Real slip, const Real speed_mps) const {
+    const Real fall_mps = (clamp(finite_or(slip, 1.0f), 0.0f, 1.0f) - clamp(slip_before, 0.0f, 1.0f)) *
+                          clamp(finite_or(speed_mps, 0.0f), 0.0f, 150.0f);
+    return (dump_decel_per_tick_mps_ > 0.0f) && (fall_mps > dump_decel_per_tick_mps_);
+}
+
 Real NdiRelease::update(const Real psi_hat_Nm, const Real speed_mps, const Real torque_limit_Nm,
                         const Real slip_hat) {
     const Real slip = clamp(finite_or(slip_hat, 1.0f), 0.0f, 1.0f);
-    const bool dropping =
-        (dump_rate_per_tick_ > 0.0f) && (prev_slip_ >= 0.0f) && ((slip - prev_slip_) > dump_rate_per_tick_);
+    // The slip's growth times the speed is how fast the wheel falls behind the aircraft (m/s per tick): a fall
+    // faster than any grip curve gives is the friction itself dropping. Judged as a slip rate alone, the same
+    // skid reads v0 / v times faster at low speed, so a threshold that caught a dry-to-ice step at 40 m/s
+    // dumped ordinary skids near the cut-out.
+    const bool dropping = (prev_slip_ >= 0.0f) && friction_drop(prev_slip_, slip, speed_mps);
     prev_slip_ = slip;
     dumped_ = dumped_ || !(slip < dump_slip_) || dropping;
     const Real u_max = clamp(torque_limit_Nm, 0.0f, torque_max_Nm_);

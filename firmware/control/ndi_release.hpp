@@ -12,10 +12,10 @@ class NdiRelease {
 public:
     NdiRelease() = default;
     // gamma_Nm_per_m: Gamma [Nm / (m/s) / s]; transition_tau_s: time constant of T(c, s); dump_slip: see update.
-    // dump_rate_per_s: a slip growing faster than this is a friction drop (a dry-to-ice step): the brake is dumped
-    // at once rather than at dump_slip, as the servo valve then needs its whole vent time before the wheel can
-    // spin up (0: off).
-    void configure(Real gamma_Nm_per_m, Real transition_tau_s, Real dump_slip, Real dump_rate_per_s, Real torque_max_Nm,
+    // dump_decel_mps2: a wheel falling behind the aircraft faster than this (slip rate x v) is a friction drop (a
+    // dry-to-ice step): the brake is dumped at once rather than at dump_slip, as the servo valve then needs its
+    // whole vent time before the wheel can spin up (0: off).
+    void configure(Real gamma_Nm_per_m, Real transition_tau_s, Real dump_slip, Real dump_decel_mps2, Real torque_max_Nm,
                    Real dt_s);
     // slip_before_switch: lambda_hat of the tick before the switch (< 0: none), so that the entry tick itself can
     // see a friction drop; at a dry-to-ice step one tick of vent time decides whether the wheel reaches lock.
@@ -27,6 +27,8 @@ public:
     // to 0 and stays there for the rest of this NDI interval (the PI takes over from 0 at lambda_c: continuous).
     Real update(Real psi_hat_Nm, Real speed_mps, Real torque_limit_Nm, Real slip_hat);
     Real output_Nm() const { return u_Nm_; }
+    // The wheel fell behind the aircraft faster than dump_decel_mps2 from slip_before to slip over one tick.
+    bool friction_drop(Real slip_before, Real slip, Real speed_mps) const;
 
 private:
     Real gamma_Nm_per_m_{kDefaultParams.ndi_gamma_Nm_per_m};
@@ -39,7 +41,7 @@ private:
     Real u_Nm_{0.0f};
     Real dump_slip_{kDefaultParams.ndi_dump_slip};
     bool dumped_{false};
-    Real dump_rate_per_tick_{0.0f};   // 0: off
+    Real dump_decel_per_tick_mps_{0.0f};   // 0: off
     Real prev_slip_{-1.0f};          // < 0: none yet in this interval
 };
 

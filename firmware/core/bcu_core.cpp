@@ -23,7 +23,7 @@ bool BcuCore::configure(const BcuParams& p) {
     pi.configure(p_.pi_alpha_1_s, p_.gamma0_Nm, p_.gamma1_Nm, p_.wheel_inertia_kgm2, p_.rolling_radius_m,
                  torque_max_Nm_, p_.tick_s);
     NdiRelease ndi{};
-    ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, p_.ndi_dump_slip, p_.ndi_dump_rate_per_s,
+    ndi.configure(p_.ndi_gamma_Nm_per_m, p_.ndi_transition_tau_s, p_.ndi_dump_slip, p_.ndi_dump_decel_mps2,
                   torque_max_Nm_, p_.tick_s);
     const SlipSetpointConfig sp{p_.slip_setpoint,      p_.setpoint_tau_s,         p_.setpoint_creep_per_s,
                                 p_.setpoint_backoff,   p_.setpoint_min,           p_.setpoint_max,

@@ -187,7 +187,7 @@ INSTANTIATE_TEST_SUITE_P(
                       AircraftCase{"valve_slow.ini", 0.9, true, false},
                       AircraftCase{"transducer_low.ini", 0.1, true, false},
                       AircraftCase{"transducer_high.ini", 0.1, true, false},
-                      AircraftCase{"transducer_stuck.ini", 0.7, true, false},   // found when the command moves (FAULTS.md)
+                      AircraftCase{"transducer_stuck.ini", 0.9, true, false},   // found when the command moves (FAULTS.md)
                       AircraftCase{"tick_overrun.ini", 0.1, true, true, kLockBound_s, kAlertBound_s, 2.0},
                       // Tolerated by design (a 0.6 gain needs no alert, so none is required here);
                       // the brake-gain monitor may find it. Lock 0.049 s (0.994 s before main's

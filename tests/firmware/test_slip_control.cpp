@@ -128,29 +128,50 @@ TEST(NdiRelease, TransitionStartsFromTheSwitchTorque) {
 
 TEST(NdiRelease, AFrictionDropIsDumpedAtOnceASlowSkidIsNot) {
     // The slip of a wheel running onto ice grows by ~0.1 per tick: dumped at the second NDI tick when the switch
-    // gave no slip before it, far below dump_slip. A skid growing slower than the rate keeps eq. 39.
-    const float rate_per_s = 6.0f;
+    // gave no slip before it, far below dump_slip. A skid growing slower than the threshold keeps eq. 39.
+    const float decel_mps2 = 240.0f;
+    const float v = 30.0f;
+    const float rate_per_s = decel_mps2 / v;   // the slip rate of that fall at this speed
     bcu::NdiRelease fast;
-    fast.configure(300.0f, 0.02f, 0.4f, rate_per_s, kTmax, kDt);
+    fast.configure(300.0f, 0.02f, 0.4f, decel_mps2, kTmax, kDt);
     fast.start(40000.0f, -1.0f);
-    EXPECT_GT(fast.update(20000.0f, 30.0f, kTmax, 0.13f), 0.0f);
-    EXPECT_EQ(fast.update(20000.0f, 30.0f, kTmax, 0.13f + 1.5f * rate_per_s * kDt), 0.0f);
-    EXPECT_EQ(fast.update(20000.0f, 30.0f, kTmax, 0.10f), 0.0f);   // stays dumped for the interval
+    EXPECT_GT(fast.update(20000.0f, v, kTmax, 0.13f), 0.0f);
+    EXPECT_EQ(fast.update(20000.0f, v, kTmax, 0.13f + 1.5f * rate_per_s * kDt), 0.0f);
+    EXPECT_EQ(fast.update(20000.0f, v, kTmax, 0.10f), 0.0f);   // stays dumped for the interval
     bcu::NdiRelease slow;
-    slow.configure(300.0f, 0.02f, 0.4f, rate_per_s, kTmax, kDt);
+    slow.configure(300.0f, 0.02f, 0.4f, decel_mps2, kTmax, kDt);
     slow.start(40000.0f, 0.13f);
     float lam = 0.13f;
-    for (int k = 0; k < 10; ++k) {   // to 0.34, below dump_slip
+    for (int k = 0; k < 9; ++k) {   // at half the rate, to 0.38: below dump_slip
         lam += 0.5f * rate_per_s * kDt;
-        EXPECT_GT(slow.update(20000.0f, 30.0f, kTmax, lam), 0.0f) << k;
+        EXPECT_GT(slow.update(20000.0f, v, kTmax, lam), 0.0f) << k;
+    }
+}
+
+TEST(NdiRelease, TheDropIsJudgedAsAWheelFallingBehindTheAircraftNotAsASlipRate) {
+    // The same slip rate is a dry-to-ice step at 40 m/s and an ordinary skid near the cut-out: at 12 m/s the
+    // wheel falls behind the aircraft 40 / 12 times slower, and a slip-rate threshold had dumped dry skids there.
+    const float decel_mps2 = 240.0f;
+    const float rate_per_s = 1.2f * decel_mps2 / 40.0f;
+    for (const float v : {40.0f, 12.0f}) {
+        bcu::NdiRelease ndi;
+        ndi.configure(300.0f, 0.02f, 0.4f, decel_mps2, kTmax, kDt);
+        ndi.start(40000.0f, 0.10f);
+        const float u = ndi.update(20000.0f, v, kTmax, 0.10f + rate_per_s * kDt);
+        if (v > 20.0f) {
+            EXPECT_EQ(u, 0.0f) << v;
+        } else {
+            EXPECT_GT(u, 0.0f) << v;
+        }
     }
 }
 
 TEST(NdiRelease, GivenTheSlipBeforeTheSwitchTheEntryTickItselfDumpsAFrictionDrop) {
     // At a dry-to-ice step the vent of one tick decides whether the wheel reaches lock (IceStepLockBound).
-    const float rate_per_s = 6.0f;
+    const float decel_mps2 = 240.0f;
+    const float rate_per_s = decel_mps2 / 40.0f;
     bcu::NdiRelease ndi;
-    ndi.configure(300.0f, 0.02f, 0.4f, rate_per_s, kTmax, kDt);
+    ndi.configure(300.0f, 0.02f, 0.4f, decel_mps2, kTmax, kDt);
     ndi.start(40000.0f, 0.08f);
     EXPECT_EQ(ndi.update(20000.0f, 40.0f, kTmax, 0.08f + 1.1f * rate_per_s * kDt), 0.0f);
     ndi.start(40000.0f, 0.08f);
@@ -159,7 +180,7 @@ TEST(NdiRelease, GivenTheSlipBeforeTheSwitchTheEntryTickItselfDumpsAFrictionDrop
 
 TEST(LawSwitch, AFrictionDropIsDumpedOnTheTickTheWheelEntersNdi) {
     bcu::NdiRelease ndi;
-    ndi.configure(300.0f, 0.02f, 0.4f, 6.0f, kTmax, kDt);
+    ndi.configure(300.0f, 0.02f, 0.4f, 240.0f, kTmax, kDt);   // 6 /s of slip at 40 m/s
     bcu::LawSwitch s;
     s.configure(make_pi(), ndi);
     s.engage(40000.0f);

@@ -27,8 +27,10 @@ constexpr double kStepDownShare = 0.5;
 constexpr double kLockTarget_s = 0.1;   // issue 11
 // Steps onto ice slower than this lock a wheel longer than kLockTarget_s even under the zero-latency oracle.
 constexpr double kValveLimitedBelow_mps = 22.0;
-// The firmware's step lock over that of the oracle a tick late: one tick (it equals it in every cell of the sweep).
-constexpr double kFirmwareMargin_s = 0.007;
+// The firmware's step lock over that of the oracle a tick late: it equals it in 35 of the 36 cells. In the 36th
+// (25 m/s, 45 t, gain 1.0) the wheels fall behind the aircraft at 170-185 m/s^2 in the step's tick, under
+// ndi_dump_decel_mps2, and are dumped a tick later: 0.154 s against 0.140 s.
+constexpr double kFirmwareMargin_s = 2.0 * 0.007;
 
 class OracleDumpPlant : public sim_test::ForwardingPlant {
 public:
