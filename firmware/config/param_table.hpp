@@ -91,6 +91,8 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("ndi_dump_decel_mps2", &BcuParams::ndi_dump_decel_mps2, 240.0f, 0.0f, 1.0e4f, "m/s^2", "a wheel falling behind the aircraft faster than this in NDI (slip rate x v) is a friction drop: the brake is dumped at once (0: off)"),
     // --- Switching (section 3.3) ---
     real_param("hysteresis_slip", &BcuParams::hysteresis_slip, 0.07f, 0.001f, 0.2f, "1", "h_lambda of section 3.3 at large setpoints (the paper: 0.03; control/DESIGN.md)"),
+    real_param("hysteresis_full_speed_mps", &BcuParams::hysteresis_full_speed_mps, 30.0f, 1.0f, 150.0f, "m/s", "h_lambda is hysteresis_slip from this speed up and narrows in proportion below it"),
+    real_param("hysteresis_low_speed_share", &BcuParams::hysteresis_low_speed_share, 0.43f, 0.05f, 1.0f, "1", "floor of that narrowing: 0.43 x 0.07 is the paper's 0.03 at low speed on dry"),
     real_param("hysteresis_ratio", &BcuParams::hysteresis_ratio, 1.0f, 0.01f, 10.0f, "1", "h_lambda = min(hysteresis_slip, ratio x lambda_c)"),
     // --- Setpoint (supervisor/slip_setpoint.hpp: creep and back off) ---
     real_param("slip_setpoint", &BcuParams::slip_setpoint, 0.07f, 0.001f, 0.3f, "1", "initial slip setpoint lambda_c0"),

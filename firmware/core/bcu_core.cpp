@@ -184,8 +184,11 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
             }
             w.lambda_c = w.setpoint.update(w.momentum.trusted_psi_Nm());
             const Real grip_scale = clamp(w.grip_peak_Nm / p_.fit_peak_grip_Nm, p_.grip_scale_min, p_.grip_scale_max);
+            // The band narrows towards low speed, where the slip outruns the NDI's eq. 37 ramp (K(v) = Gamma v)
+            // and a skid begun deep in a wide band ran on to the dump at ndi_dump_slip near the cut-out.
+            const Real band_share = clamp(v_ref_mps / p_.hysteresis_full_speed_mps, p_.hysteresis_low_speed_share, 1.0f);
             const SlipControlInput ci{w.lambda_c, w.slip_hat, v_ref_mps, w.observer.psi_hat_Nm(), plan.demand_Nm,
-                                      w.setpoint.hysteresis(), grip_scale};
+                                      w.setpoint.hysteresis() * band_share, grip_scale};
             const ActiveLaw before = w.control.law();
             w.torque_cmd_Nm = w.control.update(ci);
             w.law = w.control.law();
