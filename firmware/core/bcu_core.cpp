@@ -167,7 +167,7 @@ void BcuCore::control_baseline(WheelChannel& w, const WheelPlan& plan, const boo
     w.law = ActiveLaw::kBaseline;
 }
 
-void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v_ref_mps) {
+void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v_ref_mps, const Real band_share) {
     WheelChannel& w = wheel_[i];
     const WheelMode previous = w.mode;
     w.mode = plan.mode;
@@ -184,9 +184,6 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
             }
             w.lambda_c = w.setpoint.update(w.momentum.trusted_psi_Nm());
             const Real grip_scale = clamp(w.grip_peak_Nm / p_.fit_peak_grip_Nm, p_.grip_scale_min, p_.grip_scale_max);
-            // The band narrows towards low speed, where the slip outruns the NDI's eq. 37 ramp (K(v) = Gamma v)
-            // and a skid begun deep in a wide band ran on to the dump at ndi_dump_slip near the cut-out.
-            const Real band_share = clamp(v_ref_mps / p_.hysteresis_full_speed_mps, p_.hysteresis_low_speed_share, 1.0f);
             const SlipControlInput ci{w.lambda_c, w.slip_hat, v_ref_mps, w.observer.psi_hat_Nm(), plan.demand_Nm,
                                       w.setpoint.hysteresis() * band_share, grip_scale};
             const ActiveLaw before = w.control.law();
@@ -332,10 +329,13 @@ Real BcuCore::plan(WheelPlan (&plan)[kMaxWheels]) {
 }
 
 void BcuCore::control(const WheelPlan (&plan)[kMaxWheels], const Real v_ref_mps) {
+    // The PI -> NDI band narrows towards low speed, where the slip outruns the NDI's eq. 37 ramp (K(v) = Gamma v)
+    // and a skid begun deep in a wide band ran on to the dump at ndi_dump_slip near the cut-out.
+    const Real band_share = clamp(v_ref_mps / p_.hysteresis_full_speed_mps, p_.hysteresis_low_speed_share, 1.0f);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         w.slip_hat = slip_estimate(w.omega_rad_s * p_.rolling_radius_m, v_ref_mps, p_.speed_est_min_mps);   // eq. 45
-        control_wheel(i, plan[i], v_ref_mps);
+        control_wheel(i, plan[i], v_ref_mps, band_share);
     }
 }
 

@@ -64,7 +64,8 @@ private:
     bool wheel_free(uint8_t i) const;
     void apply_probe(Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]);
     void estimate_speed(bool brake_request, Real sum_psi_Nm, Real fastest_mps);
-    void control_wheel(uint8_t i, const WheelPlan& plan, Real v_ref_mps);
+    // band_share: the share of the setpoint's hysteresis band at this speed (control()).
+    void control_wheel(uint8_t i, const WheelPlan& plan, Real v_ref_mps, Real band_share);
     void control_baseline(WheelChannel& w, const WheelPlan& plan, bool engaging);
     void update_baseline_references();
     // The stages of a tick after sense_wheels() and the supervisor's modes (see tick()).
