@@ -68,13 +68,14 @@ bool write_worst(const std::string& dir, const Spec& spec, const Table& t, const
     const int c_eff = t.column("efficiency_pct");
     const int c_lock = t.column("longest_lock_s");
     const int c_cls = t.column("runway_class");
-    std::string list = "rank,index,file,rc,distance_ratio,efficiency_pct,longest_lock_s,runway_class\n";
+    const int c_uniform = t.column("uniform_share_ratio");   // absent from a runs.csv written before it
+    std::string list = "rank,index,file,rc,distance_ratio,efficiency_pct,longest_lock_s,runway_class,uniform_share_ratio\n";
     for (size_t k = 0; k < worst.size(); ++k) {
         const std::vector<std::string> f = split_row(t.rows.at(worst[k]));
         const auto at = [&](int c) { return c >= 0 ? f[static_cast<size_t>(c)] : std::string(); };
         const std::string name = rank_name(k) + ".ini";
         list += fmt(static_cast<int64_t>(k)) + "," + fmt(worst[k]) + "," + name + "," + at(c_rc) + "," + at(c_ratio) +
-                "," + at(c_eff) + "," + at(c_lock) + "," + at(c_cls) + "\n";
+                "," + at(c_eff) + "," + at(c_lock) + "," + at(c_cls) + "," + at(c_uniform) + "\n";
         if (!sim::write_file_atomic(wdir, name, draw_run(spec, worst[k]).scenario_text, error)) {
             return false;
         }
