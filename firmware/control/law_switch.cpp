@@ -17,10 +17,13 @@ void LawSwitch::engage(const Real torque_now_Nm) {
 
 Real LawSwitch::update(const SlipControlInput& in) {
     const Real h = clamp(in.hysteresis_slip, 0.0f, 0.5f);
-    // A friction drop goes to the NDI (and its dump) at once, past the setpoint, without waiting for the band.
-    const bool drop = (last_slip_hat_ >= 0.0f) && (in.slip_hat > in.slip_setpoint) &&
+    // A friction drop goes to the NDI (and its dump) at once, past the setpoint, without waiting for the band;
+    // judged only on a PI tick inside the band (the NDI judges its own ticks).
+    const bool pi_law = (law_ == ActiveLaw::kPiLaw);
+    const bool past_band = pi_law && (in.slip_hat >= (in.slip_setpoint + h));
+    const bool drop = pi_law && !past_band && (last_slip_hat_ >= 0.0f) && (in.slip_hat > in.slip_setpoint) &&
                       ndi_.friction_drop(last_slip_hat_, in.slip_hat, in.speed_mps);
-    if ((law_ == ActiveLaw::kPiLaw) && ((in.slip_hat >= (in.slip_setpoint + h)) || drop)) {
+    if (past_band || drop) {
         law_ = ActiveLaw::kNdiLaw;
         ndi_.start(u_Nm_, last_slip_hat_);
     } else if ((law_ == ActiveLaw::kNdiLaw) && (in.slip_hat <= in.slip_setpoint)) {

@@ -44,8 +44,8 @@ public:
         }
     }
     void set_valve_command(int w, double c) override {
-        const int since = since_step_[static_cast<size_t>(w)];
-        inner().set_valve_command(w, (since >= 0 && since >= delay_ticks_) ? 0.0 : c);
+        // since_step_ is -1 before the step, and delay_ticks_ >= 0.
+        inner().set_valve_command(w, (since_step_[static_cast<size_t>(w)] >= delay_ticks_) ? 0.0 : c);
     }
     void advance(double dt) override {
         inner().advance(dt);

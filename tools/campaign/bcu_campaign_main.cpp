@@ -161,13 +161,13 @@ void print_summary(const campaign::Table& t, const std::string& dir) {
     int64_t failed = 0;
     int64_t locks = 0;
     const int c_rc = t.column("rc");
+    const int c_uniform = t.column("uniform_share_ratio");   // absent from a runs.csv written before it
     for (const auto& kv : t.rows) {
         const std::vector<std::string> f = campaign::split_row(kv.second);
         double v = 0.0;
         failed += f[static_cast<size_t>(c_rc)] != "0" ? 1 : 0;
         if (campaign::parse_double(f[static_cast<size_t>(t.column("efficiency_pct"))], v)) eff.push_back(v);
         if (campaign::parse_double(f[static_cast<size_t>(t.column("distance_ratio"))], v)) ratio.push_back(v);
-        const int c_uniform = t.column("uniform_share_ratio");
         if (c_uniform >= 0 && campaign::parse_double(f[static_cast<size_t>(c_uniform)], v) && v > 0.0) uniform.push_back(v);
         if (campaign::parse_double(f[static_cast<size_t>(t.column("longest_lock_s"))], v) && v > campaign::kLockLimit_s) {
             ++locks;
