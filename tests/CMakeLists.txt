@@ -117,4 +117,5 @@ add_test(NAME function_size_selftest_sim_host COMMAND sh ${PROJECT_SOURCE_DIR}/t
 set_tests_properties(function_size_selftest_sim_host PROPERTIES LABELS "gate" SKIP_RETURN_CODE 77)
 # tools/campaign/compare.py (slip against baseline on the same seeds) on two hand-made runs.csv files.
 add_test(NAME campaign_compare COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_compare.py)
+add_test(NAME loss_by_phase COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_loss_by_phase.py $<TARGET_FILE:bcu_sim>)
 set_tests_properties(campaign_compare PROPERTIES LABELS "unit")
