@@ -77,7 +77,7 @@ bool BcuCore::wheel_free(const uint8_t i) const {
     return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) && (w.torque_cmd_Nm < free_Nm) &&
            ((w.momentum.psi_Nm() - w.torque_applied_Nm) <= spinup_max_Nm_) &&
            (w.mode != WheelMode::kReleased) && (w.slip_hat < p_.skid_slip) && (w.omega_rad_s > 0.0f) &&
-           supervisor_.wheel_antiskid_ok(i);
+           bit_set(trusted_now_, i);
 }
 
 Real BcuCore::free_wheel_speed_mps() const {
@@ -144,11 +144,10 @@ void BcuCore::estimate_speed(const bool brake_request, const Real sum_psi_Nm, co
     } else {
         // no transition
     }
-    const uint8_t trusted = trusted_wheels();
-    if (trusted != trusted_mask_) {
+    if (trusted_now_ != trusted_mask_) {
         speed_.trusted_wheels_changed();
     }
-    trusted_mask_ = trusted;
+    trusted_mask_ = trusted_now_;
     if (braking_) {
         speed_.update_braking(sum_psi_Nm, supervisor_.mass_kg(), fastest_mps, free_wheel_speed_mps());
     } else {
@@ -221,11 +220,10 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
     }
 }
 
-Real BcuCore::sense_wheels(const BcuInput& in) {
+void BcuCore::sense_wheels(const BcuInput& in) {
     // Sensing, input monitors and grip-moment observation (eq. 41). The observer is driven by the measured
     // brake pressure times the nominal brake gain (the applied torque, prototype finding 3), or by the
     // monitor's valve model once the transducer is distrusted.
-    Real psi_wheel_Nm[kMaxWheels]{};
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         const WheelInput& wi = in.wheel[i];
@@ -249,9 +247,8 @@ Real BcuCore::sense_wheels(const BcuInput& in) {
         const Real psi_Nm = w.momentum.update(torque_Nm, c.omega_rad_s, w.slip_hat >= p_.skid_slip);
         w.grip_peak_Nm = max_of(w.grip_peak_Nm * grip_peak_decay_, w.momentum.trusted_psi_Nm());
         w.grip_seen_Nm = max_of(w.grip_seen_Nm * grip_peak_decay_, w.momentum.trusted_psi_Nm());
-        psi_wheel_Nm[i] = psi_Nm;
+        psi_wheel_Nm_[i] = psi_Nm;
     }
-    return grip_sum_Nm(psi_wheel_Nm);
 }
 
 uint8_t BcuCore::trusted_wheels() const {
@@ -262,17 +259,17 @@ uint8_t BcuCore::trusted_wheels() const {
     return mask;
 }
 
-Real BcuCore::grip_sum_Nm(const Real (&psi_Nm)[kMaxWheels]) const {
+Real BcuCore::grip_sum_Nm() const {
     // A wheel whose antiskid is inoperative has no trusted grip moment: its brake torque may far exceed what the
     // runway gives it (a metered wheel on a wet runway skids), so it would make the eq. 43 deceleration far too
     // large and v_hat collapse. On one gear and one runway its grip is taken as the mean of the trusted wheels';
     // its brake torque stands in only when no wheel is trusted.
-    const uint8_t mask = trusted_wheels();
+    const uint8_t mask = trusted_now_;
     Real trusted_Nm = 0.0f;
     uint8_t trusted = 0U;
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         if (bit_set(mask, i)) {
-            trusted_Nm += psi_Nm[i];
+            trusted_Nm += psi_wheel_Nm_[i];
             ++trusted;
         }
     }
@@ -292,12 +289,13 @@ bool BcuCore::probe_wanted(const Real v_ref_mps) const {
     return speed_.anchor_wanted(min_of(p_.probe_error_budget * v_ref_mps, p_.probe_error_budget_max_mps));
 }
 
-void BcuCore::estimate(const bool brake_request, const Real sum_psi_Nm) {
+void BcuCore::estimate(const bool brake_request) {
+    trusted_now_ = trusted_wheels();
     // Which wheels roll free this tick: read by the speed estimate's anchor and by the reference probe.
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         free_rolling_[i] = (i < n_wheels_) && wheel_free(i);
     }
-    estimate_speed(brake_request, sum_psi_Nm, supervisor_.fastest_valid_mps());
+    estimate_speed(brake_request, grip_sum_Nm(), supervisor_.fastest_valid_mps());
     if (baseline_selected(p_)) {
         update_baseline_references();
     }
@@ -345,9 +343,9 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         n_wheels_ = ((pins >= 1U) && (pins <= kMaxWheels)) ? pins : static_cast<uint8_t>(p_.braked_wheels);
     }
     // One pass: sense and monitor -> modes and demand -> estimate -> plan -> control -> command.
-    const Real sum_psi_Nm = sense_wheels(in);
+    sense_wheels(in);
     const bool brake_request = supervisor_.update_modes(in, n_wheels_, p_);
-    estimate(brake_request, sum_psi_Nm);
+    estimate(brake_request);
     WheelPlan wheel_plan[kMaxWheels]{};
     const Real v_ref_mps = plan(wheel_plan);
     control(wheel_plan, v_ref_mps);

@@ -54,12 +54,12 @@ public:
     const BcuParams& params() const { return p_; }
 
 private:
-    // Speedometers, input monitors, ESO and momentum balance of every wheel; returns the summed grip moment.
-    Real sense_wheels(const BcuInput& in);
+    // Speedometers, input monitors, ESO and momentum balance of every wheel (grip moments into psi_wheel_Nm_).
+    void sense_wheels(const BcuInput& in);
     void start_braking();
     Real free_wheel_speed_mps() const;
     uint8_t trusted_wheels() const;   // bit i: wheel i's grip moment is trusted (its antiskid is operative)
-    Real grip_sum_Nm(const Real (&psi_Nm)[kMaxWheels]) const;
+    Real grip_sum_Nm() const;         // of psi_wheel_Nm_ over the wheels of trusted_now_
     bool probe_wanted(Real v_ref_mps) const;
     bool wheel_free(uint8_t i) const;
     void apply_probe(Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]);
@@ -69,7 +69,7 @@ private:
     void control_baseline(WheelChannel& w, const WheelPlan& plan, bool engaging);
     void update_baseline_references();
     // The stages of a tick after sense_wheels() and the supervisor's modes (see tick()).
-    void estimate(bool brake_request, Real sum_psi_Nm);
+    void estimate(bool brake_request);
     Real plan(WheelPlan (&plan)[kMaxWheels]);
     void control(const WheelPlan (&plan)[kMaxWheels], Real v_ref_mps);
     // The one writer of BcuOutput: valve commands (through the supervisor's chain-test pulse and valve model),
@@ -88,6 +88,10 @@ private:
     Real spinup_max_Nm_{0.0f};     // J a / r of free_spinup_max_mps2: set by configure()
     bool free_rolling_[kMaxWheels]{};
     uint8_t trusted_mask_{0U};     // wheels whose grip moment fed the speed estimate last tick
+    // This tick's trusted wheels, taken once after the supervisor's modes: the wheel faults and the brake-gain
+    // monitor change only in sense_wheels() and plan(), so free rolling, the grip sum and the estimate agree.
+    uint8_t trusted_now_{0U};
+    Real psi_wheel_Nm_[kMaxWheels]{};   // each wheel's momentum-balance grip moment this tick
 };
 
 }  // namespace bcu
