@@ -70,6 +70,7 @@ struct BcuParams {
     Real ndi_transition_tau_s;
     Real ndi_dump_slip;
     Real ndi_dump_decel_mps2;
+    Real pi_exit_grip_share;
     Real hysteresis_full_speed_mps;
     Real hysteresis_low_speed_share;
     // --- Switching (section 3.3) ---

@@ -2,9 +2,10 @@
 
 namespace bcu {
 
-void LawSwitch::configure(const SlipPi& pi_template, const NdiRelease& ndi_template) {
+void LawSwitch::configure(const SlipPi& pi_template, const NdiRelease& ndi_template, const Real exit_grip_share) {
     pi_ = pi_template;
     ndi_ = ndi_template;
+    exit_grip_share_ = clamp(exit_grip_share, 0.0f, 1.0f);
     engage(0.0f);
 }
 
@@ -27,8 +28,11 @@ Real LawSwitch::update(const SlipControlInput& in) {
         law_ = ActiveLaw::kNdiLaw;
         ndi_.start(u_Nm_, last_slip_hat_);
     } else if ((law_ == ActiveLaw::kNdiLaw) && (in.slip_hat <= in.slip_setpoint)) {
+        // The release has been driven past the peak's flat top by the valve lag: the torque it commands when the slip
+        // is back at lambda_c is well below the grip there, and the wheel would spin up through the rising side.
         law_ = ActiveLaw::kPiLaw;
-        pi_.start(u_Nm_);
+        const Real lift_Nm = exit_grip_share_ * max_of(finite_or(in.psi_hat_Nm, 0.0f) - u_Nm_, 0.0f);
+        pi_.start_towards(u_Nm_, u_Nm_ + lift_Nm, ndi_.transition_decay());
     } else {
         // stay in the current law
     }

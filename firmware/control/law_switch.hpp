@@ -24,7 +24,9 @@ struct SlipControlInput {
 class LawSwitch {
 public:
     LawSwitch() = default;
-    void configure(const SlipPi& pi_template, const NdiRelease& ndi_template);
+    // exit_grip_share: at NDI -> PI the PI's u(t_k) is led from the NDI's command towards this share of the way up
+    // to Psi_hat (never down), over the NDI's eq. 39 transition time.
+    void configure(const SlipPi& pi_template, const NdiRelease& ndi_template, Real exit_grip_share);
     // Hands the wheel to the slip controller, continuing from the torque commanded now (bumpless).
     void engage(Real torque_now_Nm);
     Real update(const SlipControlInput& in);
@@ -36,6 +38,7 @@ private:
     NdiRelease ndi_{};
     ActiveLaw law_{ActiveLaw::kPiLaw};
     Real u_Nm_{0.0f};
+    Real exit_grip_share_{0.0f};
     Real last_slip_hat_{-1.0f};   // lambda_hat of the previous tick under this switch (< 0: none since engage)
 };
 

@@ -25,8 +25,17 @@ SlipPiGains SlipPi::gains(const Real slip, const Real speed_mps, const Real grip
 
 void SlipPi::start(const Real torque_at_switch_Nm) {
     u_k_Nm_ = clamp(torque_at_switch_Nm, 0.0f, torque_max_Nm_);
+    hold_Nm_ = u_k_Nm_;
+    blend_ = 1.0f;
+    blend_decay_ = 1.0f;
     integral_Nm_ = 0.0f;
     u_Nm_ = u_k_Nm_;
+}
+
+void SlipPi::start_towards(const Real torque_at_switch_Nm, const Real hold_Nm, const Real blend_decay) {
+    start(torque_at_switch_Nm);
+    hold_Nm_ = clamp(finite_or(hold_Nm, u_k_Nm_), 0.0f, torque_max_Nm_);
+    blend_decay_ = clamp(finite_or(blend_decay, 1.0f), 0.0f, 1.0f);
 }
 
 Real SlipPi::update(const Real slip_setpoint, const Real slip, const Real speed_mps, const Real torque_limit_Nm,
@@ -38,7 +47,8 @@ Real SlipPi::update(const Real slip_setpoint, const Real slip, const Real speed_
     const Real proportional = k.kp_Nm * err;
     // Eq. 38: u = u(t_k) + K_p e + integral of K_i e. Anti-windup: the integral is clamped to the range that
     // keeps the sum within [0, T_max], so it never winds beyond what the actuator can follow.
-    const Real base = u_k_Nm_ + proportional;
+    blend_ *= blend_decay_;
+    const Real base = hold_Nm_ + ((u_k_Nm_ - hold_Nm_) * blend_) + proportional;
     integral_Nm_ = clamp(integral_Nm_ + (k.ki_Nm_s * err * dt_s_), -base, u_max - base);
     u_Nm_ = clamp(base + integral_Nm_, 0.0f, u_max);
     return u_Nm_;

@@ -27,6 +27,9 @@ public:
     SlipPiGains gains(Real slip, Real speed_mps, Real grip_scale) const;
     // Start of a PI interval at t_k (eq. 38): u(t_k) is the torque then commanded.
     void start(Real torque_at_switch_Nm);
+    // The same, with eq. 38's u(t_k) replaced by a transition operator like eq. 39's: from the torque commanded at
+    // t_k towards hold_Nm, the weight of u(t_k) decaying by blend_decay per tick. The command stays continuous.
+    void start_towards(Real torque_at_switch_Nm, Real hold_Nm, Real blend_decay);
     // torque_limit_Nm: the demanded torque; the slip controller only ever reduces the demand.
     Real update(Real slip_setpoint, Real slip, Real speed_mps, Real torque_limit_Nm, Real grip_scale);
     Real output_Nm() const { return u_Nm_; }
@@ -39,6 +42,9 @@ private:
     Real torque_max_Nm_{kDefaultParams.brake_gain_Nm_per_Pa * kDefaultParams.pressure_max_Pa};
     Real dt_s_{kDefaultParams.tick_s};
     Real u_k_Nm_{0.0f};
+    Real hold_Nm_{0.0f};          // where the transition leads u(t_k); u(t_k) itself after start()
+    Real blend_{1.0f};            // weight of u(t_k) in the transition
+    Real blend_decay_{1.0f};
     Real integral_Nm_{0.0f};
     Real u_Nm_{0.0f};
 };

@@ -36,7 +36,7 @@ bool BcuCore::configure(const BcuParams& p) {
         w.speedometer.configure(p_.teeth_per_rev, p_.wheel_speed_max_rad_s, p_.tooth_interval_max_us);
         w.observer.configure(p_.eso_l1_1_s, p_.eso_l2_over_j_1_s2, p_.wheel_inertia_kgm2, p_.tick_s);
         w.momentum.configure(p_.wheel_inertia_kgm2, p_.tick_s, 2.0f * torque_max_Nm_, p_.grip_trust_tau_s);
-        w.control.configure(pi, ndi);
+        w.control.configure(pi, ndi, p_.pi_exit_grip_share);
         w.baseline.configure(baseline_config(p_, torque_max_Nm_));
         w.baseline_ref.configure(BaselineReferenceConfig{p_.bl_ref_decel_mps2, p_.bl_ref_margin_mps2,
                                                          p_.bl_ref_allowance, p_.rolling_radius_m, p_.tick_s});

@@ -182,7 +182,7 @@ TEST(LawSwitch, AFrictionDropIsDumpedOnTheTickTheWheelEntersNdi) {
     bcu::NdiRelease ndi;
     ndi.configure(300.0f, 0.02f, 0.4f, 240.0f, kTmax, kDt);   // 6 /s of slip at 40 m/s
     bcu::LawSwitch s;
-    s.configure(make_pi(), ndi);
+    s.configure(make_pi(), ndi, 0.0f);
     s.engage(40000.0f);
     const float lc = 0.09f;
     auto step = [&](float lam) { return s.update(bcu::SlipControlInput{lc, lam, 40.0f, 40000.0f, kTmax, 0.03f, 1.0f}); };
@@ -197,7 +197,7 @@ bcu::LawSwitch make_switch() {
     bcu::NdiRelease ndi;
     ndi.configure(300.0f, 0.02f, 0.4f, 0.0f, kTmax, kDt);
     bcu::LawSwitch s;
-    s.configure(make_pi(), ndi);
+    s.configure(make_pi(), ndi, 0.0f);
     return s;
 }
 
