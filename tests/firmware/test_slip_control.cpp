@@ -241,4 +241,57 @@ TEST(LawSwitch, CommandedTorqueIsContinuousAtEachSwitch) {
     }
 }
 
+TEST(SlipPi, StartTowardsLeadsUtkToTheHoldTorqueByTheTransitionWeight) {
+    // Zero slip error: eq. 38 reduces to u(t_k), here the transition T(u(t_k), hold) = hold + (u(t_k) - hold) w^n.
+    bcu::SlipPi pi = make_pi();
+    const float decay = 0.7f, u_k = 10000.0f, hold = 20000.0f;
+    pi.start_towards(u_k, hold, decay);
+    EXPECT_FLOAT_EQ(pi.output_Nm(), u_k);   // continuous at t_k
+    float w = 1.0f;
+    for (int n = 1; n <= 40; ++n) {
+        w *= decay;
+        EXPECT_NEAR(pi.update(0.05f, 0.05f, 50.0f, kTmax, 1.0f), hold + (u_k - hold) * w, 0.5f) << n;
+    }
+    pi.start(u_k);   // a plain start holds u(t_k)
+    EXPECT_FLOAT_EQ(pi.update(0.05f, 0.05f, 50.0f, kTmax, 1.0f), u_k);
+}
+
+// The switch of make_switch() with the NDI -> PI lift: after a release the PI resumes exit_share of the way from the
+// NDI's last command up to Psi_hat, continuously, and never below the NDI's command.
+float lifted_resume(float exit_share, float psi, int ndi_ticks, float& u_at_exit) {
+    bcu::NdiRelease ndi;
+    ndi.configure(300.0f, 0.02f, 0.4f, 0.0f, kTmax, kDt);
+    bcu::LawSwitch s;
+    s.configure(make_pi(), ndi, exit_share);
+    s.engage(20000.0f);
+    const float lc = 0.07f;
+    auto step = [&](float lam) { return s.update(bcu::SlipControlInput{lc, lam, 50.0f, psi, kTmax, 0.03f, 1.0f}); };
+    step(0.12f);   // past lambda_c + h: NDI
+    for (int n = 0; n < ndi_ticks; ++n) {
+        u_at_exit = step(0.11f);
+    }
+    EXPECT_EQ(s.law(), bcu::ActiveLaw::kNdiLaw);
+    const float first = step(lc);   // back at lambda_c: PI, zero error from here on
+    EXPECT_EQ(s.law(), bcu::ActiveLaw::kPiLaw);
+    EXPECT_LE(std::fabs(first - u_at_exit), std::fabs(exit_share * (psi - u_at_exit)) + 1.0f);
+    float u = first;
+    for (int n = 0; n < 60; ++n) {
+        u = step(lc);
+    }
+    return u;
+}
+
+TEST(LawSwitch, ThePiResumesPartWayUpToPsiHatAfterARelease) {
+    float u_exit = 0.0f;
+    const float psi = 30000.0f;
+    const float resumed = lifted_resume(0.5f, psi, 60, u_exit);
+    ASSERT_LT(u_exit, psi - 5000.0f);   // the release's eq. 37 ramp took the command well below the grip
+    EXPECT_NEAR(resumed, u_exit + 0.5f * (psi - u_exit), 1.0f);
+    EXPECT_NEAR(lifted_resume(0.0f, psi, 60, u_exit), u_exit, 1.0f);   // share 0: the paper's eq. 38 from u(t_k)
+    // A release left after one tick, its command still above Psi_hat: no lift, and never a cut.
+    const float held = lifted_resume(0.5f, 10000.0f, 1, u_exit);
+    ASSERT_GT(u_exit, 10000.0f);
+    EXPECT_NEAR(held, u_exit, 1.0f);
+}
+
 }  // namespace
