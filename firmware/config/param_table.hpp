@@ -89,7 +89,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("ndi_transition_tau_s", &BcuParams::ndi_transition_tau_s, 0.02f, 0.001f, 10.0f, "s", "time constant of the eq. 39 transition operator T(u(t_k), Psi_hat)"),
     real_param("ndi_dump_slip", &BcuParams::ndi_dump_slip, 0.6f, 0.05f, 1.0f, "1", "past this slip the NDI dumps the brake (the ESO cannot see a lock)"),
     real_param("ndi_dump_decel_mps2", &BcuParams::ndi_dump_decel_mps2, 240.0f, 0.0f, 1.0e4f, "m/s^2", "a wheel falling behind the aircraft faster than this in NDI (slip rate x v) is a friction drop: the brake is dumped at once (0: off)"),
-    real_param("pi_exit_grip_share", &BcuParams::pi_exit_grip_share, 0.5f, 0.0f, 1.0f, "1", "at NDI -> PI the PI's u(t_k) is led this share of the way up to Psi_hat over ndi_transition_tau_s (the valve lag has left the release command below the grip; all the way overshoots where the curve falls past its peak, as Psi_hat then reads the peak grip, not the grip at lambda_c: control/DESIGN.md)"),
+    real_param("pi_exit_grip_share", &BcuParams::pi_exit_grip_share, 0.0f, 0.0f, 1.0f, "1", "at NDI -> PI the PI's u(t_k) is led this share of the way up to Psi_hat over ndi_transition_tau_s (the valve lag leaves the release command below the grip). 0: the paper's eq. 38; 0.5 trades e% p1 for locks and speed error (control/DESIGN.md)"),
     // --- Switching (section 3.3) ---
     real_param("hysteresis_slip", &BcuParams::hysteresis_slip, 0.07f, 0.001f, 0.2f, "1", "h_lambda of section 3.3 at large setpoints (the paper: 0.03; control/DESIGN.md)"),
     real_param("hysteresis_full_speed_mps", &BcuParams::hysteresis_full_speed_mps, 30.0f, 1.0f, 150.0f, "m/s", "h_lambda is hysteresis_slip from this speed up and narrows in proportion below it"),
