@@ -250,6 +250,7 @@ private:
         r_.stopping_distance_m = plant_->distance_since_onset_m();
         r_.efficiency_pct = metrics_.overall_efficiency_pct();
         r_.max_lock_s = metrics_.overall_max_lock_s();
+        r_.lock_after_step_s = metrics_.overall_lock_after_step_s();
         for (int i = 0; i < n_; ++i) {
             r_.wheel.push_back(metrics_.wheel(i));
         }

@@ -60,6 +60,7 @@ struct RunResult {
     double min_distance_m = 0.0;        // same plant, every braked wheel held at its friction peak
     double efficiency_pct = 0.0;        // eq. 47 over all braked wheels
     double max_lock_s = 0.0;
+    double lock_after_step_s = -1.0;   // MetricsAccumulator::overall_lock_after_step_s
     double final_speed_mps = 0.0;
     double sim_time_s = 0.0;
     double braking_time_s = 0.0;

@@ -92,4 +92,13 @@ stats = json.load(open(sys.argv[1] + "/campaign.json"))
 assert len(rows) == 3 and all(r["rc"] == "1" and "v_end" in r["error"] for r in rows), rows
 assert stats["failed"] == 3 and stats["not_reached_v_end"] == 3, stats
 PY
-echo "campaign cli: bad spec rejected; jobs, shards+merge and resume byte-identical; worst run replays; failed runs recorded"
+# (7) the locks counted as a friction step's are the rows whose lock began within 0.5 s of one
+python3 - "$work/j1" <<'PY'
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/runs.csv")))
+stats = json.load(open(sys.argv[1] + "/campaign.json"))
+at_step = sum(1 for r in rows if float(r["longest_lock_s"]) > 0.1 and 0.0 <= float(r["lock_after_step_s"]) <= 0.5)
+assert stats["locks_over_0_1s_at_friction_step"] == at_step <= stats["locks_over_0_1s"], stats
+assert all(float(r["lock_after_step_s"]) == -1.0 for r in rows if float(r["longest_lock_s"]) == 0.0)
+PY
+echo "campaign cli: bad spec rejected; jobs, shards+merge and resume byte-identical; worst run replays; failed runs recorded; locks at a friction step counted"

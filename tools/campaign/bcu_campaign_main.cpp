@@ -160,7 +160,9 @@ void print_summary(const campaign::Table& t, const std::string& dir) {
     std::vector<double> eff, ratio, uniform;
     int64_t failed = 0;
     int64_t locks = 0;
+    int64_t locks_at_step = 0;
     const int c_rc = t.column("rc");
+    const int c_after = t.column("lock_after_step_s");   // absent from a runs.csv written before it
     const int c_uniform = t.column("uniform_share_ratio");   // absent from a runs.csv written before it
     for (const auto& kv : t.rows) {
         const std::vector<std::string> f = campaign::split_row(kv.second);
@@ -171,10 +173,14 @@ void print_summary(const campaign::Table& t, const std::string& dir) {
         if (c_uniform >= 0 && campaign::parse_double(f[static_cast<size_t>(c_uniform)], v) && v > 0.0) uniform.push_back(v);
         if (campaign::parse_double(f[static_cast<size_t>(t.column("longest_lock_s"))], v) && v > campaign::kLockLimit_s) {
             ++locks;
+            double after = -1.0;
+            locks_at_step += (c_after >= 0 && campaign::parse_double(f[static_cast<size_t>(c_after)], after) &&
+                              campaign::lock_at_step(after)) ? 1 : 0;
         }
     }
-    std::printf("  %zu runs, %lld failed, %lld with a lock over 0.1 s\n", t.rows.size(), static_cast<long long>(failed),
-                static_cast<long long>(locks));
+    std::printf("  %zu runs, %lld failed, %lld with a lock over 0.1 s (%lld of them within %.1f s of a friction step down)\n",
+                t.rows.size(), static_cast<long long>(failed), static_cast<long long>(locks),
+                static_cast<long long>(locks_at_step), campaign::kStepLockWindow_s);
     if (!eff.empty() && !ratio.empty()) {
         std::printf("  e%% (eq. 47) min %.2f  p1 %.2f  p5 %.2f  median %.2f\n", campaign::percentile(eff, 0),
                     campaign::percentile(eff, 1), campaign::percentile(eff, 5), campaign::percentile(eff, 50));

@@ -22,7 +22,7 @@ const char* const kSummaryColumns[] = {"rc",           "error",          "effici
                                        "stopping_distance_m", "min_distance_m", "longest_lock_s", "speed_err_max_pct",
                                        "speed_err_max_mps",   "reached_v_end",  "runway_class",   "gain_band",
                                        "alerts",              "braking_time_s", "ndi_share",      "final_speed_mps",
-                                       "fault_alert_delay_s", "ticks",          "uniform_share_ratio"};
+                                       "fault_alert_delay_s", "ticks",          "uniform_share_ratio", "lock_after_step_s"};
 
 
 // Brake-gain bands of width kGainBandWidth, named by their edges ("1.1-1.2").
@@ -153,7 +153,8 @@ std::string RunEngine::row(int64_t index) {
              fmt(r.failure_alerts_seen);
         s += "," + fmt(r.braking_time_s) + "," + fmt(sim::mean_ndi_share(r)) + "," + fmt(r.final_speed_mps) + "," +
              fmt(alert_delay) + "," + fmt(r.ticks) + "," +
-             fmt(r.min_distance_m > 0.0 ? uniform_distance_m / r.min_distance_m : 0.0);
+             fmt(r.min_distance_m > 0.0 ? uniform_distance_m / r.min_distance_m : 0.0) + "," +
+             fmt(r.max_lock_s > 0.0 ? r.lock_after_step_s : -1.0);
         return s;
     } catch (const std::exception& e) {
         return failed_row(index, kRcBadScenario, std::string("exception: ") + e.what());

@@ -8,16 +8,21 @@
 
 namespace campaign {
 
+bool lock_at_step(const double lock_after_step_s) {
+    return (lock_after_step_s >= 0.0) && (lock_after_step_s <= kStepLockWindow_s);
+}
+
 namespace {
 
 struct Col {
-    int rc, eff, ratio, lock, err_pct, err_mps, reached, cls, band, uniform;
+    int rc, eff, ratio, lock, err_pct, err_mps, reached, cls, band, uniform, after_step;
 };
 
 Col columns(const Table& t) {
     return Col{t.column("rc"), t.column("efficiency_pct"), t.column("distance_ratio"), t.column("longest_lock_s"),
                t.column("speed_err_max_pct"), t.column("speed_err_max_mps"), t.column("reached_v_end"),
-               t.column("runway_class"), t.column("gain_band"), t.column("uniform_share_ratio")};
+               t.column("runway_class"), t.column("gain_band"), t.column("uniform_share_ratio"),
+               t.column("lock_after_step_s")};
 }
 
 double num(const std::vector<std::string>& f, int col, bool& ok) {
@@ -58,6 +63,7 @@ std::string group_body(const Table& t, const std::vector<const std::string*>& ro
     const Col c = columns(t);
     int64_t failed = 0;
     int64_t locks = 0;
+    int64_t locks_at_step = 0;
     int64_t not_reached = 0;
     std::vector<double> eff, ratio, err_pct, err_mps, lock, uniform;
     for (const std::string* line : rows) {
@@ -71,6 +77,9 @@ std::string group_body(const Table& t, const std::vector<const std::string*>& ro
         if (ok) {
             lock.push_back(x);
             locks += x > kLockLimit_s ? 1 : 0;
+            bool after_ok = false;
+            const double after = num(f, c.after_step, after_ok);
+            locks_at_step += (x > kLockLimit_s && after_ok && lock_at_step(after)) ? 1 : 0;
         }
         if ((x = num(f, c.eff, ok)), ok) eff.push_back(x);
         if ((x = num(f, c.ratio, ok)), ok && x > 0.0) ratio.push_back(x);
@@ -84,6 +93,7 @@ std::string group_body(const Table& t, const std::vector<const std::string*>& ro
     s += indent + "  \"failed\": " + fmt(failed) + ",\n";
     s += indent + "  \"not_reached_v_end\": " + fmt(not_reached) + ",\n";
     s += indent + "  \"locks_over_0_1s\": " + fmt(locks) + ",\n";
+    s += indent + "  \"locks_over_0_1s_at_friction_step\": " + fmt(locks_at_step) + ",\n";
     s += indent + "  \"efficiency_pct\": " +
          block(eff, {{"p1", 1}, {"p5", 5}, {"median", 50}}, true, true) + ",\n";
     s += indent + "  \"distance_ratio\": " + block(ratio, tail, false, false) + ",\n";

@@ -16,6 +16,11 @@ namespace campaign {
 
 // Longest wheel lock that counts as a lock (R-08, issue 11: no lock over 0.1 s).
 constexpr double kLockLimit_s = 0.1;
+// A lock that starts within this time after the wheel's friction peak stepped down (runs.csv lock_after_step_s) is
+// counted as that step's: the valve's vent time and the spin-up on the new strip decide it.
+constexpr double kStepLockWindow_s = 0.5;
+// lock_after_step_s of a run counts its lock as a friction step's.
+bool lock_at_step(double lock_after_step_s);
 
 // The n worst runs: failed runs first, then by distance ratio, largest first (ties: lower index first).
 std::vector<int64_t> worst_runs(const Table& t, size_t n);
