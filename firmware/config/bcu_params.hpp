@@ -54,6 +54,7 @@ struct BcuParams {
     Real anchor_noise_mps;
     Real scale_drift_sigma;
     Real anchor_radius_share_per_N;
+    Real anchor_gate_sigmas;
     Real speed_est_min_mps;
     Real gross_weight_default_kg;
     Real gross_weight_min_kg;

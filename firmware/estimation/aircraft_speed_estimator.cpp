@@ -35,6 +35,9 @@ void AircraftSpeedEstimator::reset() {
     scale_var_ = (a_.scale_prior_sigma * a_.scale_prior_sigma);
     discard_window();
     anchor_requested_ = false;
+    gate_armed_ = false;
+    refused_ = false;
+    last_error_mps_ = 0.0f;
 }
 
 void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_mps) {
@@ -76,6 +79,9 @@ void AircraftSpeedEstimator::start_braking() {
     kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
     discard_window();
     anchor_requested_ = false;   // a change before braking: the stop's first probe anchors anyway
+    gate_armed_ = false;         // nor is the level known yet (a touchdown's spin-up)
+    refused_ = false;
+    last_error_mps_ = 0.0f;
 }
 
 void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real mass_kg,
@@ -104,10 +110,34 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         const Real force_N = clamp(m * ((grip_drop_mps + drag_drop_mps) / tick_s_), 0.0f, m * kDecelMax_mps2);
         const Real radius_share = clamp(a_.radius_share_per_N * force_N, 0.0f, 0.05f);
         const Real v_free = clamp(free_wheel_speed_mps, 0.0f, kSpeedMax_mps) * ((1.0f + a_.free_wheel_slip) + radius_share);
-        anchor_error_mps = v_next - v_free;
-        free_anchor = true;
-        anchor_requested_ = false;
-        v_next -= a_.free_wheel_gain * anchor_error_mps;
+        // A free wheel never reads above the aircraft, but one still slipping reads below it, and passes for free
+        // on ice, where its grip is below the free share of the grip it showed on dry. A low anchor far outside
+        // what the estimate can have drifted by is such a wheel; after a change of the trusted wheels the model
+        // itself is in doubt, and every anchor is taken.
+        const Real error_mps = v_next - v_free;
+        const Real d = anchor_drop_mps_;
+        const Real lift = max_of(window_corr_mps_, 0.0f);
+        const Real likely_sq = (scale_var_ * d * d) + (a_.anchor_noise_mps * a_.anchor_noise_mps) + (lift * lift) +
+                               (last_error_mps_ * last_error_mps_);
+        const bool implausible = (a_.gate_sigmas > 0.0f) && gate_armed_ && !anchor_requested_ && (error_mps > 0.0f) &&
+                                 ((error_mps * error_mps) > ((a_.gate_sigmas * a_.gate_sigmas) * likely_sq));
+        refused_ = refused_ || implausible;
+        if (!implausible) {
+            last_error_mps_ = episode_ ? last_error_mps_ : error_mps;
+            anchor_error_mps = error_mps;
+            free_anchor = true;
+            anchor_requested_ = false;
+            gate_armed_ = true;
+            v_next -= a_.free_wheel_gain * anchor_error_mps;
+        }
+    } else if (refused_) {
+        // Refused once, not twice: the estimate may be the one that is wrong. The next probe is asked for at once
+        // and its anchor taken whatever it reads.
+        refused_ = false;
+        gate_armed_ = false;
+        anchor_requested_ = true;
+    } else {
+        // no free-rolling wheel
     }
     track_anchor_episode(free_anchor, anchor_error_mps, v_next - predicted_mps);
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
@@ -172,6 +202,7 @@ void AircraftSpeedEstimator::discard_window() {
 void AircraftSpeedEstimator::trusted_wheels_changed() {
     discard_window();
     anchor_requested_ = true;
+    gate_armed_ = false;
 }
 
 bool AircraftSpeedEstimator::anchor_wanted(const Real error_budget_mps) const {

@@ -28,13 +28,14 @@ struct SpeedAnchorConfig {
     Real anchor_noise_mps;      // error of one anchor (rolling-radius and residual-slip effects)
     Real scale_drift_sigma;     // growth of the spread per square-root second
     Real radius_share_per_N;    // a free-rolling main wheel's r omega reads low by this share per newton of m a
+    Real gate_sigmas;           // a low anchor further below v_hat than this many of its likely errors is refused
 };
 
 constexpr SpeedAnchorConfig speed_anchor_config(const BcuParams& p) {
     return SpeedAnchorConfig{p.free_wheel_slip,     p.free_wheel_gain,   p.anchor_min_drop_mps, p.anchor_settled_mps,
                              p.scale_ratio_min,     p.scale_ratio_max,   p.grip_scale_est_min,  p.grip_scale_est_max,
                              p.scale_prior_sigma,   p.scale_sigma_min,   p.anchor_noise_mps,    p.scale_drift_sigma,
-                             p.anchor_radius_share_per_N};
+                             p.anchor_radius_share_per_N, p.anchor_gate_sigmas};
 }
 
 class AircraftSpeedEstimator {
@@ -95,6 +96,9 @@ private:
     Real window_corr_mps_{0.0f};   // what the fastest-wheel bound has moved v_hat by in that window
     Real scale_var_{0.0f};         // variance of grip_scale_ (set by reset())
     bool anchor_requested_{false}; // trusted_wheels_changed() since the last free-rolling anchor of this stop
+    bool gate_armed_{false};       // an anchor of this stop has been taken since the trusted wheels last changed
+    bool refused_{false};          // the free-rolling contact now (or just ended) was refused by the gate
+    Real last_error_mps_{0.0f};    // the error the last taken anchor corrected on its first tick
     bool episode_{false};          // an anchor episode is running (anchored on consecutive ticks)
     Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began (read while episode_)
     Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far (read while episode_)

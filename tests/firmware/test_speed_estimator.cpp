@@ -232,4 +232,48 @@ TEST(AircraftSpeedEstimator, AProbedWheelIsReadOnTheRadiusTheLoadTransferGivesIt
     }
 }
 
+// The model right (brake gain 1), the scale learnt from a first probe: a "free" wheel reading a quarter below the
+// aircraft (a probed wheel caught slipping by a step onto ice) is refused; an anchor a little low is taken, and after
+// a change of the trusted wheels even the far one is.
+float speed_after_low_anchor(float read_share, bool trusted_changed, float gate_sigmas, float& v_true) {
+    constexpr float kSumPsi_Nm = 4.0f * 30000.0f;
+    constexpr float kMass_kg = 64500.0f;
+    bcu::SpeedAnchorConfig a = bcu::speed_anchor_config(bcu::kDefaultParams);
+    a.gate_sigmas = gate_sigmas;
+    a.radius_share_per_N = 0.0f;
+    a.free_wheel_slip = 0.0f;
+    bcu::AircraftSpeedEstimator e;
+    e.configure(kDt, kR, 0.07f, 1.0f, a);
+    e.update_free_rolling(60.0f);
+    e.start_braking();
+    float v = 60.0f;
+    auto tick = [&](float free_mps) {
+        v -= kSumPsi_Nm / (kR * kMass_kg) * kDt;
+        e.update_braking(kSumPsi_Nm, kMass_kg, 0.0f, free_mps < 0.0f ? -1.0f : free_mps);
+    };
+    for (int k = 0; k < 214; ++k) tick(-1.0f);
+    for (int k = 0; k < 3; ++k) tick(v - kSumPsi_Nm / (kR * kMass_kg) * kDt);   // the first probe, read true
+    for (int k = 0; k < 100; ++k) tick(-1.0f);
+    if (trusted_changed) e.trusted_wheels_changed();
+    for (int k = 0; k < 3; ++k) tick(read_share * (v - kSumPsi_Nm / (kR * kMass_kg) * kDt));
+    v_true = v;
+    return e.speed_mps();
+}
+
+TEST(AircraftSpeedEstimator, AFreeWheelFarBelowWhatTheEstimateCanHaveDriftedByIsRefused) {
+    const float gate = 6.0f;   // anchor_gate_sigmas is off by default (estimation/DESIGN.md)
+    float v = 0.0f;
+    float vhat = speed_after_low_anchor(0.75f, false, gate, v);
+    EXPECT_NEAR(vhat, v, 0.2f);
+    vhat = speed_after_low_anchor(0.75f, false, 0.0f, v);
+    EXPECT_NEAR(vhat, 0.75f * v, 0.2f) << "without the gate it is taken";
+    vhat = speed_after_low_anchor(0.75f, true, gate, v);
+    EXPECT_NEAR(vhat, 0.75f * v, 0.2f) << "after a change of the trusted wheels the model is in doubt: taken";
+    const float small_low = 1.0f - (1.0f / 50.0f);   // 1 m/s at ~50 m/s, inside what the estimate can drift by
+    vhat = speed_after_low_anchor(small_low, false, gate, v);
+    EXPECT_NEAR(vhat, small_low * v, 0.05f);
+    vhat = speed_after_low_anchor(1.2f, false, gate, v);
+    EXPECT_NEAR(vhat, 1.2f * v, 0.2f) << "a free wheel never reads above the aircraft: a high anchor is always taken";
+}
+
 }  // namespace

@@ -24,11 +24,17 @@ TEST(SpeedEstimateRecovery, AWheelSpinningUpFromALockOnIceDoesNotAnchorTheSpeed)
     const sim::RunResult r = run(nullptr);
     ASSERT_TRUE(r.ok) << r.error;
     EXPECT_TRUE(r.reached_v_end);
-    EXPECT_LT(r.max_speed_error_pct, 10.0);   // 5.4 %
-    // The test it holds: without it (a spin-up bound no wheel reaches), the same run reads 28.1 % low (38.7 % before
-    // the NDI dumped a friction drop on its entry tick).
+    EXPECT_LT(r.max_speed_error_pct, 10.0);   // 4.0 %
+    // The tests it holds (`bcu_tune [free_spinup_max_mps2=100] [anchor_gate_sigmas=6] <this scenario>`): without the
+    // spin-up test (a bound no wheel reaches) the same run reads 39.9 % low; the anchor gate alone (off by default: it
+    // refuses the far-low anchor once, then takes the next probe's) holds it to 11.5 %.
     bcu::BcuParams p = bcu::kDefaultParams;
     p.free_spinup_max_mps2 = 100.0f;
+    p.anchor_gate_sigmas = 6.0f;
+    const sim::RunResult gate_only = run(&p);
+    ASSERT_TRUE(gate_only.ok) << gate_only.error;
+    EXPECT_LT(gate_only.max_speed_error_pct, 15.0);
+    p.anchor_gate_sigmas = 0.0f;
     const sim::RunResult without = run(&p);
     ASSERT_TRUE(without.ok) << without.error;
     EXPECT_GT(without.max_speed_error_pct, 20.0);
