@@ -97,6 +97,7 @@ struct BcuParams {
     Real probe_max_s;
     Real probe_min_speed_mps;
     Real probe_resume_share;
+    Real probe_resume_lead_ratio;
     Real probe_resume_target_share;
     Real setpoint_onset_backoff;
     Real probe_settle_s;

@@ -48,6 +48,7 @@ bool BcuCore::configure(const BcuParams& p) {
         w.slip_hat = 0.0f;
         w.lambda_c = 0.0f;
         w.omega_rad_s = 0.0f;
+        w.resume_lead_Nm = 0.0f;
         w.law = ActiveLaw::kOff;
         w.mode = WheelMode::kOff;
     }
@@ -113,6 +114,7 @@ void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
             // PI error stays small and the re-application does not overshoot into a skid.
             w.control.engage(p_.probe_resume_share * w.probe_resume_Nm);
             w.setpoint.resume_from(w.slip_hat);
+            w.resume_lead_Nm = max_of(p_.probe_resume_lead_ratio - 1.0f, 0.0f) * p_.probe_resume_share * w.probe_resume_Nm;
         }
         w.probing = probed;
         if (probed) {
@@ -132,6 +134,7 @@ void BcuCore::start_braking() {
         wheel_[i].grip_seen_Nm = 0.0f;
         wheel_[i].probing = false;
         wheel_[i].probe_resume_Nm = 0.0f;
+        wheel_[i].resume_lead_Nm = 0.0f;
     }
 }
 
@@ -171,6 +174,8 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
     const WheelMode previous = w.mode;
     w.mode = plan.mode;
     w.lambda_c = 0.0f;
+    const Real lead_Nm = w.resume_lead_Nm;   // one tick only, and only under slip control
+    w.resume_lead_Nm = 0.0f;
     switch (plan.mode) {
         case WheelMode::kAntiskid: {
             if (baseline_selected(p_)) {
@@ -186,7 +191,9 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
             const SlipControlInput ci{w.lambda_c, w.slip_hat, v_ref_mps, w.observer.psi_hat_Nm(), plan.demand_Nm,
                                       w.setpoint.hysteresis() * band_share, grip_scale};
             const ActiveLaw before = w.control.law();
-            w.torque_cmd_Nm = w.control.update(ci);
+            // The servo valve (eq. 11) lags a step of the command by several ticks: on the first tick of a probe's
+            // re-application the command leads it by probe_resume_lead_ratio, within the demand.
+            w.torque_cmd_Nm = clamp(w.control.update(ci) + lead_Nm, 0.0f, max_of(plan.demand_Nm, 0.0f));
             w.law = w.control.law();
             w.setpoint.observe_switch((before == ActiveLaw::kPiLaw) && (w.law == ActiveLaw::kNdiLaw));
             break;

@@ -36,6 +36,7 @@ struct WheelChannel {
     Real grip_seen_Nm;        // the same, from zero at onset: what this wheel has shown itself
     bool probing;             // released by the reference probe this tick
     Real probe_resume_Nm;     // torque to resume from when the probe ends
+    Real resume_lead_Nm;      // valve lead added to the command on the next slip-control tick (a probe's end)
     Real torque_cmd_Nm;
     Real torque_applied_Nm;   // measured pressure x nominal brake gain
     Real slip_hat;
