@@ -31,6 +31,8 @@ public:
     void engage(Real torque_now_Nm);
     Real update(const SlipControlInput& in);
     ActiveLaw law() const { return law_; }
+    // Under the NDI with the brake dumped (past dump_slip or on a friction drop): the wheel is released, not rolling.
+    bool dumped() const { return (law_ == ActiveLaw::kNdiLaw) && ndi_.dumped(); }
     Real output_Nm() const { return u_Nm_; }
 
 private:

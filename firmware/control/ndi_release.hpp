@@ -21,6 +21,7 @@ public:
     // see a friction drop; at a dry-to-ice step one tick of vent time decides whether the wheel reaches lock.
     void start(Real torque_at_switch_Nm, Real slip_before_switch);
     Real transition_decay() const { return blend_decay_; }   // per tick, of the eq. 39 operator
+    bool dumped() const { return dumped_; }
     // u = T(u(t_k), Psi_hat) - Gamma v (t - t_k)   (eq. 39)
     // Eq. 39 rests on |Psi_hat - Psi| staying bounded (eq. 30). A wheel spinning down towards lock breaks that
     // premise: no tooth edges arrive and the brake holds it still, so the ESO's Psi_hat converges to the brake

@@ -75,10 +75,13 @@ bool BcuCore::wheel_free(const uint8_t i) const {
     // threshold, still far below the aircraft speed.
     // Nor does it still spin up (J omega' = Psi - T_b): after a skid on ice the sliding grip is itself below the
     // free share of the dry grip seen before the step, and the wheel would anchor v_hat at its slipping speed.
+    // Nor was its brake dumped by the NDI, unless the estimate asks for an anchor: dumped at a step onto ice it
+    // slides at ~0.2 slip while the valve vents, and the vent torque hides the spin-up above; with v_hat lifted high
+    // by a noisy wheel the dumped wheels are the ones that roll free, and are needed.
     return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) && (w.torque_cmd_Nm < free_Nm) &&
            ((w.momentum.psi_Nm() - w.torque_applied_Nm) <= spinup_max_Nm_) &&
-           (w.mode != WheelMode::kReleased) && (w.slip_hat < p_.skid_slip) && (w.omega_rad_s > 0.0f) &&
-           bit_set(trusted_now_, i);
+           (w.mode != WheelMode::kReleased) && (!w.control.dumped() || anchor_doubt_) && (w.slip_hat < p_.skid_slip) &&
+           (w.omega_rad_s > 0.0f) && bit_set(trusted_now_, i);
 }
 
 Real BcuCore::free_wheel_speed_mps() const {
@@ -298,6 +301,7 @@ bool BcuCore::probe_wanted(const Real v_ref_mps) const {
 
 void BcuCore::estimate(const bool brake_request) {
     trusted_now_ = trusted_wheels();
+    anchor_doubt_ = probe_wanted(speed_.speed_mps());
     // Which wheels roll free this tick: read by the speed estimate's anchor and by the reference probe.
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         free_rolling_[i] = (i < n_wheels_) && wheel_free(i);

@@ -13,8 +13,8 @@
 
 namespace {
 
-sim::RunResult run(const bcu::BcuParams* params) {
-    const sim::Scenario sc = sim_test::shipped_scenario("envelope/lock_on_ice_low_gain.ini");
+sim::RunResult run(const bcu::BcuParams* params, const char* scenario = "envelope/lock_on_ice_low_gain.ini") {
+    const sim::Scenario sc = sim_test::shipped_scenario(scenario);
     const std::unique_ptr<sim::FirmwareLink> link =
         params ? sim::make_host_link(sim::scenario_firmware_params(sc, *params)) : sim::make_host_link();
     return sim::run_closed_loop(sc, sim::link_firmware_step(*link), false);
@@ -38,6 +38,16 @@ TEST(SpeedEstimateRecovery, AWheelSpinningUpFromALockOnIceDoesNotAnchorTheSpeed)
     const sim::RunResult without = run(&p);
     ASSERT_TRUE(without.ok) << without.error;
     EXPECT_GT(without.max_speed_error_pct, 20.0);
+}
+
+TEST(SpeedEstimateRecovery, AWheelWhoseBrakeTheNdiDumpedAtAStepOntoIceIsNoAnchor) {
+    // Every wheel dumped at slip ~0.22 on the ice, the valve still venting: such a wheel anchors only when the
+    // estimate itself asks for an anchor (probe_wanted). Before that rule the run read 23.4 % low at 1.9 s.
+    const sim::RunResult r = run(nullptr, "envelope/dump_on_ice_at_onset.ini");
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(r.reached_v_end);
+    EXPECT_LT(r.max_speed_error_pct, 5.0);   // 2.1 %
+    EXPECT_LE(r.max_lock_s, 0.1);
 }
 
 }  // namespace
