@@ -26,7 +26,6 @@ SlipPiGains SlipPi::gains(const Real slip, const Real speed_mps, const Real grip
 void SlipPi::start(const Real torque_at_switch_Nm) {
     u_k_Nm_ = clamp(torque_at_switch_Nm, 0.0f, torque_max_Nm_);
     hold_Nm_ = u_k_Nm_;
-    blend_ = 1.0f;
     blend_decay_ = 1.0f;
     integral_Nm_ = 0.0f;
     u_Nm_ = u_k_Nm_;
@@ -47,8 +46,9 @@ Real SlipPi::update(const Real slip_setpoint, const Real slip, const Real speed_
     const Real proportional = k.kp_Nm * err;
     // Eq. 38: u = u(t_k) + K_p e + integral of K_i e. Anti-windup: the integral is clamped to the range that
     // keeps the sum within [0, T_max], so it never winds beyond what the actuator can follow.
-    blend_ *= blend_decay_;
-    const Real base = hold_Nm_ + ((u_k_Nm_ - hold_Nm_) * blend_) + proportional;
+    // start_towards(): u(t_k) itself relaxes towards hold_Nm (after start() the two are equal and it stays put).
+    u_k_Nm_ = hold_Nm_ + ((u_k_Nm_ - hold_Nm_) * blend_decay_);
+    const Real base = u_k_Nm_ + proportional;
     integral_Nm_ = clamp(integral_Nm_ + (k.ki_Nm_s * err * dt_s_), -base, u_max - base);
     u_Nm_ = clamp(base + integral_Nm_, 0.0f, u_max);
     return u_Nm_;

@@ -43,8 +43,7 @@ private:
     Real dt_s_{kDefaultParams.tick_s};
     Real u_k_Nm_{0.0f};
     Real hold_Nm_{0.0f};          // where the transition leads u(t_k); u(t_k) itself after start()
-    Real blend_{1.0f};            // weight of u(t_k) in the transition
-    Real blend_decay_{1.0f};
+    Real blend_decay_{1.0f};      // per-tick factor of u(t_k) - hold_Nm
     Real integral_Nm_{0.0f};
     Real u_Nm_{0.0f};
 };

@@ -80,7 +80,7 @@ bool BcuCore::wheel_free(const uint8_t i) const {
     // by a noisy wheel the dumped wheels are the ones that roll free, and are needed.
     return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) && (w.torque_cmd_Nm < free_Nm) &&
            ((w.momentum.psi_Nm() - w.torque_applied_Nm) <= spinup_max_Nm_) &&
-           (w.mode != WheelMode::kReleased) && (!w.control.dumped() || anchor_doubt_) && (w.slip_hat < p_.skid_slip) &&
+           (w.mode != WheelMode::kReleased) && (!w.control.dumped() || probe_wanted(speed_.speed_mps())) && (w.slip_hat < p_.skid_slip) &&
            (w.omega_rad_s > 0.0f) && bit_set(trusted_now_, i);
 }
 
@@ -301,7 +301,6 @@ bool BcuCore::probe_wanted(const Real v_ref_mps) const {
 
 void BcuCore::estimate(const bool brake_request) {
     trusted_now_ = trusted_wheels();
-    anchor_doubt_ = probe_wanted(speed_.speed_mps());
     // Which wheels roll free this tick: read by the speed estimate's anchor and by the reference probe.
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         free_rolling_[i] = (i < n_wheels_) && wheel_free(i);

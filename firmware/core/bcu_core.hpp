@@ -92,7 +92,6 @@ private:
     // This tick's trusted wheels, taken once after the supervisor's modes: the wheel faults and the brake-gain
     // monitor change only in sense_wheels() and plan(), so free rolling, the grip sum and the estimate agree.
     uint8_t trusted_now_{0U};
-    bool anchor_doubt_{false};     // the speed estimate asks for an anchor this tick (probe_wanted)
     Real psi_wheel_Nm_[kMaxWheels]{};   // each wheel's momentum-balance grip moment this tick
 };
 

@@ -115,12 +115,8 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         // what the estimate can have drifted by is such a wheel; after a change of the trusted wheels the model
         // itself is in doubt, and every anchor is taken.
         const Real error_mps = v_next - v_free;
-        const Real d = anchor_drop_mps_;
-        const Real lift = max_of(window_corr_mps_, 0.0f);
-        const Real likely_sq = (scale_var_ * d * d) + (a_.anchor_noise_mps * a_.anchor_noise_mps) + (lift * lift) +
-                               (last_error_mps_ * last_error_mps_);
         const bool implausible = (a_.gate_sigmas > 0.0f) && gate_armed_ && !anchor_requested_ && (error_mps > 0.0f) &&
-                                 ((error_mps * error_mps) > ((a_.gate_sigmas * a_.gate_sigmas) * likely_sq));
+                                 beyond_likely_error(error_mps);
         refused_ = refused_ || implausible;
         if (!implausible) {
             last_error_mps_ = episode_ ? last_error_mps_ : error_mps;
@@ -142,6 +138,16 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     track_anchor_episode(free_anchor, anchor_error_mps, v_next - predicted_mps);
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
     scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
+}
+
+bool AircraftSpeedEstimator::beyond_likely_error(const Real error_mps) const {
+    // The error the estimate may have built up since the last anchor: the scale spread over the predicted drop,
+    // the anchor's own noise, the fastest-wheel bound's lifts, and what the last anchor had to correct.
+    const Real d = anchor_drop_mps_;
+    const Real lift = max_of(window_corr_mps_, 0.0f);
+    const Real likely_sq = (scale_var_ * d * d) + (a_.anchor_noise_mps * a_.anchor_noise_mps) + (lift * lift) +
+                           (last_error_mps_ * last_error_mps_);
+    return (error_mps * error_mps) > ((a_.gate_sigmas * a_.gate_sigmas) * likely_sq);
 }
 
 void AircraftSpeedEstimator::track_anchor_episode(const bool free_anchor, const Real anchor_error_mps,

@@ -107,6 +107,8 @@ private:
     void discard_window();
     // After the anchors of a tick: corr_mps is what they moved v_hat by.
     // free_anchor: a free-rolling wheel anchored this tick (else at most the fastest-wheel lower bound did).
+    // error_mps (v_hat - anchor) is more than gate_sigmas of what the estimate can have drifted by.
+    bool beyond_likely_error(Real error_mps) const;
     void track_anchor_episode(bool free_anchor, Real anchor_error_mps, Real corr_mps);
 };
 
