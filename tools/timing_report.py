@@ -89,6 +89,12 @@ def main():
     if worst_cycles > budget_cycles:
         print(f"FAIL: worst tick {worst_cycles:.0f} cycles exceeds the budget of {budget_cycles:.0f}")
         return 1
+    max_insns = b.get("max_tick_instructions")
+    if max_insns is not None:
+        print(f"  instruction budget {max_insns:.0f} per tick: margin {max_insns - worst[1]:.0f}")
+        if worst[1] > max_insns:
+            print(f"FAIL: worst tick {worst[1]} instructions exceeds the budget of {max_insns:.0f}")
+            return 1
     print("PASS: worst tick within budget")
     return 0
 
