@@ -2,22 +2,40 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(firmware_tests
-  firmware/test_wheel_speed_estimator.cpp
-  firmware/test_grip_observer.cpp
-  firmware/test_slip_control.cpp
-  firmware/test_speed_estimator.cpp
-  firmware/test_bcu_core.cpp
-  firmware/test_slip_setpoint.cpp
-  firmware/test_coverage_params.cpp
-  firmware/test_param_table.cpp
-  firmware/test_baseline_antiskid.cpp
-  supervisor/test_supervisor.cpp
-  supervisor/test_landing_supervisor.cpp
+  common/test_mat2.cpp
+  config/test_bcu_params.cpp
+  config/test_param_table.cpp
+  sensing/test_wheel_speed_estimator.cpp
+  estimation/test_grip_observer.cpp
+  estimation/test_grip_momentum.cpp
+  estimation/test_aircraft_speed_estimator.cpp
+  estimation/test_reference_probe.cpp
+  control/test_slip_pi.cpp
+  control/test_ndi_release.cpp
+  control/test_law_switch.cpp
+  control/test_baseline_reference.cpp
+  control/test_baseline_antiskid.cpp
+  supervisor/test_slip_setpoint.cpp
+  supervisor/test_mode_machine.cpp
+  supervisor/test_autobrake.cpp
+  supervisor/test_wheel_monitor.cpp
+  supervisor/test_protections.cpp
   supervisor/test_decel_monitor.cpp
+  supervisor/test_power_up_test.cpp
+  supervisor/test_chain_test_pulse.cpp
+  supervisor/test_yaw_limit.cpp
   supervisor/test_brake_gain_monitor.cpp
+  supervisor/test_supervisor.cpp
+  supervisor/test_supervisor_faults.cpp
+  core/test_bcu_core.cpp
 )
 target_link_libraries(firmware_tests PRIVATE bcu_firmware GTest::gtest_main)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS firmware)
+# The application layer against a HAL whose inputs the test writes and whose commands it reads (the fuzzing HAL).
+add_executable(app_tests app/test_bcu_app.cpp fuzz/fuzz_hal.cpp)
+target_link_libraries(app_tests PRIVATE bcu_app GTest::gtest_main)
+target_include_directories(app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(app_tests PROPERTIES LABELS firmware)
 
 add_executable(sim_tests
   sim/test_scenario_parser.cpp
