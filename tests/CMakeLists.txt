@@ -85,7 +85,7 @@ gtest_discover_tests(fuzz_invariants_tests PROPERTIES LABELS fuzz)
 # Link codec and processor-in-the-loop tests (label pil).
 add_subdirectory(pil)
 
-# Firmware include allow-list and no heap / exception / RTTI keywords (issue 2: nothing allocates or throws).
+# Firmware include allow-list and no heap / exception / RTTI keywords (nothing allocates or throws: no heap, no exceptions).
 add_test(NAME firmware_headers_check COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_headers_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(firmware_headers_check PROPERTIES LABELS "gate")
 
@@ -133,6 +133,21 @@ set_tests_properties(function_size_selftest PROPERTIES LABELS "gate" SKIP_RETURN
 add_test(NAME function_size_selftest_sim_host COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/function_size_selftest.sh
          ${PROJECT_SOURCE_DIR} sim_host 80)
 set_tests_properties(function_size_selftest_sim_host PROPERTIES LABELS "gate" SKIP_RETURN_CODE 77)
+# ... and on a tools/ function over 80 lines (tools/.clang-tidy, run on tools/ by the same gate).
+add_test(NAME function_size_selftest_tools COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/function_size_selftest.sh
+         ${PROJECT_SOURCE_DIR} tools 80)
+set_tests_properties(function_size_selftest_tools PROPERTIES LABELS "gate" SKIP_RETURN_CODE 77)
+# No source, script or test file over 400 lines (firmware, hal, sim_host, tools, tests), and the gate fails with a
+# limit just below the longest file.
+add_test(NAME file_size_gate COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/file_size.sh ${PROJECT_SOURCE_DIR} 400)
+set_tests_properties(file_size_gate PROPERTIES LABELS "gate")
+add_test(NAME file_size_gate_selftest
+         COMMAND sh -c "n=$(cd \"$0\" && find firmware hal sim_host tools tests -type f -name '*.cpp' -exec wc -l {} + | awk '$2 != \"total\" && $1 > m { m = $1 } END { print m }'); ! sh \"$0/tools/gates/file_size.sh\" \"$0\" $((n - 1)) >/dev/null"
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(file_size_gate_selftest PROPERTIES LABELS "gate")
+# Every firmware module has its unit test tests/<folder>/test_<module>.cpp.
+add_test(NAME tests_mirror_modules COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/test_mirror.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(tests_mirror_modules PROPERTIES LABELS "gate")
 # tools/campaign/compare.py (slip against baseline on the same seeds) on two hand-made runs.csv files.
 add_test(NAME campaign_compare COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_compare.py)
 add_test(NAME loss_by_phase COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_loss_by_phase.py $<TARGET_FILE:bcu_sim>)

@@ -41,6 +41,73 @@ bool apply_override(bcu::BcuParams& p, const char* arg, const char* eq) {
     return true;
 }
 
+struct TuneOptions {
+    std::string trace_dir;
+    std::string law_override;
+    bool law_select_given = false;
+};
+
+// The NAME=VALUE overrides, law= and --trace= of the command line; false (the message printed) on a bad one or a
+// set outside the table's ranges or cross-field rules.
+bool parse_args(const int argc, char** argv, bcu::BcuParams& p, TuneOptions& o) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::strncmp(argv[i], "--trace=", 8) == 0) {
+            o.trace_dir = argv[i] + 8;
+            continue;
+        }
+        const char* eq = std::strchr(argv[i], '=');
+        if (eq == nullptr) {
+            continue;
+        }
+        if (std::strncmp(argv[i], "law=", 4) == 0) {
+            o.law_override = eq + 1;
+            if (o.law_override != "slip" && o.law_override != "baseline") {
+                std::cerr << "bcu_tune: expected law=slip | baseline, got " << argv[i] << "\n";
+                return false;
+            }
+            continue;
+        }
+        o.law_select_given = o.law_select_given || (std::strncmp(argv[i], "law_select=", 11) == 0);
+        if (!apply_override(p, argv[i], eq)) {
+            return false;
+        }
+    }
+    if (const bcu::ParamEntry* bad = bcu::param_first_out_of_range(p)) {
+        std::cerr << "bcu_tune: " << bad->name << " = " << bcu::param_value(p, *bad) << " is outside ["
+                  << bad->min_value << ", " << bad->max_value << "] " << bad->unit << "\n";
+        return false;
+    }
+    if (!bcu::params_cross_valid(p)) {
+        std::cerr << "bcu_tune: the parameter set breaks a cross-field rule of params_cross_valid() "
+                     "(firmware/config/bcu_params.cpp)\n";
+        return false;
+    }
+    return true;
+}
+
+// One line per run, plus the fault's alert latency and the landing figures where the run has them.
+void print_run(const sim::Scenario& sc, const sim::RunResult& r) {
+    double max_slip = 0.0;
+    for (const auto& w : r.wheel) {
+        max_slip = std::max(max_slip, w.max_slip);
+    }
+    std::printf("%-32s eff %6.2f %%  dist %7.1f m  min %7.1f  ratio %.4f  lock %.3f s  maxslip %.3f  ndi %4.1f %%  verr %.2f %%%s\n",
+                sc.name.c_str(), r.efficiency_pct, r.stopping_distance_m, r.min_distance_m,
+                r.min_distance_m > 0 ? r.stopping_distance_m / r.min_distance_m : 0.0, r.max_lock_s, max_slip,
+                100.0 * sim::mean_ndi_share(r), r.max_speed_error_pct, r.reached_v_end ? "" : "  NOT STOPPED");
+    if ((r.fault_time_s >= 0.0) && (r.alert_time_s >= 0.0)) {
+        std::printf("%-32s fault at %.3f s  alert %.3f s after it\n", "", r.fault_time_s,
+                    r.alert_time_s - r.fault_time_s);
+    } else if (r.fault_time_s >= 0.0) {
+        std::printf("%-32s fault at %.3f s  alert none\n", "", r.fault_time_s);
+    }
+    if (r.landing.landing) {
+        std::printf("%-32s lateral %.2f m  heading %.2f deg  off-runway %.2f s  decel %.3f (target %.2f)\n", "",
+                    r.landing.max_lateral_deviation_m, r.landing.max_heading_error_deg, r.landing.runway_exit_s,
+                    r.landing.decel_mean_mps2, r.landing.autobrake_target_mps2);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,39 +117,8 @@ int main(int argc, char** argv) {
         return 0;
     }
     int scenarios = 0;
-    std::string trace_dir;
-    std::string law_override;
-    bool law_select_given = false;
-    for (int i = 1; i < argc; ++i) {
-        if (std::strncmp(argv[i], "--trace=", 8) == 0) {
-            trace_dir = argv[i] + 8;
-            continue;
-        }
-        const char* eq = std::strchr(argv[i], '=');
-        if (eq == nullptr) {
-            continue;
-        }
-        if (std::strncmp(argv[i], "law=", 4) == 0) {
-            law_override = eq + 1;
-            if (law_override != "slip" && law_override != "baseline") {
-                std::cerr << "bcu_tune: expected law=slip | baseline, got " << argv[i] << "\n";
-                return 2;
-            }
-            continue;
-        }
-        law_select_given = law_select_given || (std::strncmp(argv[i], "law_select=", 11) == 0);
-        if (!apply_override(p, argv[i], eq)) {
-            return 2;
-        }
-    }
-    if (const bcu::ParamEntry* bad = bcu::param_first_out_of_range(p)) {
-        std::cerr << "bcu_tune: " << bad->name << " = " << bcu::param_value(p, *bad) << " is outside ["
-                  << bad->min_value << ", " << bad->max_value << "] " << bad->unit << "\n";
-        return 2;
-    }
-    if (!bcu::params_cross_valid(p)) {
-        std::cerr << "bcu_tune: the parameter set breaks a cross-field rule of params_cross_valid() "
-                     "(firmware/config/bcu_params.cpp)\n";
+    TuneOptions o;
+    if (!parse_args(argc, argv, p, o)) {
         return 2;
     }
     for (int i = 1; i < argc; ++i) {
@@ -96,9 +132,9 @@ int main(int argc, char** argv) {
             return 2;
         }
         // The firmware exactly as a host run drives it (HAL, app layer, core), powered up with the study's set.
-        if (!law_override.empty()) {
-            sc.law = (law_override == "baseline") ? sim::BcuLaw::kBaseline : sim::BcuLaw::kSlip;
-        } else if (law_select_given) {
+        if (!o.law_override.empty()) {
+            sc.law = (o.law_override == "baseline") ? sim::BcuLaw::kBaseline : sim::BcuLaw::kSlip;
+        } else if (o.law_select_given) {
             sc.law = bcu::baseline_selected(p) ? sim::BcuLaw::kBaseline : sim::BcuLaw::kSlip;
         }
         std::unique_ptr<sim::FirmwareLink> link = sim::make_host_link();
@@ -106,31 +142,13 @@ int main(int argc, char** argv) {
             std::cerr << "bcu_tune: parameter set fails params_valid()\n";
             return 2;
         }
-        sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), !trace_dir.empty());
-        if (!trace_dir.empty()) {
+        sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), !o.trace_dir.empty());
+        if (!o.trace_dir.empty()) {
             std::string werr;
-            sim::write_file_atomic(trace_dir, "trace.csv", sim::trace_csv(r), werr);
+            sim::write_file_atomic(o.trace_dir, "trace.csv", sim::trace_csv(r), werr);
         }
         r.min_distance_m = sim::run_min_distance(sc);
-        double max_slip = 0.0;
-        for (const auto& w : r.wheel) {
-            max_slip = std::max(max_slip, w.max_slip);
-        }
-        std::printf("%-32s eff %6.2f %%  dist %7.1f m  min %7.1f  ratio %.4f  lock %.3f s  maxslip %.3f  ndi %4.1f %%  verr %.2f %%%s\n",
-                    sc.name.c_str(), r.efficiency_pct, r.stopping_distance_m, r.min_distance_m,
-                    r.min_distance_m > 0 ? r.stopping_distance_m / r.min_distance_m : 0.0, r.max_lock_s, max_slip,
-                    100.0 * sim::mean_ndi_share(r), r.max_speed_error_pct, r.reached_v_end ? "" : "  NOT STOPPED");
-        if ((r.fault_time_s >= 0.0) && (r.alert_time_s >= 0.0)) {
-            std::printf("%-32s fault at %.3f s  alert %.3f s after it\n", "", r.fault_time_s,
-                        r.alert_time_s - r.fault_time_s);
-        } else if (r.fault_time_s >= 0.0) {
-            std::printf("%-32s fault at %.3f s  alert none\n", "", r.fault_time_s);
-        }
-        if (r.landing.landing) {
-            std::printf("%-32s lateral %.2f m  heading %.2f deg  off-runway %.2f s  decel %.3f (target %.2f)\n", "",
-                        r.landing.max_lateral_deviation_m, r.landing.max_heading_error_deg, r.landing.runway_exit_s,
-                        r.landing.decel_mean_mps2, r.landing.autobrake_target_mps2);
-        }
+        print_run(sc, r);
         ++scenarios;
     }
     return scenarios > 0 ? 0 : 2;

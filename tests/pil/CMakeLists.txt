@@ -4,8 +4,9 @@ add_executable(bcu_link_codec_tests link_codec_test.cpp link_fuzz_test.cpp)
 target_link_libraries(bcu_link_codec_tests PRIVATE bcu_link GTest::gtest_main)
 gtest_discover_tests(bcu_link_codec_tests PROPERTIES LABELS "unit;link")
 
-add_executable(bcu_pil_tests pil_link_test.cpp)
+add_executable(bcu_pil_tests pil_link_test.cpp pil_link_fault_test.cpp)
 target_link_libraries(bcu_pil_tests PRIVATE sim_link GTest::gtest_main)
+target_include_directories(bcu_pil_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bcu_pil_tests PRIVATE
   BCU_PIL_M7_IMAGE="${PROJECT_SOURCE_DIR}/build/cortex-m7/hal/cortex_m/bcu_pil_an500.elf")
 gtest_discover_tests(bcu_pil_tests PROPERTIES LABELS "pil" TIMEOUT 300)

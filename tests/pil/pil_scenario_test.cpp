@@ -1,5 +1,5 @@
 // Processor-in-the-loop against host-in-the-loop on a whole scenario: the Cortex-M4F image in QEMU must command
-// bit-identical valve pressures, tick by tick, to the host build of the same firmware (issue 5, "same answers").
+// bit-identical valve pressures, tick by tick, to the host build of the same firmware (the same answers on the target as on the host).
 #include <gtest/gtest.h>
 
 #include <unistd.h>

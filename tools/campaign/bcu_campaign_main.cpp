@@ -195,30 +195,12 @@ void print_summary(const campaign::Table& t, const std::string& dir) {
     std::printf("  outputs in %s/ (runs.csv, campaign.json, worst/)\n", dir.c_str());
 }
 
-int run_campaign(const Options& o) {
-    campaign::Spec spec;
-    std::string error;
-    if (!campaign::load_spec(o.spec_path, spec, error)) {
-        return bad(error);
-    }
-    if (o.runs > 0) spec.runs = o.runs;
-    if (o.seed >= 0) spec.seed = static_cast<uint64_t>(o.seed);
-    if (!o.law.empty()) {
-        if (!campaign::law_usable(o.law, error)) {
-            return bad("--law: " + error);
-        }
-        spec.law = o.law;   // every run's law unless the spec samples or fixes [bcu] law
-    }
-    campaign::RunInfo info{spec.seed, spec.runs, o.shard_k, o.shard_n, spec.law};
-    std::string dir = o.out_dir;
-    if (dir.empty()) {
-        dir = "runs/campaigns/" + spec.name +
-              (o.shard_n > 1 ? "/shard-" + fmt(o.shard_k) + "-of-" + fmt(o.shard_n) : std::string());
-    }
+// With --resume, the runs the folder already holds (its journal, else its runs.csv), once the folder is shown to
+// hold this very campaign; without it, a folder with an interrupted campaign is refused. 0, or bad()'s status.
+int load_done_runs(const Options& o, const campaign::Spec& spec, const campaign::RunInfo& info, const std::string& dir,
+                   campaign::Table& done) {
     const std::string journal = dir + "/" + kJournal;
-    const std::vector<std::string> header = campaign::csv_header(spec);
-    campaign::Table done;
-    done.header = header;
+    std::string error;
     if (o.resume) {
         std::string text;
         std::string run_text;
@@ -234,11 +216,47 @@ int run_campaign(const Options& o) {
         if (campaign::read_file(from, text) && !campaign::parse_table(from, text, true, done, error)) {
             return bad(error);
         }
-        if (done.header != header) {
+        if (done.header != campaign::csv_header(spec)) {
             return bad("--resume: " + from + " has other columns than this spec gives");
         }
     } else if (campaign::file_exists(journal)) {
         return bad(dir + " holds an interrupted campaign (" + kJournal + "): --resume continues it");
+    }
+    return 0;
+}
+
+// --out, else runs/campaigns/<name>/ (a shard in its own sub-folder).
+std::string campaign_dir(const Options& o, const campaign::Spec& spec) {
+    if (!o.out_dir.empty()) {
+        return o.out_dir;
+    }
+    return "runs/campaigns/" + spec.name +
+           (o.shard_n > 1 ? "/shard-" + fmt(o.shard_k) + "-of-" + fmt(o.shard_n) : std::string());
+}
+
+int run_campaign(const Options& o) {
+    campaign::Spec spec;
+    std::string error;
+    if (!campaign::load_spec(o.spec_path, spec, error)) {
+        return bad(error);
+    }
+    if (o.runs > 0) spec.runs = o.runs;
+    if (o.seed >= 0) spec.seed = static_cast<uint64_t>(o.seed);
+    if (!o.law.empty()) {
+        if (!campaign::law_usable(o.law, error)) {
+            return bad("--law: " + error);
+        }
+        spec.law = o.law;   // every run's law unless the spec samples or fixes [bcu] law
+    }
+    campaign::RunInfo info{spec.seed, spec.runs, o.shard_k, o.shard_n, spec.law};
+    const std::string dir = campaign_dir(o, spec);
+    const std::string journal = dir + "/" + kJournal;
+    const std::vector<std::string> header = campaign::csv_header(spec);
+    campaign::Table done;
+    done.header = header;
+    const int resumed = load_done_runs(o, spec, info, dir, done);
+    if (resumed != 0) {
+        return resumed;
     }
     std::vector<int64_t> todo;
     for (int64_t i = o.shard_k; i < spec.runs; i += o.shard_n) {

@@ -130,6 +130,42 @@ void stop_all(std::vector<Worker>& workers) {
     }
 }
 
+// Hands the next run of todo to w (busy -1 when none is left); false when the write fails.
+bool feed(Worker& w, const std::vector<int64_t>& todo, size_t& next) {
+    if (next < todo.size()) {
+        w.busy = todo[next++];
+        if (!write_all(w.task_fd, &w.busy, sizeof w.busy)) {
+            return false;
+        }
+    } else {
+        w.busy = -1;
+    }
+    return true;
+}
+
+// Reads the answer of w's run. A worker that died on its run has the run recorded as crashed and is replaced,
+// unless the campaign is being stopped.
+PoolResult collect(Worker& w, const PoolTasks& tasks, std::vector<Worker>& workers, std::string& error) {
+    uint32_t len = 0;
+    std::string row;
+    bool ok = read_all(w.result_fd, &len, sizeof len);
+    if (ok) {
+        row.resize(len);
+        ok = read_all(w.result_fd, &row[0], len);
+    }
+    if (ok) {
+        tasks.done(w.busy, row);
+        return PoolResult::kDone;
+    }
+    std::string why;
+    const int64_t lost = w.busy;
+    if (retire(w, why) || g_stop != 0) {
+        return PoolResult::kInterrupted;
+    }
+    tasks.done(lost, tasks.crashed(lost, why));
+    return spawn(w, tasks, workers, error) ? PoolResult::kDone : PoolResult::kError;
+}
+
 }  // namespace
 
 PoolResult run_pool(int jobs, const std::vector<int64_t>& todo, const PoolTasks& tasks, std::string& error) {
@@ -139,23 +175,12 @@ PoolResult run_pool(int jobs, const std::vector<int64_t>& todo, const PoolTasks&
     std::vector<Worker> workers(n);
     size_t next = 0;
     size_t finished = 0;
-    const auto feed = [&](Worker& w) {
-        if (next < todo.size()) {
-            w.busy = todo[next++];
-            if (!write_all(w.task_fd, &w.busy, sizeof w.busy)) {
-                return false;
-            }
-        } else {
-            w.busy = -1;
-        }
-        return true;
-    };
     for (Worker& w : workers) {
         if (!spawn(w, tasks, workers, error)) {
             stop_all(workers);
             return PoolResult::kError;
         }
-        feed(w);
+        feed(w, todo, next);
     }
     std::vector<pollfd> fds(n);
     while (finished < todo.size()) {
@@ -179,31 +204,13 @@ PoolResult run_pool(int jobs, const std::vector<int64_t>& todo, const PoolTasks&
             if (w.busy < 0 || fds[k].revents == 0) {
                 continue;
             }
-            uint32_t len = 0;
-            std::string row;
-            bool ok = read_all(w.result_fd, &len, sizeof len);
-            if (ok) {
-                row.resize(len);
-                ok = read_all(w.result_fd, &row[0], len);
+            const PoolResult collected = collect(w, tasks, workers, error);
+            if (collected != PoolResult::kDone) {
+                stop_all(workers);
+                return collected;
             }
-            if (!ok) {
-                std::string why;
-                const int64_t lost = w.busy;
-                if (retire(w, why) || g_stop != 0) {
-                    stop_all(workers);
-                    return PoolResult::kInterrupted;
-                }
-                tasks.done(lost, tasks.crashed(lost, why));
-                ++finished;
-                if (!spawn(w, tasks, workers, error)) {
-                    stop_all(workers);
-                    return PoolResult::kError;
-                }
-            } else {
-                tasks.done(w.busy, row);
-                ++finished;
-            }
-            if (!feed(w)) {
+            ++finished;
+            if (!feed(w, todo, next)) {
                 error = "cannot hand a run to a worker";
                 stop_all(workers);
                 return PoolResult::kError;

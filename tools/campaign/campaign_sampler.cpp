@@ -7,6 +7,7 @@
 
 #include "campaign_format.hpp"
 #include "campaign_rng.hpp"
+#include "scenario_composer.hpp"
 #include "scenario/scenario.hpp"
 
 namespace campaign {
@@ -59,55 +60,6 @@ std::vector<std::string> bounds(const Distribution& d) {
     const auto q = [&](double v) { return d.digits >= 0 ? fmt_fixed(v, d.digits) : fmt(v); };
     return {q(d.lo), q(d.hi)};
 }
-
-// Scenario text under construction; each line remembers the spec line it comes from.
-class Composer {
-public:
-    void add(const std::string& section, const std::string& key, const std::string& value, int spec_line) {
-        auto it = std::find_if(sections_.begin(), sections_.end(), [&](const Sec& s) { return s.name == section; });
-        if (it == sections_.end()) {
-            sections_.push_back(Sec{section, {}});
-            it = sections_.end() - 1;
-        }
-        it->lines.push_back(Line{key + " = " + value, spec_line});
-    }
-    // Sections in the order of the scenario schema; returns the text and the origin of each text line.
-    std::string text(const std::string& header, std::vector<int>& origin) const {
-        std::string out = header;
-        origin.assign(static_cast<size_t>(std::count(header.begin(), header.end(), '\n')), 0);
-        std::vector<std::string> order;
-        for (const sim::ScenarioKey& k : sim::scenario_keys()) {
-            if (std::find(order.begin(), order.end(), k.section) == order.end()) {
-                order.emplace_back(k.section);
-            }
-        }
-        for (const std::string& name : order) {
-            for (const Sec& s : sections_) {
-                if (s.name != name) {
-                    continue;
-                }
-                out += "[" + s.name + "]\n";
-                origin.push_back(s.lines.front().spec_line);
-                for (const Line& l : s.lines) {
-                    out += l.text + "\n";
-                    origin.push_back(l.spec_line);
-                }
-            }
-        }
-        return out;
-    }
-
-private:
-    struct Line {
-        std::string text;
-        int spec_line;
-    };
-    struct Sec {
-        std::string name;
-        std::vector<Line> lines;
-    };
-    std::vector<Sec> sections_;
-};
 
 std::string value_of(const Spec& spec, const std::map<std::string, std::string>& drawn, const std::string& id,
                      const std::string& fallback) {
@@ -191,6 +143,44 @@ struct Built {
     std::vector<int> origin;
 };
 
+// One fault of the sampled class on the sampled wheel, its time counted from the brake onset, and its columns.
+void draw_fault(const Spec& spec, const std::map<std::string, std::string>& drawn, const Picker& pick, Composer& ini,
+                std::map<std::string, std::string>& gen) {
+    if (const SampledKey* c = find_sampled(spec, "fault.class")) {
+        const std::string cls = pick(*c);
+        const SampledKey* w = find_sampled(spec, "fault.wheel");
+        const SampledKey* t = find_sampled(spec, "fault.after_onset_s");
+        const SampledKey* lv = find_sampled(spec, kFaultLevelPrefix + cls);
+        const std::string wheel = w != nullptr ? pick(*w) : "0";
+        const std::string after = t != nullptr ? pick(*t) : "0";
+        const std::string level = lv != nullptr ? pick(*lv) : "";
+        double onset = 0.0;
+        double after_s = 0.0;
+        parse_double(value_of(spec, drawn, "maneuver.brake_onset_s", "0.5"), onset);
+        parse_double(after, after_s);
+        ini.add("faults", "inject", fmt_fixed(onset + after_s, 6) + "s " + wheel + " " + cls +
+                                        (level.empty() ? "" : " " + level), lv != nullptr ? lv->line : c->line);
+        gen["fault.class"] = cls;
+        gen["fault.wheel"] = wheel;
+        gen["fault.after_onset_s"] = after;
+        gen["fault.level"] = level;
+    }
+}
+
+// The comment heading a run's scenario: where it comes from and, with parameter overrides, how to replay it.
+std::string replay_header(const Spec& spec, const int64_t index) {
+    std::string header = "; campaign " + spec.name + ", run " + fmt(index) + ", campaign seed " + fmt(spec.seed) +
+                         ": a scenario for bcu_sim\n";
+    if (!spec.params.empty()) {
+        header += "; firmware parameter overrides of the campaign; replay with bcu_tune";
+        for (const ParamOverride& o : spec.params) {
+            header += " " + o.name + "=" + o.value;
+        }
+        header += " THIS_FILE\n";
+    }
+    return header;
+}
+
 Built build(const Spec& spec, int64_t index, const Picker& pick) {
     Built b;
     RunDraw& r = b.draw;
@@ -235,25 +225,7 @@ Built build(const Spec& spec, int64_t index, const Picker& pick) {
         ini.add("aircraft", "bus_weight_kg", fmt_fixed(mass * (1.0 + err), 1), e->line);
     }
     gen["runway.layout"] = runway_layout(spec, pick, ini);
-    if (const SampledKey* c = find_sampled(spec, "fault.class")) {
-        const std::string cls = pick(*c);
-        const SampledKey* w = find_sampled(spec, "fault.wheel");
-        const SampledKey* t = find_sampled(spec, "fault.after_onset_s");
-        const SampledKey* lv = find_sampled(spec, kFaultLevelPrefix + cls);
-        const std::string wheel = w != nullptr ? pick(*w) : "0";
-        const std::string after = t != nullptr ? pick(*t) : "0";
-        const std::string level = lv != nullptr ? pick(*lv) : "";
-        double onset = 0.0;
-        double after_s = 0.0;
-        parse_double(value_of(spec, drawn, "maneuver.brake_onset_s", "0.5"), onset);
-        parse_double(after, after_s);
-        ini.add("faults", "inject", fmt_fixed(onset + after_s, 6) + "s " + wheel + " " + cls +
-                                        (level.empty() ? "" : " " + level), lv != nullptr ? lv->line : c->line);
-        gen["fault.class"] = cls;
-        gen["fault.wheel"] = wheel;
-        gen["fault.after_onset_s"] = after;
-        gen["fault.level"] = level;
-    }
+    draw_fault(spec, drawn, pick, ini, gen);
     if (const SampledKey* n = find_sampled(spec, "runway.segments")) {
         gen[n->name] = fmt(static_cast<int64_t>(std::count(gen["runway.layout"].begin(), gen["runway.layout"].end(), ';') + 1));
     }
@@ -265,16 +237,7 @@ Built build(const Spec& spec, int64_t index, const Picker& pick) {
         const std::string id = col.substr(7);   // after "sample."
         r.values.push_back(drawn.count(id) != 0U ? drawn[id] : gen[id]);
     }
-    std::string header = "; campaign " + spec.name + ", run " + fmt(index) + ", campaign seed " + fmt(spec.seed) +
-                         ": a scenario for bcu_sim\n";
-    if (!spec.params.empty()) {
-        header += "; firmware parameter overrides of the campaign; replay with bcu_tune";
-        for (const ParamOverride& o : spec.params) {
-            header += " " + o.name + "=" + o.value;
-        }
-        header += " THIS_FILE\n";
-    }
-    r.scenario_text = ini.text(header, b.origin);
+    r.scenario_text = ini.text(replay_header(spec, index), b.origin);
     return b;
 }
 

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Static-analysis gate: clang-tidy (.clang-tidy, every check an error) and cppcheck on the firmware and the
-# firmware-grade HAL sources, and clang-tidy with sim_host/.clang-tidy (function size) on the simulator; zero
-# findings required. Needs a configured host build for compile_commands.json.
+# firmware-grade HAL sources, and clang-tidy with sim_host/.clang-tidy and tools/.clang-tidy (function size) on the
+# simulator and the tools; zero findings required. Needs a configured host build for compile_commands.json.
 # Usage: tools/gates/static_analysis.sh [BUILD_DIR]   (default build/host)
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -16,15 +16,18 @@ echo "clang-tidy: $(echo "$files" | wc -l) files"
 grep -E "(warning|error):" "$build/clang-tidy.log" | grep -v "warnings generated" || true
 [ $status -eq 0 ] && echo "clang-tidy: 0 findings" || echo "clang-tidy: FAIL (see $build/clang-tidy.log)"
 
-# The simulator with its own profile (sim_host/.clang-tidy: the function-size limit), two files at a time.
-sim_files=$(cd "$root" && find sim_host -name '*.cpp' -o -name '*.c' | sort | sed "s|^|$root/|")
-echo "clang-tidy (sim_host profile): $(echo "$sim_files" | wc -l) files"
-sim_status=0
-echo "$sim_files" | xargs -P 2 -n 8 "$TIDY" -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option \
-  >"$build/clang-tidy-sim.log" 2>&1 || sim_status=1
-grep -E "(warning|error):" "$build/clang-tidy-sim.log" | grep -v "warnings generated" || true
-if [ $sim_status -eq 0 ]; then echo "clang-tidy (sim_host profile): 0 findings"; else
-  echo "clang-tidy (sim_host profile): FAIL (see $build/clang-tidy-sim.log)"; status=1; fi
+# The simulator and the tools with their own profiles (sim_host/.clang-tidy, tools/.clang-tidy: the function-size
+# limit), eight files at a time on two cores.
+for area in sim_host tools; do
+  area_files=$(cd "$root" && find "$area" -name '*.cpp' -o -name '*.c' | sort | sed "s|^|$root/|")
+  echo "clang-tidy ($area profile): $(echo "$area_files" | wc -l) files"
+  area_status=0
+  echo "$area_files" | xargs -P 2 -n 8 "$TIDY" -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option \
+    >"$build/clang-tidy-$area.log" 2>&1 || area_status=1
+  grep -E "(warning|error):" "$build/clang-tidy-$area.log" | grep -v "warnings generated" || true
+  if [ $area_status -eq 0 ]; then echo "clang-tidy ($area profile): 0 findings"; else
+    echo "clang-tidy ($area profile): FAIL (see $build/clang-tidy-$area.log)"; status=1; fi
+done
 
 # Target-only sources (startup, MMIO) are checked by cppcheck with the target's defines.
 echo "cppcheck: firmware/ hal/"
