@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes sim_host/scenarios/faults/matrix/: the one-faulty-wheel matrix of issue 11.
+"""Writes sim_host/scenarios/faults/matrix/: the one-faulty-wheel matrix (every fault class on
+every runway condition).
 
 Wheel 0 gets each fault class 1.5 s after brake onset (2.0 s after the start) on dry, wet, very wet, snow, ice,
 dry->ice and ice->dry, on the A320-class aircraft (64.5 t, 70 -> 10 m/s, pilot on the centreline as in an RTO),

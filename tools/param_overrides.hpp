@@ -1,6 +1,6 @@
 // Firmware parameter overrides by name, for host studies (bcu_tune, bcu_campaign). The only name -> field map
-// of the tools: when the firmware parameter table carries names itself (issue 9), this file becomes a lookup in
-// it. It never changes the flight parameter set (firmware/config/bcu_params.cpp).
+// of the tools: a lookup in the firmware parameter table, which carries the names (config/param_table.hpp).
+// It never changes the flight parameter set (firmware/config/bcu_params.cpp).
 #ifndef TOOLS_PARAM_OVERRIDES_HPP
 #define TOOLS_PARAM_OVERRIDES_HPP
 

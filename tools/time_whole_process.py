@@ -3,7 +3,7 @@
 
   python3 tools/time_whole_process.py [--runs N] BCU_SIM [BCU_SIM ...] -- SCENARIO.ini [bcu_sim options]
 
-Each round runs every build once, in the order given (so that a change of machine load falls on all of them),
+Each pass runs every build once, in the order given (so that a change of machine load falls on all of them),
 each with its own --out folder under a temporary one; a run is spawned with an argument vector (os.posix_spawn,
 stdout to /dev/null) and timed with time.perf_counter from the spawn to the reaped exit. Prints, per build, the
 shortest and the median wall time and the multiple of real time (the run's simulated seconds, sim_time_s of its

@@ -68,7 +68,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("scale_ratio_max", &BcuParams::scale_ratio_max, 1.5f, 1.0f, 10.0f, "1", "upper bound of that ratio"),
     real_param("grip_scale_est_min", &BcuParams::grip_scale_est_min, 0.5f, 0.05f, 1.0f, "1", "range of the learnt scale on the grip term of eq. 43 (brake gain x bus weight errors of -50 %)"),
     real_param("grip_scale_est_max", &BcuParams::grip_scale_est_max, 2.0f, 1.0f, 20.0f, "1", "... and +100 %"),
-    real_param("scale_prior_sigma", &BcuParams::scale_prior_sigma, 0.35f, 0.001f, 2.0f, "1", "spread of the grip scale before any anchor: brake gain +-30 % times bus weight +-10 % (issue 11 envelope)"),
+    real_param("scale_prior_sigma", &BcuParams::scale_prior_sigma, 0.35f, 0.001f, 2.0f, "1", "spread of the grip scale before any anchor: brake gain +-30 % times bus weight +-10 % (the operating envelope)"),
     real_param("scale_sigma_min", &BcuParams::scale_sigma_min, 0.02f, 0.0f, 1.0f, "1", "floor of that spread after anchors"),
     real_param("anchor_noise_mps", &BcuParams::anchor_noise_mps, 0.3f, 0.01f, 10.0f, "m/s", "error of one anchor: loaded rolling radius and residual slip of the unbraked wheel"),
     real_param("scale_drift_sigma", &BcuParams::scale_drift_sigma, 0.01f, 0.0f, 1.0f, "1/sqrt(s)", "growth of the scale spread between anchors (brake heating)"),
@@ -98,7 +98,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("hysteresis_ratio", &BcuParams::hysteresis_ratio, 1.0f, 0.01f, 10.0f, "1", "h_lambda = min(hysteresis_slip, ratio x lambda_c)"),
     // --- Setpoint (supervisor/slip_setpoint.hpp: creep and back off) ---
     real_param("slip_setpoint", &BcuParams::slip_setpoint, 0.07f, 0.001f, 0.3f, "1", "initial slip setpoint lambda_c0"),
-    real_param("setpoint_tau_s", &BcuParams::setpoint_tau_s, 0.18f, 0.001f, 10.0f, "s", "setpoint approach at brake onset (finding 1)"),
+    real_param("setpoint_tau_s", &BcuParams::setpoint_tau_s, 0.18f, 0.001f, 10.0f, "s", "setpoint approach at brake onset (slower near the peak, where a step from zero torque overshoots)"),
     real_param("setpoint_creep_per_s", &BcuParams::setpoint_creep_per_s, 0.02f, 0.0f, 1.0f, "1/s", "creep toward the peak while the PI holds the wheel (0.01 took ~8 s back to the dry peak after a probe or an ice patch; 0.03 overshoots it more often on the mixed RTO)"),
     real_param("setpoint_backoff", &BcuParams::setpoint_backoff, 0.7f, 0.05f, 1.0f, "1", "lambda_c multiplied by this at each skid"),
     real_param("setpoint_min", &BcuParams::setpoint_min, 0.005f, 1.0e-4f, 0.1f, "1", "setpoint floor (ice peak ~0.015)"),

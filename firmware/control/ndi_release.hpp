@@ -25,7 +25,7 @@ public:
     // u = T(u(t_k), Psi_hat) - Gamma v (t - t_k)   (eq. 39)
     // Eq. 39 rests on |Psi_hat - Psi| staying bounded (eq. 30). A wheel spinning down towards lock breaks that
     // premise: no tooth edges arrive and the brake holds it still, so the ESO's Psi_hat converges to the brake
-    // torque itself (prototype finding 4) and the law would hold the lock. Past dump_slip the command is dumped
+    // torque itself and the law would hold the lock. Past dump_slip the command is dumped
     // to 0 and stays there for the rest of this NDI interval (the PI takes over from 0 at lambda_c: continuous).
     Real update(Real psi_hat_Nm, Real speed_mps, Real torque_limit_Nm, Real slip_hat);
     Real output_Nm() const { return u_Nm_; }

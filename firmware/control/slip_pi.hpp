@@ -20,7 +20,7 @@ public:
     void configure(Real alpha_1_s, Real gamma0_Nm, Real gamma1_Nm, Real inertia_kgm2, Real radius_m,
                    Real torque_max_Nm, Real dt_s);
     // Eq. 23 and eq. 27; gamma(lambda) of eq. 24 is floored at 0, where eq. 27's premise gamma(lambda_c) ~ 0
-    // holds, so K_i never turns negative past the fit's zero crossing (prototype finding 2).
+    // holds, so K_i never turns negative past the fit's zero crossing (a negative K_i would integrate away from lambda_c).
     // grip_scale: gamma = r F_z dmu/dlambda (eq. 9) scales with the load and the friction level; the eq. 24 fit is
     // the dry curve (BcuParams::fit_peak_grip_Nm). The caller passes the wheel's grip level relative to that curve's peak grip
     // moment, so that on a wet runway K_i is not a multiple of what eq. 20b asks for.

@@ -232,8 +232,8 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
 
 void BcuCore::sense_wheels(const BcuInput& in) {
     // Sensing, input monitors and grip-moment observation (eq. 41). The observer is driven by the measured
-    // brake pressure times the nominal brake gain (the applied torque, prototype finding 3), or by the
-    // monitor's valve model once the transducer is distrusted.
+    // brake pressure times the nominal brake gain (the applied torque: the valve lags the command, and a lag read
+    // as torque would show as a grip change), or by the monitor's valve model once the transducer is distrusted.
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         const WheelInput& wi = in.wheel[i];

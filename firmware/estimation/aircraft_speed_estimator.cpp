@@ -170,7 +170,7 @@ void AircraftSpeedEstimator::track_anchor_episode(const bool free_anchor, const 
         // The first anchor of a stop teaches the scale too: with the first probe probe_first_s after onset the
         // load transfer of brake application (a step in the loaded rolling radius, so in r omega) is complete and
         // small beside anchor_noise_mps; taken as a level only, it left the scale at its prior spread and the
-        // estimate asked for a second probe at once (estimation/DESIGN.md, fifth round).
+        // estimate asked for a second probe at once (estimation/DESIGN.md, "The grip scale").
         learn_scale(episode_drop_mps_, episode_corr_mps_);
     }
     const Real window_corr_mps = clamp(window_corr_mps_ + corr_mps, -kSpeedMax_mps, kSpeedMax_mps);

@@ -4,7 +4,7 @@
 // braked wheels it drives the aircraft-speed estimate (eq. 43): unlike the ESO estimate it has no observer lag,
 // so torque transients do not leave a lasting offset in v_hat (eq. 44 integrates any lag).
 // A locked or deeply skidding wheel breaks the balance (the brake holds the wheel still, J omega' = 0 while
-// Psi < T_b, and no tooth edges arrive: prototype finding 4); its grip moment is then held at the last value
+// Psi < T_b, and no tooth edges arrive); its grip moment is then held at the last value
 // trusted before the skid.
 #ifndef BCU_ESTIMATION_GRIP_MOMENTUM_HPP
 #define BCU_ESTIMATION_GRIP_MOMENTUM_HPP

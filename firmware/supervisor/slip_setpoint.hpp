@@ -2,7 +2,7 @@
 // lambda_opt identification to future work). "Creep and back off":
 //  - at brake onset lambda_c approaches its initial value as lambda_c0 (1 - e^{-t/tau}): fast where the curve is
 //    steep and the slip dynamics stable, slow near the peak where a step from u = 0 would overshoot into the
-//    unstable region and start a relaxation cycle (prototype finding 1);
+//    unstable region and start a relaxation cycle;
 //  - while the PI holds the wheel, lambda_c creeps up at a fixed rate, towards the peak;
 //  - a skid (the switch hands the wheel to NDI: lambda_hat >= lambda_c + h, i.e. the PI could not hold the slip,
 //    section 3.3) means the peak lies below lambda_c + h: lambda_c is cut to a fraction of its value, and the

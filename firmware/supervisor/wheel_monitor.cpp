@@ -201,7 +201,8 @@ Real WheelMonitor::check_pressure(const Real p_raw_Pa, const BcuParams& p) {
     const Real p_Pa = check_transducer(p_raw_Pa, in_range, p);
     check_tracking(p_Pa, in_range, p);
     check_residual(p_Pa, p);
-    // Once the transducer or the chain is distrusted the observer is driven by the model (finding 3).
+    // Once the transducer or the chain is distrusted the observer is driven by the model: a stuck or frozen reading
+    // would feed it a torque the brake does not apply.
     const bool distrusted = (faults_ & (fault::kTransducer | fault::kBrakeChain)) != 0U;
     return distrusted ? p_model_Pa_ : p_Pa;
 }

@@ -17,12 +17,12 @@ namespace exp_fma_detail {
 constexpr int kTableBits = 7;  // N = 128 table entries
 constexpr uint64_t kIndexMask = (1U << kTableBits) - 1U;
 constexpr int kTopShift = 52 - kTableBits;
-constexpr uint32_t kFastTopLow = 0x3c9U;  // biased exponent of 2^-54: below it exp(x) rounds to 1 + x
+constexpr uint32_t kFastTopLow = 0x3c9U;  // biased exponent of 2^-54: below it exp(x) is 1 + x once rounded
 constexpr uint32_t kFastTopSpan = 0x3eU;  // up to the exponent of 2^9 = 512 (overflow and underflow are beyond)
 constexpr double kInvLn2N = 0x1.71547652b82fep0 * (1 << kTableBits);
 constexpr double kNegLn2HiN = -0x1.62e42fefa0000p-8;
 constexpr double kNegLn2LoN = -0x1.cf79abc9e3b3ap-47;
-constexpr double kShift = 0x1.8p52;  // rounds to an integer in the low mantissa bits
+constexpr double kShift = 0x1.8p52;  // the sum is an integer in the low mantissa bits
 constexpr double kC2 = 0x1.ffffffffffdbdp-2;
 constexpr double kC3 = 0x1.555555555543cp-3;
 constexpr double kC4 = 0x1.55555cf172b91p-5;

@@ -25,7 +25,7 @@ struct RunwaySegment {
 
 enum class RunwaySide { kLeft, kRight };
 
-// Injected faults of one wheel's sensing and brake chain (issue 4 drives these at run time).
+// Injected faults of one wheel's sensing and brake chain (a scenario's [faults] section switches them at run time).
 struct WheelFaults {
     enum class Speedometer { kOk, kOpen, kStuck, kNoise, kSpikes, kMissingTeeth } speedometer = Speedometer::kOk;
     double speedometer_level = 0.0;  // noise: std-dev of edge-time jitter [s]; spikes: rate [1/s]; missing: fraction

@@ -38,7 +38,7 @@ void Speedometer::schedule_spike(double from_ns) {
 
 bool Speedometer::tooth_missing(uint64_t edge_index) const {
     // Fixed damaged teeth: tooth j of the N on the wheel is missing when floor((j+1) f) > floor(j f), which spreads
-    // round(f N) missing teeth evenly around the wheel (a deterministic pattern tied to wheel angle).
+    // The nearest whole number to f N of missing teeth, evenly around the wheel (a deterministic pattern tied to wheel angle).
     const double j = static_cast<double>(edge_index % static_cast<uint64_t>(params::kTeethPerRev));
     return std::floor((j + 1.0) * level_) > std::floor(j * level_);
 }

@@ -72,7 +72,7 @@ uint64_t div_round(u128 num, u128 den) {
     return static_cast<uint64_t>(q + (up ? 1U : 0U));
 }
 
-// round(m 2^e 10^k) with exact arithmetic; false when it does not fit 128 bits.
+// The nearest integer to m 2^e 10^k, in exact arithmetic; false when it does not fit 128 bits.
 bool scaled(uint64_t m, int e, int k, uint64_t& out) {
     // The common case in 64 bits: a float's mantissa (24 bits) times 10^k, then a right shift.
     uint64_t a64 = 0;

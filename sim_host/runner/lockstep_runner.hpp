@@ -22,7 +22,8 @@
 namespace sim {
 
 constexpr double kTick_s = 0.007;
-// The speed-estimate error is judged relative above this speed and absolute below it (issue 11 targets).
+// The speed-estimate error is judged relative above this speed and absolute below it: at low speed a
+// fixed error is a large share of a small speed, while the slip it causes stays small.
 constexpr double kSpeedErrorSplit_mps = 20.0;
 
 // One firmware tick behind the HAL: in-process (host) or processor-in-the-loop. Returns false on link failure.

@@ -1,4 +1,4 @@
-// The one-faulty-wheel matrix of issue 11 (sim_host/scenarios/faults/matrix/, tools/gen_fault_matrix.py): wheel 0
+// The one-faulty-wheel matrix (sim_host/scenarios/faults/matrix/, tools/gen_fault_matrix.py): wheel 0
 // gets each fault class 1.5 s after brake onset on every runway condition, with the pilot on the centreline.
 // Against the fault-free run on the same runway:
 //  - the three healthy wheels never lock longer than lock_limit_s;

@@ -1,4 +1,4 @@
-// One firmware parameter set for the family of conditions (issue 3): masses 55 and 75 t, brake gain -/+10 %,
+// One firmware parameter set for the family of conditions: masses 55 and 75 t, brake gain -/+10 %,
 // dry, wet and snow runways (sim_host/scenarios/family/). The bounds are the measured worst cases with margin,
 // stated here and in the README: e% >= 85 %, distance <= 1.10 x minimum, wheel lock <= 0.25 s.
 #include <gtest/gtest.h>

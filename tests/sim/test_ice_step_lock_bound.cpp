@@ -1,4 +1,4 @@
-// How long a wheel must lock at a step from dry onto ice, whatever the firmware does (issue 11 asks for no lock
+// How long a wheel must lock at a step from dry onto ice, whatever the firmware does (the target is no lock
 // longer than 0.1 s). The bound is a run whose valve commands an oracle overrides: it reads the plant's truth and
 // dumps a wheel's brake, for the rest of the run, from the first tick after that wheel's peak friction drops (or
 // a given number of ticks later). No BCU sees the step sooner than the tick after it, and none vents faster than a
@@ -24,7 +24,7 @@ namespace {
 
 // A wheel's peak friction below this share of the previous tick's is a step down in friction (dry to ice: ~0.06).
 constexpr double kStepDownShare = 0.5;
-constexpr double kLockTarget_s = 0.1;   // issue 11
+constexpr double kLockTarget_s = 0.1;   // no lock over 0.1 s
 // Steps onto ice slower than this lock a wheel longer than kLockTarget_s even under the zero-latency oracle.
 constexpr double kValveLimitedBelow_mps = 22.0;
 // The firmware's step lock over that of the oracle a tick late: it equals it in 35 of the 36 cells. In the 36th

@@ -164,7 +164,7 @@ TEST(Landing, NoWheelLocksLongerThanOneTenthOfASecondInAnyLanding) {
         // heading error from ~25 s, so the aircraft then travels backwards along its wheels; the plant's wheels
         // cannot turn backwards (omega >= 0), and any wheel it stops reads slip 1 there, a lock of the model, not
         // of the firmware (1.04 s at 31.3 s, heading -162 deg, since the speed estimator learns over the window
-        // between free-rolling anchors; issue 11). Its lock before the spin is held by the split-study test.
+        // between free-rolling anchors). Its lock before the spin is held by the split-study test.
         if (f != "split_hands_off.ini") {
             EXPECT_LE(r.max_lock_s, 0.1) << f;
         }

@@ -1,4 +1,4 @@
-// Scenario input that used to be accepted silently or reported misleadingly (issue 8): one number grammar for
+// Scenario input that used to be accepted silently or reported misleadingly: one number grammar for
 // every numeric key, comments only on their own line, user text shown cut and escaped, the model's wheels and the
 // run's duration checked against every fault, the aircraft mass range the model supports, directories refused.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The scenario key table drives the parser and `bcu_sim --keys` (issue 9): for every row, the range the parser
+// The scenario key table drives the parser and `bcu_sim --keys`: for every row, the range the parser
 // enforces is the range --keys prints, every enum word it prints is accepted and nothing else is, and every
 // default it prints is what a file without the key gets.
 #include <gtest/gtest.h>

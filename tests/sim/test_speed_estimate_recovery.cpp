@@ -1,4 +1,4 @@
-// The aircraft-speed estimate after every wheel locked at a step onto ice (issue 11): the wheels slide back up on
+// The aircraft-speed estimate after every wheel locked at a step onto ice: the wheels slide back up on
 // the ice's grip, and none may pass for free rolling (and anchor v_hat) before it has spun up.
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@ std::string fmt(double v) {
     if (v == 0.0) {
         return "0";   // one spelling for +0 and -0
     }
-    // Shortest round-trip digits, in fixed notation where that stays short (no "2e+05" for a distance).
+    // The shortest digits that read back to the same value, in fixed notation where that stays short (no "2e+05" for a distance).
     char buf[64];
     const double a = std::fabs(v);
     const auto r = (a >= 1e-5 && a < 1e16) ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed)

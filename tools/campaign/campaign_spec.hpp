@@ -19,7 +19,7 @@ struct Distribution {
     enum class Kind { kUniform, kNormal, kInt, kChoice } kind = Kind::kUniform;
     double lo = 0.0, hi = 0.0;        // bounds (uniform, normal: truncation, int: inclusive)
     double mean = 0.0, sd = 0.0;      // normal
-    int digits = -1;                  // decimals the value is rounded to (-1: shortest round-trip)
+    int digits = -1;                  // decimals the value is rounded to (-1: the shortest text that reads back)
     std::vector<std::string> choices;
 };
 
@@ -60,7 +60,7 @@ bool parse_spec(const std::string& path, const std::string& text, Spec& out, std
 bool load_spec(const std::string& path, Spec& out, std::string& error);
 
 const SampledKey* find_sampled(const Spec& spec, const std::string& name);
-// A law the runs can use: slip always, baseline once the scenario parser has [bcu] law (issue 10, part 3).
+// A law the runs can use: slip always, baseline where the scenario parser has [bcu] law.
 bool law_usable(const std::string& law, std::string& why);
 
 }  // namespace campaign

@@ -1,6 +1,6 @@
 // campaign.json: the campaign's figures from its runs.csv table (never from in-memory results, so that a merge
 // of shards rebuilds exactly what the unsharded run wrote). Percentiles interpolate linearly between order
-// statistics (numpy's default). Figures of the speed estimate follow issue 11: speed_err_max_pct is the largest
+// statistics (numpy's default). Figures of the speed estimate are split at kSpeedErrorSplit_mps: speed_err_max_pct is the largest
 // relative error above kSpeedErrorSplit_mps (20 m/s), speed_err_max_mps the largest absolute error below it.
 #ifndef TOOLS_CAMPAIGN_CAMPAIGN_STATS_HPP
 #define TOOLS_CAMPAIGN_CAMPAIGN_STATS_HPP
@@ -14,7 +14,7 @@
 
 namespace campaign {
 
-// Longest wheel lock that counts as a lock (R-08, issue 11: no lock over 0.1 s).
+// Longest wheel lock that counts as a lock (R-08: no lock over 0.1 s, the paper's Table 1 criterion).
 constexpr double kLockLimit_s = 0.1;
 // A lock that starts within this time after the wheel's friction peak stepped down (runs.csv lock_after_step_s) is
 // counted as that step's: the valve's vent time and the spin-up on the new strip decide it.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# CI entry for the target work (issue 5): cross builds of both boards, image gates, QEMU smoke runs, PIL tests
+# CI entry for the targets: cross builds of both boards, image gates, QEMU smoke runs, PIL tests
 # (bit identity, link faults, timing budget) and static analysis. Run from a clean clone after the host build
 # dependencies are installed. Debian packages: gcc-arm-none-eabi libnewlib-arm-none-eabi
 # libstdc++-arm-none-eabi-newlib qemu-system-arm clang-tidy cppcheck gcovr python3 (plus the host build's).
