@@ -152,3 +152,17 @@ set_tests_properties(tests_mirror_modules PROPERTIES LABELS "gate")
 add_test(NAME campaign_compare COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_compare.py)
 add_test(NAME loss_by_phase COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_loss_by_phase.py $<TARGET_FILE:bcu_sim>)
 set_tests_properties(campaign_compare PROPERTIES LABELS "unit")
+
+# Figures in the README and the design notes equal a fresh run (tools/refresh_figures.py --check): Table 1 always;
+# the image sizes and the PIL tick where the cross builds (and QEMU) are there, skipped with a message otherwise.
+# The campaigns' tables are refreshed by the command only (tools/refresh_figures.py --long), not checked here.
+# The optimised build only: the committed figures are those of the host preset.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BCU_SANITIZE AND NOT BCU_COVERAGE)
+  foreach(figure table1 image-sizes pil-tick)
+    add_test(NAME figures_${figure}
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/refresh_figures.py --check --only ${figure}
+                     --build ${PROJECT_BINARY_DIR} --cross-root ${PROJECT_SOURCE_DIR}/build)
+    set_tests_properties(figures_${figure} PROPERTIES LABELS "figures" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()
