@@ -165,4 +165,9 @@ if(Python3_Interpreter_FOUND AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BCU
                      --build ${PROJECT_BINARY_DIR} --cross-root ${PROJECT_SOURCE_DIR}/build)
     set_tests_properties(figures_${figure} PROPERTIES LABELS "figures" SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
+  # ... and the refresh command itself on a scratch tree (stale found and rewritten, bad markers refused).
+  add_test(NAME figures_refresh_tool
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_refresh_figures.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR})
+  set_tests_properties(figures_refresh_tool PROPERTIES LABELS "figures")
 endif()

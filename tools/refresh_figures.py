@@ -280,8 +280,9 @@ def rank(name):
 
 
 def refresh(figures, check):
-    """Rewrites (or, with check, compares) every marked block of a figure made now; the names of the stale ones."""
-    stale, found = [], set()
+    """Rewrites (or, with check, compares) every marked block of a figure made now; the names of the stale ones.
+    Every file is read and checked before any is written, so that a bad marker leaves the tree as it was."""
+    stale, found, writes = [], set(), []
     for path in markdown_files():
         with open(path, encoding="utf-8") as f:
             text = f.read()
@@ -301,10 +302,12 @@ def refresh(figures, check):
                 print(f"refresh_figures: {os.path.relpath(path, ROOT)}: table {name} is stale.\n  committed:\n    "
                       + "\n    ".join(lines) + "\n  fresh run:\n    " + "\n    ".join(new))
             out.extend(new)
-        if not check and "\n".join(out) != text:
-            with open(path, "w", encoding="utf-8") as f:
-                f.write("\n".join(out))
-            print(f"refresh_figures: updated {os.path.relpath(path, ROOT)}")
+        if "\n".join(out) != text:
+            writes.append((path, "\n".join(out)))
+    for path, text in ([] if check else writes):
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+        print(f"refresh_figures: updated {os.path.relpath(path, ROOT)}")
     for name in sorted(set(figures) - found):
         print(f"refresh_figures: no <!-- figures:{name} begin --> block in any Markdown file: {name} not written")
         stale += [name] if check else []
