@@ -7,22 +7,11 @@
 #include "control/law_switch.hpp"
 #include "control/ndi_release.hpp"
 #include "control/slip_pi.hpp"
+#include "slip_law_rig.hpp"
 
 namespace {
 
-constexpr float kJ = 40.0f;
-constexpr float kR = 0.55f;
-constexpr float kAlpha = 14.0f;
-constexpr float kGamma0 = 1.11e6f;
-constexpr float kGamma1 = 1.48e7f;
-constexpr float kTmax = 60000.0f;
-constexpr float kDt = 0.007f;
-
-bcu::SlipPi make_pi() {
-    bcu::SlipPi pi;
-    pi.configure(kAlpha, kGamma0, kGamma1, kJ, kR, kTmax, kDt);
-    return pi;
-}
+using namespace slip_law_rig;  // NOLINT: the rig's constants read as the equations' symbols
 
 TEST(LawSwitch, AFrictionDropIsDumpedOnTheTickTheWheelEntersNdi) {
     bcu::NdiRelease ndi;

@@ -5,13 +5,14 @@
 #include <cmath>
 
 #include "control/ndi_release.hpp"
+#include "slip_law_rig.hpp"
 
 namespace {
 
-constexpr float kJ = 40.0f;
-constexpr float kR = 0.55f;
-constexpr float kTmax = 60000.0f;
-constexpr float kDt = 0.007f;
+using slip_law_rig::kDt;
+using slip_law_rig::kJ;
+using slip_law_rig::kR;
+using slip_law_rig::kTmax;
 
 TEST(NdiRelease, ReachesTheSetpointInTheTimeOfEquation34) {
     // Eq. 7 with a perfect grip estimate: lambda' = r/(J v) (T - Psi), T = Psi - Gamma v (t - t_k).
