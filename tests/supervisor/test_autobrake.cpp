@@ -1,8 +1,11 @@
-// Autobrake deceleration loop (supervisor/autobrake.hpp, LANDING.md): the jerk-limited demand build-up and the
-// integral held while the antiskid limits.
+// Autobrake deceleration loop (supervisor/autobrake.hpp, LANDING.md): LO and MED hold their targets in a closed
+// loop, MAX demands the torque limit, a pedal disarms, the demand builds up no faster than the jerk limit and the
+// integral is held while the antiskid limits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "config/bcu_params.hpp"
 #include "supervisor/autobrake.hpp"
@@ -61,6 +64,56 @@ TEST(AutobrakeLanding, IntegralHeldWhileTheAntiskidLimits) {
     EXPECT_LT(d_limited, nm * 2.0f * 3.0f + 0.1f * d_free);
     EXPECT_LT(d_limited, d_free - 20000.0f);
     EXPECT_TRUE(limited.regulating());
+}
+
+// The flight parameter set's autobrake, and a point-mass aircraft braked by its demand: a = n T / (m r).
+bcu::Autobrake flight_autobrake() {
+    const bcu::BcuParams p = bcu::default_params();
+    bcu::Autobrake a;
+    a.configure(bcu::AutobrakeConfig{p.tick_s, p.autobrake_lo_mps2, p.autobrake_med_mps2, p.autobrake_lo_delay_s,
+                                     p.autobrake_med_delay_s, p.autobrake_disarm_pedal_01, p.autobrake_jerk_mps3,
+                                     p.autobrake_decel_kp, p.autobrake_decel_ki_1_s, p.autobrake_decel_filter_s});
+    return a;
+}
+
+// Mean deceleration over the last 2 s of a 12 s closed-loop stop from 70 m/s at the selected level.
+float held_decel(bcu::AutobrakeSelect level) {
+    bcu::Autobrake a = flight_autobrake();
+    float v = 70.0f;
+    float v_at = 0.0f;
+    const int n = static_cast<int>(12.0f / kDt), from = n - static_cast<int>(2.0f / kDt);
+    for (int k = 0; k < n; ++k) {
+        bcu::AutobrakeInputs in{level, bcu::BrakeMode::kGround, k * kDt, 0.0f, false, v, kMass_kg, kR_m, 4U, 90000.0f,
+                                false};
+        const float demand_Nm = a.update(in);
+        v -= 4.0f * demand_Nm / (kMass_kg * kR_m) * kDt;
+        if (k == from) v_at = v;
+    }
+    return (v_at - v) / (kDt * static_cast<float>(n - from));
+}
+
+TEST(Autobrake, LoAndMedHoldTheirTargetDecelerationInClosedLoop) {
+    const bcu::BcuParams p = bcu::default_params();
+    const float lo = held_decel(bcu::AutobrakeSelect::kLo), med = held_decel(bcu::AutobrakeSelect::kMed);
+    std::printf("autobrake held deceleration: LO %.3f (target %.2f), MED %.3f (target %.2f) m/s^2\n", lo,
+                p.autobrake_lo_mps2, med, p.autobrake_med_mps2);
+    EXPECT_NEAR(lo, p.autobrake_lo_mps2, 0.05f * p.autobrake_lo_mps2);
+    EXPECT_NEAR(med, p.autobrake_med_mps2, 0.05f * p.autobrake_med_mps2);
+}
+
+TEST(Autobrake, MaxDemandsTheTorqueLimitAndAPedalDisarms) {
+    const bcu::BcuParams p = bcu::default_params();
+    bcu::Autobrake a = flight_autobrake();
+    bcu::AutobrakeInputs in{bcu::AutobrakeSelect::kMax, bcu::BrakeMode::kGround, 5.0f, 0.0f, false, 60.0f, kMass_kg,
+                            kR_m, 4U, 90000.0f, false};
+    float d = 0.0f;
+    for (int k = 0; k < 400; ++k) d = a.update(in);
+    EXPECT_EQ(a.state(), bcu::AutobrakeState::kActive);
+    EXPECT_FLOAT_EQ(d, 90000.0f);
+    in.pedal_max_01 = p.autobrake_disarm_pedal_01 + 0.05f;
+    a.update(in);
+    EXPECT_EQ(a.state(), bcu::AutobrakeState::kDisarmed);
+    EXPECT_FLOAT_EQ(a.update(in), 0.0f);
 }
 
 }  // namespace
