@@ -2,22 +2,40 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(firmware_tests
-  firmware/test_wheel_speed_estimator.cpp
-  firmware/test_grip_observer.cpp
-  firmware/test_slip_control.cpp
-  firmware/test_speed_estimator.cpp
-  firmware/test_bcu_core.cpp
-  firmware/test_slip_setpoint.cpp
-  firmware/test_coverage_params.cpp
-  firmware/test_param_table.cpp
-  firmware/test_baseline_antiskid.cpp
-  supervisor/test_supervisor.cpp
-  supervisor/test_landing_supervisor.cpp
+  common/test_mat2.cpp
+  config/test_bcu_params.cpp
+  config/test_param_table.cpp
+  sensing/test_wheel_speed_estimator.cpp
+  estimation/test_grip_observer.cpp
+  estimation/test_grip_momentum.cpp
+  estimation/test_aircraft_speed_estimator.cpp
+  estimation/test_reference_probe.cpp
+  control/test_slip_pi.cpp
+  control/test_ndi_release.cpp
+  control/test_law_switch.cpp
+  control/test_baseline_reference.cpp
+  control/test_baseline_antiskid.cpp
+  supervisor/test_slip_setpoint.cpp
+  supervisor/test_mode_machine.cpp
+  supervisor/test_autobrake.cpp
+  supervisor/test_wheel_monitor.cpp
+  supervisor/test_protections.cpp
   supervisor/test_decel_monitor.cpp
+  supervisor/test_power_up_test.cpp
+  supervisor/test_chain_test_pulse.cpp
+  supervisor/test_yaw_limit.cpp
   supervisor/test_brake_gain_monitor.cpp
+  supervisor/test_supervisor.cpp
+  supervisor/test_supervisor_faults.cpp
+  core/test_bcu_core.cpp
 )
 target_link_libraries(firmware_tests PRIVATE bcu_firmware GTest::gtest_main)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS firmware)
+# The application layer against a HAL whose inputs the test writes and whose commands it reads (the fuzzing HAL).
+add_executable(app_tests app/test_bcu_app.cpp fuzz/fuzz_hal.cpp)
+target_link_libraries(app_tests PRIVATE bcu_app GTest::gtest_main)
+target_include_directories(app_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(app_tests PROPERTIES LABELS firmware)
 
 add_executable(sim_tests
   sim/test_scenario_parser.cpp
@@ -67,7 +85,7 @@ gtest_discover_tests(fuzz_invariants_tests PROPERTIES LABELS fuzz)
 # Link codec and processor-in-the-loop tests (label pil).
 add_subdirectory(pil)
 
-# Firmware include allow-list and no heap / exception / RTTI keywords (issue 2: nothing allocates or throws).
+# Firmware include allow-list and no heap / exception / RTTI keywords (nothing allocates or throws: no heap, no exceptions).
 add_test(NAME firmware_headers_check COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_headers_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(firmware_headers_check PROPERTIES LABELS "gate")
 
@@ -115,7 +133,41 @@ set_tests_properties(function_size_selftest PROPERTIES LABELS "gate" SKIP_RETURN
 add_test(NAME function_size_selftest_sim_host COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/function_size_selftest.sh
          ${PROJECT_SOURCE_DIR} sim_host 80)
 set_tests_properties(function_size_selftest_sim_host PROPERTIES LABELS "gate" SKIP_RETURN_CODE 77)
+# ... and on a tools/ function over 80 lines (tools/.clang-tidy, run on tools/ by the same gate).
+add_test(NAME function_size_selftest_tools COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/function_size_selftest.sh
+         ${PROJECT_SOURCE_DIR} tools 80)
+set_tests_properties(function_size_selftest_tools PROPERTIES LABELS "gate" SKIP_RETURN_CODE 77)
+# No source, script or test file over 400 lines (firmware, hal, sim_host, tools, tests), and the gate fails with a
+# limit just below the longest file.
+add_test(NAME file_size_gate COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/file_size.sh ${PROJECT_SOURCE_DIR} 400)
+set_tests_properties(file_size_gate PROPERTIES LABELS "gate")
+add_test(NAME file_size_gate_selftest
+         COMMAND sh -c "n=$(cd \"$0\" && find firmware hal sim_host tools tests -type f -name '*.cpp' -exec wc -l {} + | awk '$2 != \"total\" && $1 > m { m = $1 } END { print m }'); ! sh \"$0/tools/gates/file_size.sh\" \"$0\" $((n - 1)) >/dev/null"
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(file_size_gate_selftest PROPERTIES LABELS "gate")
+# Every firmware module has its unit test tests/<folder>/test_<module>.cpp.
+add_test(NAME tests_mirror_modules COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/test_mirror.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(tests_mirror_modules PROPERTIES LABELS "gate")
 # tools/campaign/compare.py (slip against baseline on the same seeds) on two hand-made runs.csv files.
 add_test(NAME campaign_compare COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_compare.py)
 add_test(NAME loss_by_phase COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_loss_by_phase.py $<TARGET_FILE:bcu_sim>)
 set_tests_properties(campaign_compare PROPERTIES LABELS "unit")
+
+# Figures in the README and the design notes equal a fresh run (tools/refresh_figures.py --check): Table 1 always;
+# the image sizes and the PIL tick where the cross builds (and QEMU) are there, skipped with a message otherwise.
+# The campaigns' tables are refreshed by the command only (tools/refresh_figures.py --long), not checked here.
+# The optimised build only: the committed figures are those of the host preset.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BCU_SANITIZE AND NOT BCU_COVERAGE)
+  foreach(figure table1 image-sizes pil-tick)
+    add_test(NAME figures_${figure}
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/refresh_figures.py --check --only ${figure}
+                     --build ${PROJECT_BINARY_DIR} --cross-root ${PROJECT_SOURCE_DIR}/build)
+    set_tests_properties(figures_${figure} PROPERTIES LABELS "figures" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+  # ... and the refresh command itself on a scratch tree (stale found and rewritten, bad markers refused).
+  add_test(NAME figures_refresh_tool
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_refresh_figures.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR})
+  set_tests_properties(figures_refresh_tool PROPERTIES LABELS "figures")
+endif()
