@@ -22,6 +22,8 @@ add_library(sim_core STATIC
   runner/replace_file.cpp
   runner/child_process.cpp
   runner/out_dir.cpp
+  runner/output_text.cpp
+  runner/write_fault.cpp
 )
 target_include_directories(sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sim_core PRIVATE -Wall -Wextra -ffp-contract=off)

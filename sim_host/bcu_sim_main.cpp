@@ -1,11 +1,13 @@
 // bcu_sim SCENARIO.ini [--out DIR] [--no-plots] [--no-trace] [--pil [--uart] [--no-insn]] [--keys]
 // Runs one scenario with the BCU firmware in the loop (in this process, or with --pil inside qemu-system-arm on
 // the Cortex-M4F image) and writes summary.json, trace.csv and plots (and, in PIL, the tick-timing report).
-// Exit status: 0 run completed, 1 run failed (link broke, v_end not reached, plant state not finite), 2 bad
-// command line, scenario, output folder or missing PIL image / QEMU: checked before the run, nothing written.
+// Exit status: 0 run completed, 1 run failed (link broke, v_end not reached, plant state not finite) or an output
+// was not written (summary.json "error" says which), 2 bad command line, scenario, output folder or missing PIL
+// image / QEMU: checked before the run, nothing written. A reused folder loses every file of a former run first.
 // Children (plots, timing report) are started with an argument vector, never through a shell.
 #include <unistd.h>
 
+#include <cstdio>
 #include <future>
 #include <iostream>
 #include <map>
@@ -19,6 +21,7 @@
 #include "runner/out_dir.hpp"
 #include "runner/run_outputs.hpp"
 #include "runner/trace_csv_writer.hpp"
+#include "runner/write_fault.hpp"
 #include "scenario/scenario.hpp"
 
 #ifndef BCU_SOURCE_DIR
@@ -168,30 +171,78 @@ std::map<std::string, double> link_figures(bool pil, sim::FirmwareLink& link, si
     return extra;
 }
 
-// tick_timing.csv and the budget report of a PIL run.
-void timing_report(const std::string& out_dir, const sim::TickTiming& timing) {
-    std::string error;
+// tick_timing.csv and the budget report of a PIL run; false with error set when a file was not written (a
+// budget exceeded is said, and is no write failure).
+bool timing_report(const std::string& out_dir, const sim::TickTiming& timing, std::string& error) {
     const std::string csv = out_dir + "/tick_timing.csv";
-    if (sim::write_tick_timing_csv(timing, csv)) {
-        std::cout << std::flush;
-        const int rc = sim::run_child({python(), std::string(BCU_SOURCE_DIR) + "/tools/timing_report.py", csv,
-                                       "--budget", std::string(BCU_SOURCE_DIR) + "/tools/timing_budget.txt"},
-                                      out_dir + "/timing_report.txt", error);
-        if (rc != 0) {
-            std::cerr << "bcu_sim: tick-timing budget exceeded or report failed (see timing_report.txt)"
-                      << (rc < 0 ? ": " + error : std::string()) << "\n";
-        }
+    if (!sim::write_tick_timing_csv(timing, csv) || sim::write_fault_injected(csv)) {
+        std::remove(csv.c_str());
+        error = "tick_timing.csv not written: write failed: " + csv;
+        return false;
+    }
+    std::cout << std::flush;
+    const int rc = sim::run_child({python(), std::string(BCU_SOURCE_DIR) + "/tools/timing_report.py", csv,
+                                   "--budget", std::string(BCU_SOURCE_DIR) + "/tools/timing_budget.txt"},
+                                  out_dir + "/timing_report.txt", error);
+    if (rc < 0) {
+        std::remove((out_dir + "/timing_report.txt").c_str());
+        error = "timing_report.txt not written: " + error;
+        return false;
+    }
+    if (rc != 0) {
+        std::cerr << "bcu_sim: tick-timing budget exceeded or report failed (see timing_report.txt)\n";
     }
     std::cout << "  tick instructions: max " << timing.tick_insns_max << ", mean " << timing.tick_insns_mean
               << " (timing_report.txt)\n";
+    return true;
 }
 
-void plot(const std::string& out_dir) {
-    std::string error;
+// The figures of tools/plot_run.py; false with error set (and no figure left: a part of a set is none).
+bool plot(const std::string& out_dir, std::string& error) {
     std::cout << std::flush;
-    if (sim::run_child({python(), std::string(BCU_SOURCE_DIR) + "/tools/plot_run.py", out_dir}, "", error) != 0) {
-        std::cerr << "bcu_sim: plots not written (needs python3-matplotlib; use --no-plots to skip)\n";
+    if (sim::run_child({python(), std::string(BCU_SOURCE_DIR) + "/tools/plot_run.py", out_dir}, "", error) == 0) {
+        return true;
     }
+    for (const std::string& name : sim::run_output_files()) {
+        if (name.size() > 4U && name.compare(name.size() - 4U, 4U, ".png") == 0) {
+            std::remove((out_dir + "/" + name).c_str());
+        }
+    }
+    error = "plots not written (tools/plot_run.py failed; it needs python3-matplotlib; --no-plots skips them)";
+    return false;
+}
+
+// trace.csv, the timing files, the plots, then summary.json: the summary comes last and says in "error" what
+// was not written. A summary that cannot be written takes every other output of the run with it. The exit status.
+int write_outputs(const Options& opt, const sim::Scenario& sc, sim::RunResult& r, sim::TraceCsvWriter* trace,
+                  const std::map<std::string, double>& extra, const sim::TickTiming* timing) {
+    const bool run_ok = r.ok && r.reached_v_end;
+    std::vector<std::string> failed;   // what was not written
+    std::string error;
+    const bool trace_ok = (trace == nullptr) || trace->commit(error);
+    if (!trace_ok) {
+        failed.push_back("trace.csv not written: " + error);
+    }
+    if (timing != nullptr && !timing_report(opt.out_dir, *timing, error)) {
+        failed.push_back(error);
+    }
+    if (opt.plots && trace_ok && !plot(opt.out_dir, error)) {
+        failed.push_back(error);
+    }
+    for (const std::string& f : failed) {
+        std::cerr << "bcu_sim: " << f << "\n";
+        r.error += (r.error.empty() ? "" : "; ") + f;
+    }
+    if (!sim::write_file_atomic(opt.out_dir, "summary.json", sim::summary_json(sc, r, extra), error)) {
+        sim::remove_run_outputs(opt.out_dir);
+        std::cerr << "bcu_sim: summary.json not written: " << error << " (no output of this run kept)\n";
+        return 1;
+    }
+    std::cout << "  outputs in " << opt.out_dir << "/\n";
+    if (!run_ok) {
+        std::cerr << "bcu_sim: run failed: " << r.error << "\n";
+    }
+    return (run_ok && failed.empty()) ? 0 : 1;
 }
 
 }  // namespace
@@ -208,12 +259,13 @@ int main(int argc, char** argv) {
     if (rc != kContinue) {
         return rc;
     }
+    sim::remove_run_outputs(opt.out_dir);   // a reused folder: no former run's file stays beside this run's
     std::unique_ptr<sim::FirmwareLink> link =
         opt.pil ? sim::make_pil_link(pil_opt) : sim::make_host_link(sim::scenario_firmware_params(sc));
     // The minimum-distance reference needs no firmware: it runs beside the closed loop (in line if no thread).
     std::future<double> min_distance =
         std::async(std::launch::async | std::launch::deferred, [&sc] { return sim::run_min_distance(sc); });
-    // trace.csv is made beside the run as its rows come (and put in place below, after summary.json).
+    // trace.csv is made beside the run as its rows come (and put in place by write_outputs, before summary.json).
     std::unique_ptr<sim::TraceCsvWriter> trace;
     if (opt.trace) {
         trace = std::make_unique<sim::TraceCsvWriter>(opt.out_dir);
@@ -227,22 +279,6 @@ int main(int argc, char** argv) {
     bool have_timing = false;
     const std::map<std::string, double> extra = link_figures(opt.pil, *link, timing, have_timing);
     warn_unapplied_faults(sc, r);
-    std::string error;
-    if (!sim::write_file_atomic(opt.out_dir, "summary.json", sim::summary_json(sc, r, extra), error) ||
-        (trace && !trace->commit(error))) {
-        std::cerr << "bcu_sim: " << error << "\n";
-        return 1;
-    }
-    std::cout << "  firmware: " << link->name() << "\n  outputs in " << opt.out_dir << "/\n";
-    if (have_timing) {
-        timing_report(opt.out_dir, timing);
-    }
-    if (opt.plots) {
-        plot(opt.out_dir);
-    }
-    if (!r.ok || !r.reached_v_end) {
-        std::cerr << "bcu_sim: run failed: " << r.error << "\n";
-        return 1;
-    }
-    return 0;
+    std::cout << "  firmware: " << link->name() << "\n";
+    return write_outputs(opt, sc, r, trace.get(), extra, have_timing ? &timing : nullptr);
 }

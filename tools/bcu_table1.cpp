@@ -1,7 +1,7 @@
 // bcu_table1: the paper's Table 1 beside ours. Runs the two shipped aircraft RTO scenarios with the firmware in
 // the loop (host build) and prints both columns as a Markdown table.
 //   bcu_table1 [SCENARIO_DIR]      (default: the source tree's sim_host/scenarios)
-// Exit status 0 when both runs reach v_end, 1 otherwise.
+// Exit status 0 when both runs reach v_end, 1 otherwise, 2 on a bad command line or scenario.
 #include <cstdio>
 #include <string>
 
@@ -30,6 +30,16 @@ constexpr PaperColumn kPaper[2] = {
 }  // namespace
 
 int main(int argc, char** argv) {
+    const char* const usage = "usage: bcu_table1 [SCENARIO_DIR]   (default: the source tree's sim_host/scenarios)\n";
+    if (argc > 1 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+        std::fputs(usage, stdout);
+        return 0;
+    }
+    if (argc > 2 || (argc > 1 && argv[1][0] == '-')) {
+        std::fprintf(stderr, "bcu_table1: %s %s\n%s", argc > 2 ? "one folder expected, got a second:" : "unknown option",
+                     argv[argc > 2 ? 2 : 1], usage);
+        return 2;
+    }
     const std::string dir = (argc > 1) ? argv[1] : std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios";
     sim::RunResult ours[2];
     bool ok = true;

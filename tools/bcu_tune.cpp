@@ -4,11 +4,13 @@
 //   bcu_tune [NAME=VALUE ...] [law=slip|baseline] SCENARIO.ini [SCENARIO.ini ...]
 // law= (or law_select=0|1, its table name) overrides every scenario's [bcu] law.
 //   bcu_tune --list      one row per parameter: name default min max unit description
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "app/bcu_app.hpp"
@@ -20,23 +22,75 @@
 #include "runner/lockstep_runner.hpp"
 #include "runner/run_outputs.hpp"
 #include "scenario/scenario.hpp"
+#include "scenario/value_text.hpp"
 
 namespace {
 
-// NAME=VALUE: the parameter table decides what NAME may be (bcu_tune --list).
+void usage(std::FILE* f) {
+    std::fputs("usage: bcu_tune [NAME=VALUE ...] [law=slip|baseline] [--trace=DIR] SCENARIO.ini [SCENARIO.ini ...]\n"
+               "       bcu_tune --list      (every parameter: name default min max unit description)\n"
+               "  NAME=VALUE  a firmware parameter (bcu_tune --list) for every scenario; VALUE a plain decimal\n"
+               "              (digits, optional '.' and exponent: no hex, no blank), each NAME once\n",
+               f);
+}
+
+// NAME=VALUE: the parameter table decides what NAME may be (bcu_tune --list); the value is a plain decimal of
+// the scenario files' grammar (value_text.hpp).
 bool apply_override(bcu::BcuParams& p, const char* arg, const char* eq) {
     const std::string name(arg, static_cast<size_t>(eq - arg));
-    const char* text = eq + 1;
-    char* end = nullptr;
-    const float value = std::strtof(text, &end);
-    if (bcu::param_find(name.c_str()) == nullptr) {
-        std::cerr << "bcu_tune: unknown parameter " << name << " (bcu_tune --list shows them)\n";
+    const std::string text = eq + 1;
+    const bcu::ParamEntry* const e = bcu::param_find(name.c_str());
+    if (e == nullptr) {
+        std::cerr << "bcu_tune: unknown parameter " << sim::shown(name) << " (bcu_tune --list shows them)\n";
         return false;
     }
-    if (end == text || *end != '\0' || !bcu::param_set_by_name(p, name.c_str(), value)) {
-        std::cerr << "bcu_tune: " << name << "=" << text << ": expected "
-                  << (bcu::param_find(name.c_str())->real != nullptr ? "a number" : "a whole number") << "\n";
+    double value = 0.0;
+    const bool number = sim::parse_number(text, value) && std::fabs(value) <= 3.0e38;   // a float holds it
+    if (!number || !bcu::param_set_by_name(p, name.c_str(), static_cast<float>(value))) {
+        std::cerr << "bcu_tune: " << name << " = " << sim::shown(text) << ": expected "
+                  << (e->real != nullptr ? "a decimal number" : "a whole number") << " in ["
+                  << tools::float_text(e->min_value) << ", " << tools::float_text(e->max_value) << "] " << e->unit
+                  << "\n";
         return false;
+    }
+    return true;
+}
+
+// The overrides and options of the command line into p; false (after saying why) on a bad one.
+bool parse_overrides(int argc, char** argv, bcu::BcuParams& p, std::string& trace_dir, std::string& law_override,
+                     bool& law_select_given) {
+    std::set<std::string> names;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strncmp(argv[i], "--trace=", 8) == 0) {
+            trace_dir = argv[i] + 8;
+            continue;
+        }
+        const char* eq = std::strchr(argv[i], '=');
+        if (eq == nullptr) {
+            if (argv[i][0] == '-') {
+                std::cerr << "bcu_tune: unknown option " << argv[i] << "\n";
+                usage(stderr);
+                return false;
+            }
+            continue;
+        }
+        const std::string name(argv[i], static_cast<size_t>(eq - argv[i]));
+        if (!names.insert(name == "law_select" ? std::string("law") : name).second) {
+            std::cerr << "bcu_tune: " << name << " given twice (" << argv[i] << "); expected each name once\n";
+            return false;
+        }
+        if (name == "law") {
+            law_override = eq + 1;
+            if (law_override != "slip" && law_override != "baseline") {
+                std::cerr << "bcu_tune: expected law=slip | baseline, got " << argv[i] << "\n";
+                return false;
+            }
+            continue;
+        }
+        law_select_given = law_select_given || (name == "law_select");
+        if (!apply_override(p, argv[i], eq)) {
+            return false;
+        }
     }
     return true;
 }
@@ -49,44 +103,38 @@ int main(int argc, char** argv) {
         std::fputs(tools::param_list_text().c_str(), stdout);
         return 0;
     }
+    if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+        usage(stdout);
+        return 0;
+    }
     int scenarios = 0;
     std::string trace_dir;
     std::string law_override;
     bool law_select_given = false;
+    if (!parse_overrides(argc, argv, p, trace_dir, law_override, law_select_given)) {
+        return 2;
+    }
+    bool any_scenario = false;
     for (int i = 1; i < argc; ++i) {
-        if (std::strncmp(argv[i], "--trace=", 8) == 0) {
-            trace_dir = argv[i] + 8;
-            continue;
-        }
-        const char* eq = std::strchr(argv[i], '=');
-        if (eq == nullptr) {
-            continue;
-        }
-        if (std::strncmp(argv[i], "law=", 4) == 0) {
-            law_override = eq + 1;
-            if (law_override != "slip" && law_override != "baseline") {
-                std::cerr << "bcu_tune: expected law=slip | baseline, got " << argv[i] << "\n";
-                return 2;
-            }
-            continue;
-        }
-        law_select_given = law_select_given || (std::strncmp(argv[i], "law_select=", 11) == 0);
-        if (!apply_override(p, argv[i], eq)) {
-            return 2;
-        }
+        any_scenario = any_scenario || (std::strchr(argv[i], '=') == nullptr);
+    }
+    if (!any_scenario) {
+        std::cerr << "bcu_tune: no scenario given\n";
+        usage(stderr);
+        return 2;
     }
     if (const bcu::ParamEntry* bad = bcu::param_first_out_of_range(p)) {
         std::cerr << "bcu_tune: " << bad->name << " = " << bcu::param_value(p, *bad) << " is outside ["
                   << bad->min_value << ", " << bad->max_value << "] " << bad->unit << "\n";
         return 2;
     }
-    if (!bcu::params_cross_valid(p)) {
-        std::cerr << "bcu_tune: the parameter set breaks a cross-field rule of params_cross_valid() "
-                     "(firmware/config/bcu_params.cpp)\n";
+    if (const char* rule = bcu::params_cross_rule_broken(p)) {
+        std::cerr << "bcu_tune: the parameter set breaks a cross-field rule of params_cross_valid(): " << rule
+                  << " (firmware/config/bcu_params.cpp)\n";
         return 2;
     }
     for (int i = 1; i < argc; ++i) {
-        if (std::strchr(argv[i], '=') != nullptr) {
+        if (std::strchr(argv[i], '=') != nullptr || std::strncmp(argv[i], "--trace=", 8) == 0) {
             continue;
         }
         sim::Scenario sc;

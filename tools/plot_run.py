@@ -16,6 +16,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def save(fig, run, name):
+    """One figure into RUN_DIR; BCU_TEST_WRITE_FAULT=<name> makes it fail as a full disk would (tests)."""
+    if os.environ.get("BCU_TEST_WRITE_FAULT") == name:
+        raise OSError("write failed: %s (BCU_TEST_WRITE_FAULT)" % os.path.join(run, name))
+    fig.savefig(os.path.join(run, name), dpi=110)
+
+
 def load(path):
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
@@ -48,7 +55,7 @@ def main(argv):
     ax.plot(t, [x * r for x in c[w + "omega_meas_rad_s"]], "--", lw=0.8, label="r·ω_m (speedometer)")
     ax.set_xlabel("time [s]"); ax.set_ylabel("speed [m/s]"); ax.grid(True); ax.legend()
     ax.set_title("%s: aircraft and wheel speeds (cf. Fig. 9a)" % name)
-    fig.tight_layout(); fig.savefig(os.path.join(run, "speeds.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); save(fig, run, "speeds.png"); plt.close(fig)
 
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(8, 5), sharex=True, gridspec_kw={"height_ratios": [4, 1]})
     ax.plot(t, c[w + "slip_setpoint"], "k--", label="setpoint λc")
@@ -59,14 +66,14 @@ def main(argv):
     ax.set_title("%s: slip control and estimation (cf. Fig. 9b)" % name)
     ax2.step(t, [1 if x == 2 else 0 for x in c[w + "law"]], where="post", color="tab:red")
     ax2.set_ylabel("NDI"); ax2.set_xlabel("time [s]"); ax2.set_yticks([0, 1]); ax2.grid(True)
-    fig.tight_layout(); fig.savefig(os.path.join(run, "slip.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); save(fig, run, "slip.png"); plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 4))
     ax.plot(t, c["v_true_mps"], label="v (true)")
     ax.plot(t, c["v_hat_mps"], "--", label="v̂ (eq. 44)")
     ax.set_xlabel("time [s]"); ax.set_ylabel("aircraft speed [m/s]"); ax.grid(True); ax.legend()
     ax.set_title("%s: aircraft speed estimate (cf. Fig. 10c)" % name)
-    fig.tight_layout(); fig.savefig(os.path.join(run, "aircraft_speed.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); save(fig, run, "aircraft_speed.png"); plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 4))
     ax.plot(t, [x / 1000 for x in c[w + "psi_true_Nm"]], label="Ψ (true)")
@@ -74,7 +81,7 @@ def main(argv):
     ax.plot(t, [x / 1000 for x in c[w + "torque_applied_Nm"]], lw=0.8, label="brake torque applied")
     ax.set_xlabel("time [s]"); ax.set_ylabel("moment [kNm]"); ax.grid(True); ax.legend()
     ax.set_title("%s: grip moment (cf. Fig. 10d)" % name)
-    fig.tight_layout(); fig.savefig(os.path.join(run, "grip_moment.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); save(fig, run, "grip_moment.png"); plt.close(fig)
     names = "speeds.png slip.png aircraft_speed.png grip_moment.png"
     if "lateral_m" in c:
         landing_plot(run, name, t, c)
@@ -104,7 +111,7 @@ def landing_plot(run, name, t, c):
     ax3.plot(t, [x / 1e5 for x in c["main_gear_load_N"]], lw=0.7, label="main-gear load [100 kN]")
     ax3.plot(t, [x / 1e5 for x in c["nose_gear_load_N"]], lw=0.7, label="nose-gear load [100 kN]")
     ax3.set_ylabel("[m/s^2]"); ax3.set_xlabel("time [s]"); ax3.grid(True); ax3.legend(loc="upper right", fontsize=8)
-    fig.tight_layout(); fig.savefig(os.path.join(run, "landing.png"), dpi=110); plt.close(fig)
+    fig.tight_layout(); save(fig, run, "landing.png"); plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -44,25 +44,44 @@ const ParamEntry* param_first_out_of_range(const BcuParams& p) {
     return (i < kParamCount) ? &kParamTable[i] : nullptr;
 }
 
-bool params_cross_valid(const BcuParams& p) {
-    bool ok = filters_not_faster_than_tick(p);
-    ok = ok && ((p.slip_setpoint + p.hysteresis_slip) < 0.5f);
-    ok = ok && (p.setpoint_min <= p.slip_setpoint) && (p.slip_setpoint <= p.setpoint_max);
-    ok = ok && (p.probe_min_speed_mps >= p.antiskid_cutout_mps) && (p.probe_period_min_s <= p.probe_period_s);
-    ok = ok && (p.scale_ratio_min < p.scale_ratio_max) && (p.grip_scale_est_min < p.grip_scale_est_max);
-    ok = ok && (p.gross_weight_min_kg < p.gross_weight_max_kg);
-    ok = ok && in_range(p.gross_weight_default_kg, p.gross_weight_min_kg, p.gross_weight_max_kg);
-    ok = ok && (p.autobrake_med_mps2 > p.autobrake_lo_mps2);
-    ok = ok && (p.alternate_pressure_max_Pa <= p.pressure_max_Pa);
-    ok = ok && (p.ref_hold_decel_min_mps2 <= p.ref_hold_decel_mps2) && (p.ref_hold_decel_mps2 <= p.ref_decel_max_mps2);
-    ok = ok && (p.grip_scale_min < p.grip_scale_max);
-    ok = ok && (p.locked_wheel_ratio < p.locked_reapply_ratio);
-    ok = ok && (p.spinup_slip < p.spindown_slip);
-    ok = ok && (p.chain_test_ticks < p.chain_test_period_ticks);
-    ok = ok && (p.bit_bad_samples <= p.bit_test_ticks);
-    ok = ok && (p.bl_ref_margin_mps2 <= p.bl_ref_decel_mps2);
-    return ok;
+const char* params_cross_rule_broken(const BcuParams& p) {
+    struct Rule {
+        bool holds;
+        const char* what;
+    };
+    const Rule rules[] = {
+        {filters_not_faster_than_tick(p), "every filter time constant (grip_trust_tau_s, grip_peak_tau_s, "
+                                          "autobrake_decel_filter_s, ref_trusted_tau_s, monitor_*_tau_s) >= tick_s"},
+        {(p.slip_setpoint + p.hysteresis_slip) < 0.5f, "slip_setpoint + hysteresis_slip < 0.5"},
+        {(p.setpoint_min <= p.slip_setpoint) && (p.slip_setpoint <= p.setpoint_max),
+         "setpoint_min <= slip_setpoint <= setpoint_max"},
+        {p.probe_min_speed_mps >= p.antiskid_cutout_mps, "probe_min_speed_mps >= antiskid_cutout_mps"},
+        {p.probe_period_min_s <= p.probe_period_s, "probe_period_min_s <= probe_period_s"},
+        {p.scale_ratio_min < p.scale_ratio_max, "scale_ratio_min < scale_ratio_max"},
+        {p.grip_scale_est_min < p.grip_scale_est_max, "grip_scale_est_min < grip_scale_est_max"},
+        {p.gross_weight_min_kg < p.gross_weight_max_kg, "gross_weight_min_kg < gross_weight_max_kg"},
+        {in_range(p.gross_weight_default_kg, p.gross_weight_min_kg, p.gross_weight_max_kg),
+         "gross_weight_min_kg <= gross_weight_default_kg <= gross_weight_max_kg"},
+        {p.autobrake_med_mps2 > p.autobrake_lo_mps2, "autobrake_med_mps2 > autobrake_lo_mps2"},
+        {p.alternate_pressure_max_Pa <= p.pressure_max_Pa, "alternate_pressure_max_Pa <= pressure_max_Pa"},
+        {(p.ref_hold_decel_min_mps2 <= p.ref_hold_decel_mps2) && (p.ref_hold_decel_mps2 <= p.ref_decel_max_mps2),
+         "ref_hold_decel_min_mps2 <= ref_hold_decel_mps2 <= ref_decel_max_mps2"},
+        {p.grip_scale_min < p.grip_scale_max, "grip_scale_min < grip_scale_max"},
+        {p.locked_wheel_ratio < p.locked_reapply_ratio, "locked_wheel_ratio < locked_reapply_ratio"},
+        {p.spinup_slip < p.spindown_slip, "spinup_slip < spindown_slip"},
+        {p.chain_test_ticks < p.chain_test_period_ticks, "chain_test_ticks < chain_test_period_ticks"},
+        {p.bit_bad_samples <= p.bit_test_ticks, "bit_bad_samples <= bit_test_ticks"},
+        {p.bl_ref_margin_mps2 <= p.bl_ref_decel_mps2, "bl_ref_margin_mps2 <= bl_ref_decel_mps2"},
+    };
+    for (const Rule& r : rules) {
+        if (!r.holds) {
+            return r.what;
+        }
+    }
+    return nullptr;
 }
+
+bool params_cross_valid(const BcuParams& p) { return params_cross_rule_broken(p) == nullptr; }
 
 bool params_valid(const BcuParams& p) { return (param_index_out_of_range(p) == kParamCount) && params_cross_valid(p); }
 

@@ -240,6 +240,9 @@ BcuParams default_params();
 bool params_valid(const BcuParams& p);
 // The rules that tie fields together (ordering of thresholds, filters not faster than the tick).
 bool params_cross_valid(const BcuParams& p);
+// The first cross-field rule of params_cross_valid that p breaks, as text ("spinup_slip < spindown_slip"), or
+// nullptr when all hold.
+const char* params_cross_rule_broken(const BcuParams& p);
 
 }  // namespace bcu
 

@@ -4,6 +4,14 @@
 
 namespace sim {
 
+namespace {
+// eq. 47 as a share of the friction the runway offered, never below 0: a wheel that was not braked used none of
+// it (its tyre drags it forward against rolling resistance, a slightly negative mu integral, and that is 0 %).
+double efficiency_of(double mu_int, double mu_max_int) {
+    return (mu_max_int > 0.0) ? std::max(0.0, 100.0 * mu_int / mu_max_int) : 0.0;
+}
+}  // namespace
+
 MetricsAccumulator::MetricsAccumulator(int wheels) : acc_(static_cast<size_t>(std::max(wheels, 0))) {}
 
 void MetricsAccumulator::add(int wheel, double dt_s, double mu, double mu_max, double slip, bool ndi_active) {
@@ -35,7 +43,7 @@ void MetricsAccumulator::add(int wheel, double dt_s, double mu, double mu_max, d
 WheelMetrics MetricsAccumulator::wheel(int i) const {
     const Acc& a = acc_.at(static_cast<size_t>(i));
     WheelMetrics m;
-    m.efficiency_pct = (a.mu_max_int > 0.0) ? 100.0 * a.mu_int / a.mu_max_int : 0.0;
+    m.efficiency_pct = efficiency_of(a.mu_int, a.mu_max_int);
     m.max_lock_s = a.lock_max;
     m.max_slip = a.max_slip;
     m.ndi_share = (a.time > 0.0) ? a.ndi_time / a.time : 0.0;
@@ -50,7 +58,7 @@ double MetricsAccumulator::overall_efficiency_pct() const {
         num += a.mu_int;
         den += a.mu_max_int;
     }
-    return (den > 0.0) ? 100.0 * num / den : 0.0;
+    return efficiency_of(num, den);
 }
 
 double MetricsAccumulator::overall_max_lock_s() const {

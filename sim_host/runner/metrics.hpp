@@ -7,7 +7,7 @@
 namespace sim {
 
 struct WheelMetrics {
-    double efficiency_pct = 0.0;   // eq. 47: 100 * int mu dt / int mu_max dt over the braking process
+    double efficiency_pct = 0.0;   // eq. 47: 100 * int mu dt / int mu_max dt over the braking process, >= 0
     double max_lock_s = 0.0;       // longest continuous time at slip >= 0.9 above v_end
     double max_slip = 0.0;
     double ndi_share = 0.0;        // share of braking ticks with the NDI law active

@@ -7,26 +7,13 @@
 #include <sstream>
 
 #include "plant/plant.hpp"
+#include "runner/output_text.hpp"
 #include "runner/replace_file.hpp"
+#include "runner/write_fault.hpp"
 
 namespace sim {
 
 namespace {
-
-std::string json_escape(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '"' || c == '\\') {
-            o += '\\';
-            o += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            o += ' ';
-        } else {
-            o += c;
-        }
-    }
-    return o;
-}
 
 // JSON has no NaN or infinity: a non-finite figure is written as null (the run's "error" says why).
 struct Num {
@@ -74,8 +61,8 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const std::map<
     std::ostringstream o;
     o << std::setprecision(10);
     o << "{\n";
-    o << "  \"scenario\": \"" << json_escape(sc.name) << "\",\n";
-    o << "  \"description\": \"" << json_escape(sc.description) << "\",\n";
+    o << "  \"scenario\": " << json_string(sc.name) << ",\n";
+    o << "  \"description\": " << json_string(sc.description) << ",\n";
     o << "  \"model\": \"" << model_name(sc.plant.model) << "\",\n";
     o << "  \"law\": \"" << bcu_law_name(sc.law) << "\",\n";
     o << "  \"mass_kg\": " << Num{sc.plant.mass_kg} << ",\n";
@@ -98,7 +85,7 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const std::map<
     if (r.error.empty()) {
         o << "null,\n";
     } else {
-        o << "\"" << json_escape(r.error) << "\",\n";
+        o << json_string(r.error) << ",\n";
     }
     o << "  \"stopping_distance_m\": " << Num{r.stopping_distance_m} << ",\n";
     o << "  \"min_distance_m\": " << Num{r.min_distance_m} << ",\n";
@@ -122,7 +109,7 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const std::map<
         write_landing_json(o, r.landing);
     }
     for (const auto& kv : extra) {
-        o << "  \"" << json_escape(kv.first) << "\": " << Num{kv.second} << ",\n";
+        o << "  " << json_string(kv.first) << ": " << Num{kv.second} << ",\n";
     }
     o << "  \"wheels\": [\n";
     for (size_t i = 0; i < r.wheel.size(); ++i) {
@@ -192,12 +179,30 @@ bool write_file_atomic(const std::string& dir, const std::string& name, const st
             return false;
         }
         f.write(text.data(), static_cast<std::streamsize>(text.size()));   // one buffered write
-        if (!f.good()) {
+        f.flush();
+        if (!f.good() || write_fault_injected(final_path)) {
+            f.close();
+            std::remove(tmp_path.c_str());
             error = "write failed: " + tmp_path;
             return false;
         }
     }
     return replace_file(tmp_path, final_path, error);
+}
+
+const std::vector<std::string>& run_output_files() {
+    static const std::vector<std::string> names = {
+        "summary.json",  "trace.csv",      "tick_timing.csv",    "timing_report.txt", "speeds.png",
+        "slip.png",      "aircraft_speed.png", "grip_moment.png", "landing.png"};
+    return names;
+}
+
+void remove_run_outputs(const std::string& dir) {
+    for (const std::string& name : run_output_files()) {
+        const std::string path = dir + "/" + name;
+        std::remove(path.c_str());
+        std::remove((path + ".tmp").c_str());
+    }
 }
 
 }  // namespace sim

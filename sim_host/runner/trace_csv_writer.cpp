@@ -9,6 +9,7 @@
 
 #include "runner/replace_file.hpp"
 #include "runner/trace_text.hpp"
+#include "runner/write_fault.hpp"
 
 namespace sim {
 
@@ -171,7 +172,7 @@ bool TraceCsvWriter::commit(std::string& error) {
     write_block();
     const bool closed = ::close(fd_) == 0;
     fd_ = -1;
-    if (!write_ok_ || !closed) {
+    if (!write_ok_ || !closed || write_fault_injected(final_path_)) {
         error = "write failed: " + tmp_path_;
         ::unlink(tmp_path_.c_str());
         return false;

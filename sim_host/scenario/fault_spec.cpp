@@ -1,6 +1,8 @@
 #include "scenario/fault_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "scenario/value_text.hpp"
@@ -14,18 +16,24 @@ struct FaultClassInfo {
     bool needs_level;
     double lo, hi;    // level range
     bool unit_wide;   // a property of the unit, not of a wheel: takes 'all' only
+    bool integer;     // the level is a whole number (a count)
 };
 
 bool fault_class(const std::string& name, FaultClassInfo& out) {
     static const FaultClassInfo table[] = {
-        {FaultEvent::Kind::kSensorOpen, false, 0, 0, false},      {FaultEvent::Kind::kSensorStuck, false, 0, 0, false},
-        {FaultEvent::Kind::kSensorNoise, true, 1e-7, 1e-2, false}, {FaultEvent::Kind::kSensorSpikes, true, 0.01, 1000, false},
-        {FaultEvent::Kind::kMissingTeeth, true, 0.01, 0.9, false}, {FaultEvent::Kind::kValveStuck, false, 0, 0, false},
-        {FaultEvent::Kind::kValveSlow, true, 1.0, 100, false},     {FaultEvent::Kind::kTransducerLow, false, 0, 0, false},
-        {FaultEvent::Kind::kTransducerHigh, false, 0, 0, false},   {FaultEvent::Kind::kTransducerStuck, false, 0, 0, false},
-        {FaultEvent::Kind::kBrakeGain, true, 0.1, 3.0, false},
-        {FaultEvent::Kind::kTickOverrun, true, 1, 4294967295.0, true},
-        {FaultEvent::Kind::kClear, false, 0, 0, false},
+        {FaultEvent::Kind::kSensorOpen, false, 0, 0, false, false},
+        {FaultEvent::Kind::kSensorStuck, false, 0, 0, false, false},
+        {FaultEvent::Kind::kSensorNoise, true, 1e-7, 1e-2, false, false},
+        {FaultEvent::Kind::kSensorSpikes, true, 0.01, 1000, false, false},
+        {FaultEvent::Kind::kMissingTeeth, true, 0.01, 0.9, false, false},
+        {FaultEvent::Kind::kValveStuck, false, 0, 0, false, false},
+        {FaultEvent::Kind::kValveSlow, true, 1.0, 100, false, false},
+        {FaultEvent::Kind::kTransducerLow, false, 0, 0, false, false},
+        {FaultEvent::Kind::kTransducerHigh, false, 0, 0, false, false},
+        {FaultEvent::Kind::kTransducerStuck, false, 0, 0, false, false},
+        {FaultEvent::Kind::kBrakeGain, true, 0.1, 3.0, false, false},
+        {FaultEvent::Kind::kTickOverrun, true, 1, 4294967295.0, true, true},
+        {FaultEvent::Kind::kClear, false, 0, 0, false, false},
     };
     for (const FaultClassInfo& f : table) {
         if (name == fault_kind_name(f.kind)) {
@@ -37,6 +45,22 @@ bool fault_class(const std::string& name, FaultClassInfo& out) {
 }
 
 constexpr double kWhenMax = 1.0e5;
+
+// Only digits: a wheel number or a count written as an integer ("1", not "1.0" or "+1").
+bool all_digits(const std::string& s) {
+    return !s.empty() && std::all_of(s.begin(), s.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+}
+
+// A level outside its class's range, or a count that is not an integer: the error says which was expected.
+std::string level_error(const FaultClassInfo& info, const std::string& class_s, const std::string& level_s) {
+    std::ostringstream m;
+    if (info.integer) {
+        m << std::fixed << std::setprecision(0);   // [1, 4294967295], not [1, 4.29497e+09]
+    }
+    m << "expected " << (info.integer ? "an integer" : "a decimal") << " level in [" << info.lo << ", " << info.hi
+      << "] for fault class " << class_s << ", got " << shown(level_s);
+    return m.str();
+}
 
 }  // namespace
 
@@ -58,7 +82,7 @@ bool parse_fault_spec(const std::string& value, FaultEvent& f, std::string& what
     double wheel = 0.0;
     if (wheel_s == "all") {
         f.wheel = -1;
-    } else if (parse_number(wheel_s, wheel) && wheel >= 0.0 && wheel < kMaxBrakedWheels && wheel == std::floor(wheel)) {
+    } else if (all_digits(wheel_s) && parse_number(wheel_s, wheel) && wheel < kMaxBrakedWheels) {
         f.wheel = static_cast<int>(wheel);
     } else {
         what = form + " (wheel: 0.." + std::to_string(kMaxBrakedWheels - 1) + " or all)";
@@ -75,11 +99,9 @@ bool parse_fault_spec(const std::string& value, FaultEvent& f, std::string& what
         return false;
     }
     if (info.needs_level) {
-        if (!parse_number(level_s, f.level) || f.level < info.lo || f.level > info.hi) {
-            std::ostringstream m;
-            m << "expected a decimal level in [" << info.lo << ", " << info.hi << "] for fault class " << class_s
-              << ", got " << shown(level_s);
-            what = m.str();
+        if (!parse_number(level_s, f.level) || f.level < info.lo || f.level > info.hi ||
+            (info.integer && !all_digits(level_s))) {
+            what = level_error(info, class_s, level_s);
             return false;
         }
     } else if (!level_s.empty()) {

@@ -118,10 +118,55 @@ void apply_derived_defaults(const std::map<std::string, int>& seen, Scenario& s)
     }
 }
 
+// Keys the run would ignore are refused: the single-wheel model has no engines, no second runway half and no
+// pilot, and a pedal profile replaces pedal_01.
+bool check_ignored_keys(Ctx& c, const IniFile& ini, const std::map<std::string, int>& seen, const Scenario& s) {
+    if (line_of(seen, "crew.pedal_01") != 0 && line_of(seen, "crew.pedal_profile") != 0) {
+        return c.fail(line_of(seen, "crew.pedal_01"), "expected crew.pedal_01 or crew.pedal_profile, not both (the "
+                                                      "profile, line " + std::to_string(line_of(seen, "crew.pedal_profile")) +
+                                                      ", replaces pedal_01)");
+    }
+    if (s.plant.model != PlantConfig::Model::kSingleWheel) {
+        return true;
+    }
+    if (s.plant.thrust_N != 0.0) {
+        std::ostringstream m;
+        m << "expected no aircraft.thrust_N with model = single_wheel (eqs. 1-4 have no thrust), got " << s.plant.thrust_N;
+        return c.fail(line_of(seen, "aircraft.thrust_N"), m.str());
+    }
+    if (line_of(seen, "crew.pilot") != 0) {
+        return c.fail(line_of(seen, "crew.pilot"), "expected no crew.pilot with model = single_wheel (no lateral motion "
+                                                   "to steer)");
+    }
+    std::vector<int> segment_lines;   // the file line of each runway.segment, in order
+    for (const IniEntry& e : ini.entries) {
+        if (e.section == "runway" && e.key == "segment") {
+            segment_lines.push_back(e.line);
+        }
+    }
+    for (size_t k = 0; k < s.plant.runway.size(); ++k) {
+        const RunwaySegment& seg = s.plant.runway[k];
+        if (seg.split) {
+            std::ostringstream m;
+            m << "expected one condition per runway.segment with model = single_wheel (one wheel, no split friction), "
+              << "got " << runway_condition_name(seg.condition) << " " << runway_condition_name(seg.condition_right)
+              << " from " << seg.start_m << " m";
+            return c.fail(k < segment_lines.size() ? segment_lines[k] : line_of(seen, "runway.segment"), m.str());
+        }
+    }
+    return true;
+}
+
 // The rules that tie keys together.
-bool check_cross_keys(Ctx& c, const std::map<std::string, int>& seen, const Scenario& s) {
-    if (s.v_end_mps >= s.plant.v0_mps) {
-        return c.fail(line_of(seen, "maneuver.v_end_mps"), "expected maneuver.v_end_mps below maneuver.v0_mps");
+bool check_cross_keys(Ctx& c, const IniFile& ini, const std::map<std::string, int>& seen, const Scenario& s) {
+    if (s.v_end_mps > s.plant.v0_mps - kStopSpeedDropMin_mps) {
+        std::ostringstream m;
+        m << "expected maneuver.v_end_mps at least " << kStopSpeedDropMin_mps << " m/s below maneuver.v0_mps = "
+          << s.plant.v0_mps << " (a shorter stop gives no braking figures), got " << s.v_end_mps;
+        return c.fail(line_of(seen, "maneuver.v_end_mps"), m.str());
+    }
+    if (!check_ignored_keys(c, ini, seen, s)) {
+        return false;
     }
     if (s.plant.landing.airborne && (s.plant.model != PlantConfig::Model::kAircraft ||
                                      s.plant.v0_mps < kTouchdownV0Min_mps || s.plant.v0_mps > kTouchdownV0Max_mps)) {
@@ -160,7 +205,7 @@ bool parse_scenario_text(const std::string& path, const std::string& text, Scena
         return false;
     }
     apply_derived_defaults(seen, s);
-    if (!check_cross_keys(c, seen, s)) {
+    if (!check_cross_keys(c, ini, seen, s)) {
         return false;
     }
     out = s;

@@ -46,6 +46,9 @@ constexpr double kTouchdownV0Max_mps = 90.0;
 // The aircraft model's gear air springs and tyres are sized for the A320 class: below this mass its struts stay
 // topped out and the model is outside what it was built and checked for.
 constexpr double kAircraftMassMin_kg = 30000.0;
+// maneuver.v_end_mps: the smallest speed drop of a run. The stop must take braking ticks to measure: closer to
+// v0_mps, v_end is reached in the free roll or within a few ticks of brake onset and the figures mean nothing.
+constexpr double kStopSpeedDropMin_mps = 1.0;
 // runway.segment: the farthest start of a segment after brake onset.
 constexpr double kSegmentStartMax_m = 1.0e5;
 

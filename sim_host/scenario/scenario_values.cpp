@@ -35,7 +35,7 @@ bool integer_in(IniErrorSink& c, const IniEntry& e, double lo, double hi, double
     if (!number_in(c, e, lo, hi, out) || out != std::floor(out)) {
         return c.fail(e.line, "expected " + id_of(e) + " to be an integer in [" +
                                   std::to_string(static_cast<long long>(lo)) + ", " +
-                                  std::to_string(static_cast<long long>(hi)) + "]");
+                                  std::to_string(static_cast<long long>(hi)) + "], got " + shown(e.value));
     }
     return true;
 }

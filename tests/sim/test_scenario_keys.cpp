@@ -139,7 +139,7 @@ TEST(ScenarioKeyTable, AFileWithoutAKeyGetsThePrintedDefault) {
 TEST(ScenarioKeyTable, TheIntegerSeedNamesItsRange) {
     const sim::ScenarioKey* k = sim::find_scenario_key("scenario", "seed");
     ASSERT_NE(k, nullptr);
-    EXPECT_EQ(error_of(with_key(*k, "1.5")), "x.ini:2: expected scenario.seed to be an integer in [0, 4294967295]");
+    EXPECT_EQ(error_of(with_key(*k, "1.5")), "x.ini:2: expected scenario.seed to be an integer in [0, 4294967295], got '1.5'");
     EXPECT_NE(keys_text().find("  seed (integer in [0, 4294967295], default 1)"), std::string::npos);
 }
 

@@ -8,7 +8,11 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <climits>
 #include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <cstdio>
 #include <iostream>
 #include <set>
@@ -18,6 +22,7 @@
 #include "campaign_format.hpp"
 #include "campaign_outputs.hpp"
 #include "campaign_pool.hpp"
+#include "campaign_row_check.hpp"
 #include "campaign_run.hpp"
 #include "campaign_spec.hpp"
 #include "campaign_stats.hpp"
@@ -30,6 +35,8 @@ using campaign::fmt;
 
 const char* const kJournal = "runs.partial.csv";
 constexpr int kExitInterrupted = 130;   // the shell's code for a run stopped by SIGINT
+constexpr int64_t kJobsMax = 256;         // worker processes
+constexpr int64_t kShardsMax = 100000;    // N of --shard K/N
 
 struct Options {
     std::string spec_path, out_dir, law;
@@ -56,30 +63,39 @@ int bad(const std::string& what) {
 bool parse_args(int argc, char** argv, Options& o, std::string& error) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        const auto value = [&](int64_t lo, int64_t& out) {
-            if (i + 1 >= argc || !campaign::parse_int(argv[i + 1], out) || out < lo) {
-                error = a + " needs an integer >= " + fmt(lo);
+        const auto given = [&]() { return i + 1 < argc ? "'" + std::string(argv[i + 1]) + "'" : std::string("nothing"); };
+        const auto value = [&](int64_t lo, int64_t hi, int64_t& out) {
+            if (i + 1 >= argc || !campaign::parse_int(argv[i + 1], out) || out < lo || out > hi) {
+                error = a + " needs an integer in [" + fmt(lo) + ", " + fmt(hi) + "], got " + given();
                 return false;
             }
             ++i;
             return true;
         };
+        const auto folder = [&](std::string& out) {
+            if (i + 1 >= argc || argv[i + 1][0] == '-' || argv[i + 1][0] == '\0') {
+                error = a + " needs a folder, got " + given() + " (a folder starting with '-': write ./-name)";
+                return false;
+            }
+            out = argv[++i];
+            return true;
+        };
         int64_t v = 0;
         if (a == "--runs") {
-            if (!value(1, o.runs)) return false;
+            if (!value(1, campaign::kRunsMax, o.runs)) return false;
         } else if (a == "--seed") {
-            if (!value(0, o.seed)) return false;
+            if (!value(0, INT64_MAX, o.seed)) return false;
         } else if (a == "--jobs") {
-            if (!value(1, v)) return false;
-            o.jobs = static_cast<int>(std::min<int64_t>(v, 256));
+            if (!value(1, kJobsMax, v)) return false;
+            o.jobs = static_cast<int>(v);
         } else if (a == "--shard") {
             const std::string s = i + 1 < argc ? argv[++i] : "";
             const size_t slash = s.find('/');
             int64_t k = -1;
             int64_t n = 0;
             if (slash == std::string::npos || !campaign::parse_int(s.substr(0, slash), k) ||
-                !campaign::parse_int(s.substr(slash + 1), n) || n < 1 || n > 100000 || k < 0 || k >= n) {
-                error = "--shard needs K/N with 0 <= K < N, got '" + s + "'";
+                !campaign::parse_int(s.substr(slash + 1), n) || n < 1 || n > kShardsMax || k < 0 || k >= n) {
+                error = "--shard needs K/N with 0 <= K < N <= " + fmt(kShardsMax) + ", got '" + s + "'";
                 return false;
             }
             o.shard_k = static_cast<int>(k);
@@ -91,23 +107,19 @@ bool parse_args(int argc, char** argv, Options& o, std::string& error) {
             }
             o.law = argv[++i];
         } else if (a == "--out") {
-            if (i + 1 >= argc) {
-                error = "--out needs a directory";
-                return false;
-            }
-            o.out_dir = argv[++i];
+            if (!folder(o.out_dir)) return false;
         } else if (a == "--resume") {
             o.resume = true;
         } else if (a == "--no-plots") {
             o.plots = false;
         } else if (a == "--merge") {
-            if (i + 2 >= argc) {
-                error = "--merge needs OUT and at least one campaign folder";
-                return false;
-            }
-            o.merge_out = argv[++i];
+            if (!folder(o.merge_out)) return false;
             while (i + 1 < argc && argv[i + 1][0] != '-') {
                 o.merge_dirs.emplace_back(argv[++i]);
+            }
+            if (o.merge_dirs.empty()) {
+                error = "--merge needs OUT and at least one campaign folder";
+                return false;
             }
         } else if (!a.empty() && a[0] == '-') {
             error = "unknown option " + a;
@@ -167,7 +179,10 @@ void print_summary(const campaign::Table& t, const std::string& dir) {
     for (const auto& kv : t.rows) {
         const std::vector<std::string> f = campaign::split_row(kv.second);
         double v = 0.0;
-        failed += f[static_cast<size_t>(c_rc)] != "0" ? 1 : 0;
+        if (f[static_cast<size_t>(c_rc)] != "0") {
+            ++failed;   // no figure of a run that did not finish (campaign.json counts the same way)
+            continue;
+        }
         if (campaign::parse_double(f[static_cast<size_t>(t.column("efficiency_pct"))], v)) eff.push_back(v);
         if (campaign::parse_double(f[static_cast<size_t>(t.column("distance_ratio"))], v)) ratio.push_back(v);
         if (c_uniform >= 0 && campaign::parse_double(f[static_cast<size_t>(c_uniform)], v) && v > 0.0) uniform.push_back(v);
@@ -178,8 +193,10 @@ void print_summary(const campaign::Table& t, const std::string& dir) {
                               campaign::lock_at_step(after)) ? 1 : 0;
         }
     }
-    std::printf("  %zu runs, %lld failed, %lld with a lock over 0.1 s (%lld of them within %.1f s of a friction step down)\n",
-                t.rows.size(), static_cast<long long>(failed), static_cast<long long>(locks),
+    std::printf("  %zu runs, %lld failed; figures over the %lld finished: %lld with a lock over 0.1 s (%lld of them "
+                "within %.1f s of a friction step down)\n",
+                t.rows.size(), static_cast<long long>(failed),
+                static_cast<long long>(static_cast<int64_t>(t.rows.size()) - failed), static_cast<long long>(locks),
                 static_cast<long long>(locks_at_step), campaign::kStepLockWindow_s);
     if (!eff.empty() && !ratio.empty()) {
         std::printf("  e%% (eq. 47) min %.2f  p1 %.2f  p5 %.2f  median %.2f\n", campaign::percentile(eff, 0),
@@ -237,6 +254,9 @@ int run_campaign(const Options& o) {
         if (done.header != header) {
             return bad("--resume: " + from + " has other columns than this spec gives");
         }
+        if (!campaign::check_rows(spec, info, done, from, error)) {
+            return bad("--resume: " + error);
+        }
     } else if (campaign::file_exists(journal)) {
         return bad(dir + " holds an interrupted campaign (" + kJournal + "): --resume continues it");
     }
@@ -245,6 +265,9 @@ int run_campaign(const Options& o) {
         if (done.rows.count(i) == 0U) {
             todo.push_back(i);
         }
+    }
+    if (campaign::file_exists(dir)) {
+        campaign::remove_campaign_outputs(dir);   // a former campaign's figures never stand beside this one's rows
     }
     if (!campaign::make_dirs(dir, error) || !sim::write_file_atomic(dir, "spec.ini", spec.text, error) ||
         !sim::write_file_atomic(dir, "run.ini", campaign::run_ini_text(info), error) ||
@@ -284,7 +307,8 @@ int run_campaign(const Options& o) {
     }
     const double wall_s = progress.elapsed_s();
     if (!campaign::write_campaign_outputs(dir, spec, done, info, o.plots, error)) {
-        std::cerr << "bcu_campaign: " << error << "\n";
+        std::cerr << "bcu_campaign: " << error << "; the finished runs stay in " << journal
+                  << " (--resume writes the outputs again)\n";
         return 1;
     }
     std::remove(journal.c_str());
@@ -295,6 +319,21 @@ int run_campaign(const Options& o) {
     return 0;
 }
 
+// The input folder of a merge that is its output folder (the same folder by canonical path), or nullptr.
+const std::string* merge_input_named_as_output(const Options& o) {
+    char out_real[PATH_MAX];
+    if (::realpath(o.merge_out.c_str(), out_real) == nullptr) {
+        return nullptr;   // no such folder yet: it is none of the inputs
+    }
+    for (const std::string& d : o.merge_dirs) {
+        char in_real[PATH_MAX];
+        if (::realpath(d.c_str(), in_real) != nullptr && std::strcmp(in_real, out_real) == 0) {
+            return &d;
+        }
+    }
+    return nullptr;
+}
+
 // Rebuilds one campaign folder from the folders of its shards: the merged runs.csv is the unsharded one.
 int merge_campaigns(const Options& o) {
     campaign::Spec spec;
@@ -302,6 +341,10 @@ int merge_campaigns(const Options& o) {
     campaign::Table merged;
     std::set<int> shards;
     std::string error;
+    if (const std::string* same = merge_input_named_as_output(o)) {
+        return bad("--merge: the output folder " + o.merge_out + " is the input folder " + *same +
+                   "; expected a new or other folder (the merge would overwrite its own input)");
+    }
     for (const std::string& d : o.merge_dirs) {
         std::string spec_text, run_text, csv_text;
         campaign::Spec s;
@@ -319,11 +362,14 @@ int merge_campaigns(const Options& o) {
             !campaign::parse_table(d + "/runs.csv", csv_text, false, t, error)) {
             return bad(error);
         }
+        s.seed = ri.seed;   // the runs as this folder made them (--seed, --runs, --law over the spec's)
+        s.runs = ri.runs;
+        s.law = ri.law;
+        if (!campaign::check_rows(s, ri, t, d + "/runs.csv", error)) {
+            return bad(error);
+        }
         if (merged.header.empty()) {
             spec = s;
-            spec.seed = ri.seed;
-            spec.runs = ri.runs;
-            spec.law = ri.law;
             info = campaign::RunInfo{ri.seed, ri.runs, 0, 1, ri.law};
             merged.header = t.header;
         } else if (s.text != spec.text || ri.seed != info.seed || ri.runs != info.runs || ri.law != info.law ||

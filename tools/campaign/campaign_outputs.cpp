@@ -54,6 +54,14 @@ bool spawn_plots(const std::string& dir) {
     return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
+// The figures of plot_campaign.py (a part of a set is none: all go when one fails).
+void remove_plots(const std::string& dir) {
+    for (const char* name : {"cdf_efficiency.png", "cdf_distance_ratio.png", "ratio_vs_gain.png",
+                             "ratio_vs_bus_weight_error.png", "ratio_vs_v0.png"}) {
+        std::remove((dir + "/" + name).c_str());
+    }
+}
+
 bool write_worst(const std::string& dir, const Spec& spec, const Table& t, const std::vector<int64_t>& worst,
                  std::string& error) {
     const std::string wdir = dir + "/worst";
@@ -167,16 +175,38 @@ bool file_exists(const std::string& path) {
     return ::stat(path.c_str(), &st) == 0;
 }
 
+void remove_campaign_outputs(const std::string& dir) {
+    std::remove((dir + "/runs.csv").c_str());
+    std::remove((dir + "/campaign.json").c_str());
+    remove_plots(dir);
+    const std::string wdir = dir + "/worst";
+    for (size_t k = 0; k < kWorstRuns; ++k) {
+        std::remove((wdir + "/" + rank_name(k) + ".ini").c_str());
+    }
+    std::remove((wdir + "/worst.csv").c_str());
+    ::rmdir(wdir.c_str());   // only when empty: a user's own file there stays
+}
+
 bool write_campaign_outputs(const std::string& dir, const Spec& spec, const Table& t, const RunInfo& info, bool plots,
                             std::string& error) {
+    remove_campaign_outputs(dir);   // what this campaign does not write now is not left from a former one
     const std::vector<int64_t> worst = worst_runs(t, kWorstRuns);
-    if (!sim::write_file_atomic(dir, "runs.csv", table_text(t), error) ||
-        !sim::write_file_atomic(dir, "campaign.json", campaign_json(spec, t, info.shard_text(), worst), error) ||
-        !write_worst(dir, spec, t, worst, error)) {
+    if (!sim::write_file_atomic(dir, "runs.csv", table_text(t), error) || !write_worst(dir, spec, t, worst, error) ||
+        !sim::write_file_atomic(dir, "campaign.json", campaign_json(spec, t, info.shard_text(), worst, ""), error)) {
+        remove_campaign_outputs(dir);
         return false;
     }
     if (plots && !spawn_plots(dir)) {
-        std::cerr << "bcu_campaign: plots not written (needs python3-matplotlib; --no-plots skips them)\n";
+        remove_plots(dir);
+        error = "plots not written (tools/campaign/plot_campaign.py failed; it needs python3-matplotlib; --no-plots "
+                "skips them)";
+        std::string json_error;
+        if (!sim::write_file_atomic(dir, "campaign.json", campaign_json(spec, t, info.shard_text(), worst, error),
+                                    json_error)) {
+            remove_campaign_outputs(dir);
+            error += "; " + json_error;
+        }
+        return false;
     }
     return true;
 }

@@ -25,11 +25,16 @@ struct RunInfo {
 std::string run_ini_text(const RunInfo& info);
 bool parse_run_ini(const std::string& path, const std::string& text, RunInfo& out, std::string& error);
 
+// Removes runs.csv, campaign.json, the figures and worst/ (its files, and the folder when empty) from dir.
+void remove_campaign_outputs(const std::string& dir);
+
 bool make_dirs(const std::string& path, std::string& error);
 bool read_file(const std::string& path, std::string& text);
 bool file_exists(const std::string& path);
 
-// runs.csv, campaign.json, worst/ and (when plots) the figures, into dir.
+// runs.csv, worst/, campaign.json and (when plots) the figures, into dir, after removing those of a former
+// campaign. False with error set: a failed runs.csv, worst/ or campaign.json write leaves none of them; failed
+// plots leave no figure and a campaign.json whose "error" says so.
 bool write_campaign_outputs(const std::string& dir, const Spec& spec, const Table& t, const RunInfo& info, bool plots,
                             std::string& error);
 

@@ -12,6 +12,7 @@
 #include "link/firmware_link.hpp"
 #include "param_overrides.hpp"
 #include "runner/lockstep_runner.hpp"
+#include "runner/output_text.hpp"
 #include "scenario/scenario.hpp"
 
 namespace campaign {
@@ -70,16 +71,20 @@ std::string prefix(const Spec& spec, int64_t index, const RunDraw& d) {
 }  // namespace
 
 std::string csv_safe(const std::string& s) {
-    std::string o = s;
+    std::string o = sim::utf8_text(s);
     for (char& c : o) {
         if (c == ',' || c == '\n' || c == '\r') {
             c = ';';
         } else if (c == '"') {
             c = '\'';
+        } else if (static_cast<unsigned char>(c) < 0x20U || c == '\x7F') {
+            c = ' ';
         }
     }
     return o;
 }
+
+std::string row_prefix(const Spec& spec, int64_t index) { return prefix(spec, index, draw_run(spec, index)); }
 
 std::vector<std::string> csv_header(const Spec& spec) {
     std::vector<std::string> h = {"index", "seed", "law", "model"};

@@ -48,8 +48,12 @@ private:
     std::map<std::string, double> reference_cache_;   // same plant, runway and share, same reference stop
 };
 
-// Text safe inside one CSV field (no separators, quotes or line breaks).
+// Text safe inside one CSV field: valid UTF-8 (invalid bytes as U+FFFD), no separators, quotes, line breaks or
+// other control characters.
 std::string csv_safe(const std::string& s);
+// The fields of run index's row before its figures (index, seed, law, model, the sampled values), as row() writes
+// them: what a row read back must start with.
+std::string row_prefix(const Spec& spec, int64_t index);
 
 }  // namespace campaign
 

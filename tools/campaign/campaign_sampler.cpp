@@ -160,7 +160,7 @@ std::string runway_layout(const Spec& spec, const Picker& pick, Composer& ini) {
         line = cond_key->line;
         start_line = start_key != nullptr ? start_key->line : line;
         int64_t n = 1;
-        if (n_key != nullptr && (!parse_int(pick(*n_key), n) || n < 1 || n > 16)) {
+        if (n_key != nullptr && (!parse_int(pick(*n_key), n) || n < 1 || n > kRunwaySegmentsMax)) {
             n = 1;
         }
         std::vector<double> starts(static_cast<size_t>(start_key != nullptr ? n - 1 : 0), 0.0);

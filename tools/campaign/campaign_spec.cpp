@@ -108,8 +108,8 @@ bool parse_campaign_key(Ctx& c, const sim::IniEntry& e, Spec& s) {
     } else if (e.key == "description") {
         s.description = e.value;
     } else if (e.key == "runs") {
-        if (!parse_int(e.value, s.runs) || s.runs < 1 || s.runs > 100000000) {
-            return c.fail(e.line, "expected campaign.runs an integer in [1, 100000000], got '" + e.value + "'");
+        if (!parse_int(e.value, s.runs) || s.runs < 1 || s.runs > kRunsMax) {
+            return c.fail(e.line, "expected campaign.runs an integer in [1, " + fmt(kRunsMax) + "], got '" + e.value + "'");
         }
     } else if (e.key == "seed") {
         int64_t seed = 0;
@@ -271,8 +271,9 @@ bool parse_spec(const std::string& path, const std::string& text, Spec& out, std
             return c.fail(s.params.front().line, "the [params] overrides give a set that fails params_valid()");
         }
     }
-    // Every bound of every distribution must make a valid scenario (the schema's ranges, generator rules).
-    if (!check_spec_bounds(s, error)) {
+    // The generator keys' own ranges, then every bound of every distribution must make a valid scenario (the
+    // schema's ranges, generator rules).
+    if (!check_generator_ranges(s, error) || !check_spec_bounds(s, error)) {
         return false;
     }
     out = s;

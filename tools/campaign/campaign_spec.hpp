@@ -15,6 +15,9 @@
 
 namespace campaign {
 
+// Largest campaign: [campaign] runs and --runs.
+constexpr int64_t kRunsMax = 100000000;
+
 struct Distribution {
     enum class Kind { kUniform, kNormal, kInt, kChoice } kind = Kind::kUniform;
     double lo = 0.0, hi = 0.0;        // bounds (uniform, normal: truncation, int: inclusive)

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "campaign_format.hpp"
+#include "runner/output_text.hpp"
 
 namespace campaign {
 
@@ -70,9 +71,12 @@ std::string group_body(const Table& t, const std::vector<const std::string*>& ro
         const std::vector<std::string> f = split_row(*line);
         bool ok = false;
         const double rc = num(f, c.rc, ok);
-        failed += (!ok || rc != 0.0) ? 1 : 0;
         double x = num(f, c.reached, ok);
         not_reached += (ok && x == 0.0) ? 1 : 0;
+        if (!ok || rc != 0.0) {
+            ++failed;   // counted, and no figure of it: a run that did not finish is no stop
+            continue;
+        }
         x = num(f, c.lock, ok);
         if (ok) {
             lock.push_back(x);
@@ -91,6 +95,7 @@ std::string group_body(const Table& t, const std::vector<const std::string*>& ro
     std::string s;
     s += indent + "  \"runs\": " + fmt(static_cast<int64_t>(rows.size())) + ",\n";
     s += indent + "  \"failed\": " + fmt(failed) + ",\n";
+    s += indent + "  \"finished\": " + fmt(static_cast<int64_t>(rows.size()) - failed) + ",\n";
     s += indent + "  \"not_reached_v_end\": " + fmt(not_reached) + ",\n";
     s += indent + "  \"locks_over_0_1s\": " + fmt(locks) + ",\n";
     s += indent + "  \"locks_over_0_1s_at_friction_step\": " + fmt(locks_at_step) + ",\n";
@@ -163,20 +168,22 @@ std::vector<int64_t> worst_runs(const Table& t, size_t n) {
     return out;
 }
 
-std::string campaign_json(const Spec& spec, const Table& t, const std::string& shard, const std::vector<int64_t>& worst) {
+std::string campaign_json(const Spec& spec, const Table& t, const std::string& shard, const std::vector<int64_t>& worst,
+                          const std::string& error) {
     std::vector<const std::string*> all;
     for (const auto& kv : t.rows) {
         all.push_back(&kv.second);
     }
     const Col c = columns(t);
     std::string s = "{\n";
-    s += "  \"campaign\": \"" + spec.name + "\",\n";
+    s += "  \"campaign\": " + sim::json_string(spec.name) + ",\n";
     s += "  \"model\": \"" + spec.model + "\",\n";
     s += "  \"law\": \"" + spec.law + "\",\n";
     s += "  \"seed\": " + fmt(spec.seed) + ",\n";
     s += "  \"runs_requested\": " + fmt(spec.runs) + ",\n";
     s += "  \"shard\": \"" + shard + "\",\n";
     s += "  \"lock_limit_s\": " + fmt(kLockLimit_s) + ",\n";
+    s += "  \"error\": " + (error.empty() ? std::string("null") : sim::json_string(error)) + ",\n";
     std::string w;
     for (const int64_t i : worst) {
         w += (w.empty() ? "" : ", ") + fmt(i);

@@ -25,7 +25,10 @@ bool lock_at_step(double lock_after_step_s);
 // The n worst runs: failed runs first, then by distance ratio, largest first (ties: lower index first).
 std::vector<int64_t> worst_runs(const Table& t, size_t n);
 double percentile(std::vector<double> v, double p);
-std::string campaign_json(const Spec& spec, const Table& t, const std::string& shard, const std::vector<int64_t>& worst);
+// The figures (percentiles, lock counts) are of the finished runs (rc 0) only; "failed" counts the others and
+// "finished" the runs the figures are of. error: what was not written ("" when all was: "error": null).
+std::string campaign_json(const Spec& spec, const Table& t, const std::string& shard, const std::vector<int64_t>& worst,
+                          const std::string& error);
 
 }  // namespace campaign
 

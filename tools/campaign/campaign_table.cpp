@@ -1,6 +1,7 @@
 #include "campaign_table.hpp"
 
 #include "campaign_format.hpp"
+#include "scenario/value_text.hpp"
 
 namespace campaign {
 
@@ -45,6 +46,11 @@ bool parse_table(const std::string& path, const std::string& text, bool tolerate
         if (nl == std::string::npos && tolerate_cut_tail) {
             break;   // the row being written when the campaign was stopped
         }
+        if (nl == std::string::npos) {
+            error = path + ":" + std::to_string(line_no) + ": expected a newline at the end of the last row (a cut "
+                    "file?), got " + sim::shown(text.substr(pos));
+            return false;
+        }
         const std::string line = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
         pos = (nl == std::string::npos) ? text.size() : nl + 1;
         const std::vector<std::string> f = split_row(line);
@@ -59,9 +65,11 @@ bool parse_table(const std::string& path, const std::string& text, bool tolerate
         }
         int64_t index = 0;
         if (f.size() != t.header.size() || !parse_int(f[0], index) || index < 0) {
-            error = where + "expected " + std::to_string(t.header.size()) + " fields starting with a run index";
+            error = where + "expected " + std::to_string(t.header.size()) + " fields starting with a run index, got " +
+                    std::to_string(f.size()) + " fields starting with " + sim::shown(f[0]);
             return false;
         }
+        t.lines[index] = line_no;
         if (!t.rows.emplace(index, line).second) {
             error = where + "run " + std::to_string(index) + " appears twice";
             return false;

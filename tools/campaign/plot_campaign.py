@@ -43,6 +43,8 @@ def finish(fig, ax, xlabel, ylabel, title, path):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
+    if os.environ.get("BCU_TEST_WRITE_FAULT") == os.path.basename(path):   # tests: fail as a full disk would
+        raise OSError("write failed: %s (BCU_TEST_WRITE_FAULT)" % path)
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -59,7 +61,8 @@ def main(argv):
     if os.path.exists(worst_path):
         with open(worst_path, newline="") as f:
             worst = [int(r["index"]) for r in csv.DictReader(f)]
-    ok = [r for r in rows if number(r["distance_ratio"]) not in (None, 0.0)]
+    # The runs that finished (rc 0), as campaign.json counts them: a failed run's figures are no stop's.
+    ok = [r for r in rows if r["rc"] == "0" and number(r["distance_ratio"]) not in (None, 0.0)]
     if not ok:
         print("plot_campaign.py: no finished run to plot", file=sys.stderr)
         return 0
