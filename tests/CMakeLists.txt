@@ -45,6 +45,13 @@ target_compile_definitions(sim_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DI
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(sim_tests PROPERTIES LABELS sim)
 
+# Every numeric scenario key and firmware parameter at both ends of its documented range (tests/sim/test_range_sweep.cpp).
+add_executable(range_sweep_tests sim/test_range_sweep.cpp)
+target_link_libraries(range_sweep_tests PRIVATE sim_core GTest::gtest_main)
+target_compile_definitions(range_sweep_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(range_sweep_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(range_sweep_tests PROPERTIES LABELS sim)
+
 # Campaign tool: spec parser, draws, and the command line (jobs, shards, merge, resume, replay, Slurm, parallel).
 add_subdirectory(campaign)
 

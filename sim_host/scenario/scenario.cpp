@@ -165,9 +165,6 @@ bool check_cross_keys(Ctx& c, const IniFile& ini, const std::map<std::string, in
           << s.plant.v0_mps << " (a shorter stop gives no braking figures), got " << s.v_end_mps;
         return c.fail(line_of(seen, "maneuver.v_end_mps"), m.str());
     }
-    if (!check_ignored_keys(c, ini, seen, s)) {
-        return false;
-    }
     if (s.plant.landing.airborne && (s.plant.model != PlantConfig::Model::kAircraft ||
                                      s.plant.v0_mps < kTouchdownV0Min_mps || s.plant.v0_mps > kTouchdownV0Max_mps)) {
         std::ostringstream m;
@@ -187,7 +184,7 @@ bool check_cross_keys(Ctx& c, const IniFile& ini, const std::map<std::string, in
     if (!check_faults(s, fault_line, what)) {
         return c.fail(fault_line, what);
     }
-    return true;
+    return check_ignored_keys(c, ini, seen, s);
 }
 
 }  // namespace

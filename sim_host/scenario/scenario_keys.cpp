@@ -107,8 +107,10 @@ void maneuver_section(std::vector<ScenarioKey>& t) {
     t.push_back(number_key("maneuver", "pitch_deg", 2.0, 9.0, "deg", "5.0",
                            "start = touchdown: pitch attitude at main-gear contact",
                            [](Scenario& s, double v) { s.plant.landing.pitch_deg = v; }));
-    t.push_back(required(number_key("maneuver", "v_end_mps", 0.5, 120.0, "m/s", "",
-                                    "run ends at this ground speed, below v0_mps",
+    t.push_back(required(number_key("maneuver", "v_end_mps", kVEndMin_mps, 120.0, "m/s", "",
+                                    "run ends at this ground speed, at least " + num(kStopSpeedDropMin_mps) +
+                                        " m/s below v0_mps (from " + num(kVEndMin_mps) + ": slower, the wheels "
+                                        "stopping under the pedal braking below the antiskid cutout read as locks)",
                                     [](Scenario& s, double v) { s.v_end_mps = v; })));
     t.push_back(number_key("maneuver", "brake_onset_s", 0.1, 10.0, "s", "0.5",
                            "free roll before the brakes are applied (eq. 46 window)",

@@ -49,6 +49,10 @@ constexpr double kAircraftMassMin_kg = 30000.0;
 // maneuver.v_end_mps: the smallest speed drop of a run. The stop must take braking ticks to measure: closer to
 // v0_mps, v_end is reached in the free roll or within a few ticks of brake onset and the figures mean nothing.
 constexpr double kStopSpeedDropMin_mps = 1.0;
+// maneuver.v_end_mps: the slowest end of a run. Below the antiskid cutout (antiskid_cutout_mps, paper section 5.2)
+// the pedals brake open loop, and under 2 m/s a wheel coming to rest passes slip 0.9 for more than 0.1 s: the lock
+// figure would be the standstill's, not the antiskid's (dry RTO: 0.15 s at v_end 1, 0.09 s at 2).
+constexpr double kVEndMin_mps = 2.0;
 // runway.segment: the farthest start of a segment after brake onset.
 constexpr double kSegmentStartMax_m = 1.0e5;
 

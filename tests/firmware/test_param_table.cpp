@@ -80,7 +80,7 @@ TEST(ParamTable, CrossFieldRulesHold) {
     EXPECT_TRUE(rejects([](BcuParams& p) { p.chain_test_period_ticks = 2U; p.chain_test_ticks = 2U; }));
     EXPECT_TRUE(rejects([](BcuParams& p) { p.grip_scale_min = 1.0f; p.grip_scale_max = 1.0f; }));
     EXPECT_TRUE(rejects([](BcuParams& p) { p.bit_bad_samples = p.bit_test_ticks + 1U; }));
-    EXPECT_TRUE(rejects([](BcuParams& p) { p.monitor_chain_tau_s = 0.008f; p.tick_s = 0.01f; }));
+    EXPECT_TRUE(rejects([](BcuParams& p) { p.monitor_chain_tau_s = 0.0072f; p.tick_s = 0.0075f; }));
     EXPECT_TRUE(rejects([](BcuParams& p) { p.gross_weight_default_kg = p.gross_weight_max_kg + 1.0f; }));
     EXPECT_TRUE(rejects([](BcuParams& p) { p.ref_hold_decel_mps2 = 0.2f; }));
 }

@@ -67,10 +67,11 @@ TEST(LossOfBraking, BrakeGainCollapseOnEveryWheelIsAlerted) {
     }
 }
 
-// Runs to 1 m/s, not to standstill: below speed_est_min_mps (1 m/s) the slip divisor is floored, so a wheel
-// released there by the spin-down protection reads slip > spinup_slip while it rolls free and is never re-applied
-// (single wheel on snow creeps at 0.73 m/s to max_time); that is the protection's, not this monitor's, behaviour.
-constexpr double kStandstill_mps = 1.0;
+// Runs to 2 m/s (the slowest v_end a scenario takes), not to standstill: below speed_est_min_mps (1 m/s) the slip
+// divisor is floored, so a wheel released there by the spin-down protection reads slip > spinup_slip while it
+// rolls free and is never re-applied (single wheel on snow creeps at 0.73 m/s to max_time); that is the
+// protection's, not this monitor's, behaviour.
+constexpr double kStandstill_mps = 2.0;
 
 TEST(LossOfBraking, SensorOpeningAt12mpsIsAlertedBeforeStandstill) {
     for (const std::string model : {"aircraft", "single_wheel"}) {

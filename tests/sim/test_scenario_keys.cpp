@@ -21,13 +21,15 @@ std::string with_key(const sim::ScenarioKey& k, const std::string& value) {
     const std::string key = k.key;
     const std::string line = "[" + sec + "]\n" + key + " = " + value + "\n";
     if (sec == "scenario") {
-        return line + (key == "name" ? "" : "name = t\n") + "[maneuver]\nv0_mps = 70\nv_end_mps = 0.5\n";
+        return line + (key == "name" ? "" : "name = t\n") + "[maneuver]\nv0_mps = 70\nv_end_mps = 2\n";
     }
     if (sec == "maneuver") {
-        return line + (key == "v0_mps" ? "" : "v0_mps = 70\n") + (key == "v_end_mps" ? "" : "v_end_mps = 0.5\n") +
+        return line + (key == "v0_mps" ? "" : "v0_mps = 70\n") + (key == "v_end_mps" ? "" : "v_end_mps = 2\n") +
                "[scenario]\nname = t\n";
     }
-    return kHead + line;
+    // The single-wheel model has no pilot (it refuses the key): crew.pilot is tried on the aircraft.
+    return (key == "pilot" ? "[scenario]\nname = t\nmodel = aircraft\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n" : kHead) +
+           line;
 }
 
 int key_line(const sim::ScenarioKey& k) {
