@@ -39,6 +39,7 @@ add_executable(sim_tests
   sim/test_run_failure.cpp
   sim/test_baseline.cpp
   sim/test_scenario_keys.cpp
+  sim/test_refused_inputs.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim_core GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
