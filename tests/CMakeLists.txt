@@ -83,6 +83,10 @@ set_tests_properties(firmware_headers_check PROPERTIES LABELS "gate")
 add_test(NAME bcu_sim_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/cli_check.sh $<TARGET_FILE:bcu_sim>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_check)
 set_tests_properties(bcu_sim_cli PROPERTIES LABELS "sim")
+# ... and its outputs when a write fails (every write), in a reused folder, with any description bytes.
+add_test(NAME bcu_sim_output_faults COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_faults_check.sh
+         $<TARGET_FILE:bcu_sim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_faults_check)
+set_tests_properties(bcu_sim_output_faults PROPERTIES LABELS "sim" TIMEOUT 300)
 # ... and the gate fails on a planted violation.
 add_test(NAME firmware_headers_check_selftest
          COMMAND sh -c "d=$(mktemp -d) && mkdir $d/firmware && printf '#include <vector>\\n' > $d/firmware/x.cpp && ! sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_headers_check.sh $d >/dev/null; r=$?; rm -rf $d; exit $r")
