@@ -118,6 +118,10 @@ set_tests_properties(firmware_float_constants_selftest PROPERTIES LABELS "gate")
 add_test(NAME bcu_tune_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/bcu_tune_check.sh $<TARGET_FILE:bcu_tune>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(bcu_tune_cli PROPERTIES LABELS "sim")
+# bcu_table1 refuses an option it does not know (exit 2, the option named), never reads it as a folder.
+add_test(NAME bcu_table1_cli COMMAND sh -c "out=$($0 --bogus 2>&1); rc=$?; [ $rc -eq 2 ] && echo \"$out\" | grep -q 'unknown option --bogus' && ! echo \"$out\" | grep -q 'cannot open'"
+         $<TARGET_FILE:bcu_table1>)
+set_tests_properties(bcu_table1_cli PROPERTIES LABELS "sim")
 
 # The static-analysis gate fails on a firmware function over its size limit (.clang-tidy readability-function-size).
 add_test(NAME function_size_selftest COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/function_size_selftest.sh

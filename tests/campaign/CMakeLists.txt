@@ -5,6 +5,10 @@ gtest_discover_tests(campaign_tests PROPERTIES LABELS campaign)
 add_test(NAME campaign_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli_check.sh $<TARGET_FILE:bcu_campaign>
          $<TARGET_FILE:bcu_sim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_check)
 set_tests_properties(campaign_cli PROPERTIES LABELS "campaign" TIMEOUT 300)
+# Write faults at every write, reused folders, statistics of finished runs, the corrupt-shard matrix of --merge.
+add_test(NAME campaign_outputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/campaign_outputs_check.sh $<TARGET_FILE:bcu_campaign>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/outputs_check)
+set_tests_properties(campaign_outputs PROPERTIES LABELS "campaign" TIMEOUT 300)
 
 # Spreading over machines with the engines people have: a one-node Slurm cluster, and GNU parallel.
 add_test(NAME campaign_slurm COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slurm_check.sh $<TARGET_FILE:bcu_campaign>

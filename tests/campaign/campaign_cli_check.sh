@@ -5,10 +5,12 @@
 #  (3) three shards merged give the unsharded bytes; a merge with a shard missing is refused;
 #  (4) a campaign stopped by SIGTERM keeps its finished rows and --resume completes it to the same bytes;
 #  (5) bcu_sim replays worst/000.ini to the figures of its runs.csv row;
-#  (6) a run that fails (v_end not reached) is recorded with its error and the campaign goes on.
+#  (6) a run that fails (v_end not reached) is recorded with its error and the campaign goes on;
+#  (8) --out --no-plots, --runs, --shard and --jobs beyond their caps, sampler keys beyond their generator's range:
+#      exit 2 with the value and the limit, nothing written.
 # Usage: campaign_cli_check.sh BCU_CAMPAIGN BCU_SIM SOURCE_DIR WORK_DIR
 set -eu
-camp=$1; sim=$2; src=$3; work=$4
+camp=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); sim=$2; src=$3; work=$4
 spec="$src/sim_host/campaigns/envelope.ini"
 rm -rf "$work"; mkdir -p "$work"
 fail() { echo "FAIL: $*"; exit 1; }
@@ -101,4 +103,25 @@ at_step = sum(1 for r in rows if float(r["longest_lock_s"]) > 0.1 and 0.0 <= flo
 assert stats["locks_over_0_1s_at_friction_step"] == at_step <= stats["locks_over_0_1s"], stats
 assert all(float(r["lock_after_step_s"]) == -1.0 for r in rows if float(r["longest_lock_s"]) == 0.0)
 PY
-echo "campaign cli: bad spec rejected; jobs, shards+merge and resume byte-identical; worst run replays; failed runs recorded; locks at a friction step counted"
+# (8) command line and spec gaps: exit 2, the value and the limit, nothing written
+refused() {   # TEXT ARGS...
+  text=$1; shift
+  set +e
+  "$camp" "$@" > /dev/null 2> "$work/refused.stderr"; rc=$?
+  set -e
+  [ $rc -eq 2 ] && grep -qF -- "$text" "$work/refused.stderr" || { cat "$work/refused.stderr"; fail "$*: exit $rc, want 2 and '$text'"; }
+  echo "ok   refused: $*"
+}
+cd "$work"   # a refused --out --no-plots must not make ./--no-plots here
+refused "--out needs a folder, got '--no-plots'" "$spec" --out --no-plots
+[ ! -e "$work/--no-plots" ] || fail "a folder named --no-plots was made"
+refused "--runs needs an integer in [1, 100000000], got '200000000'" "$spec" --runs 200000000 --out "$work/x"
+refused "--shard needs K/N with 0 <= K < N <= 100000, got '0/2000000000'" "$spec" --shard 0/2000000000 --out "$work/x"
+refused "--jobs needs an integer in [1, 256], got '1000'" "$spec" --jobs 1000 --out "$work/x"
+refused "--merge needs a folder, got '-x'" --merge -x "$work/j1"
+printf '[campaign]\nname = g\nruns = 4\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n[sample]\nrunway.condition = choice dry ice\nrunway.segments = int 1 100\n' > "$work/seg.ini"
+refused "seg.ini:9: expected runway.segments to be an integer in [1, 16], got '100'" "$work/seg.ini" --out "$work/x"
+printf '[campaign]\nname = g\nruns = 4\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n[sample]\nrunway.condition = choice dry ice\nrunway.segments = int 1 3\nrunway.start_m = uniform -100 1500\n' > "$work/start.ini"
+refused "start.ini:10: expected runway.start_m to be a number >= 0" "$work/start.ini" --out "$work/x"
+[ ! -e "$work/x" ] || fail "a refused command wrote $work/x"
+echo "campaign cli: bad spec rejected; jobs, shards+merge and resume byte-identical; worst run replays; failed runs recorded; locks at a friction step counted; flags and sampler keys beyond their range refused"

@@ -1,7 +1,8 @@
 #!/bin/sh
 # bcu_sim as a user runs it, against the README's contract: exit 0 run completed, 1 run failed (outputs written,
-# summary.json valid JSON with an "error"), 2 bad command line / scenario / output folder / missing PIL image or
-# QEMU (refused before the run, nothing written, no half-made folders). No shell ever sees a user's path.
+# summary.json valid JSON with an "error"), 2 bad command line / scenario (also inputs the run would ignore) /
+# output folder / missing PIL image or QEMU (refused before the run, nothing written, no half-made folders). No
+# shell ever sees a user's path. Write failures and reused folders: output_faults_check.sh.
 # Usage: cli_check.sh BCU_SIM SOURCE_DIR WORK_DIR
 set -eu
 sim=$1; src=$2; work=$3
@@ -45,6 +46,25 @@ BCU_PIL_IMAGE=/nonexistent/bcu.elf expect_refused pil_no_image "PIL image not fo
   "$sim" "$dry" --pil --out "$work/out_pil"
 BCU_PIL_IMAGE="$dry" BCU_QEMU=/nonexistent/qemu-system-arm expect_refused pil_no_qemu "QEMU not found" \
   "$sim" "$dry" --pil --no-insn --out "$work/out_pil"
+
+# Inputs the run would ignore or misread, and a stop too short to measure: file:line, the value, what was expected.
+hd='[scenario]\nname = t\nmodel = single_wheel\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n'
+printf "$hd[aircraft]\nthrust_N = 5000\n" > "$work/sw_thrust.ini"
+expect_refused sw_thrust "sw_thrust.ini:8: expected no aircraft.thrust_N with model = single_wheel" "$sim" "$work/sw_thrust.ini" --out "$work/out_x" --no-plots
+printf "$hd[runway]\nsegment = 0 dry ice\n" > "$work/sw_split.ini"
+expect_refused sw_split "sw_split.ini:8: expected one condition per runway.segment with model = single_wheel" "$sim" "$work/sw_split.ini" --out "$work/out_x" --no-plots
+printf "$hd[crew]\npilot = hands_off\n" > "$work/sw_pilot.ini"
+expect_refused sw_pilot "sw_pilot.ini:8: expected no crew.pilot with model = single_wheel" "$sim" "$work/sw_pilot.ini" --out "$work/out_x" --no-plots
+printf "$hd[crew]\nbrake_enable = false\npedal_01 = 0.5\npedal_profile = 0 0 3 1\n" > "$work/pedals.ini"
+expect_refused pedals "pedals.ini:9: expected crew.pedal_01 or crew.pedal_profile, not both" "$sim" "$work/pedals.ini" --out "$work/out_x" --no-plots
+printf "$hd[faults]\ninject = 3s 0.0 sensor_open\n" > "$work/wheel_dec.ini"
+expect_refused wheel_decimal "wheel_dec.ini:8: expected faults.inject" "$sim" "$work/wheel_dec.ini" --out "$work/out_x" --no-plots
+printf "$hd[faults]\ninject = 3s all tick_overrun 1.5\n" > "$work/overrun.ini"
+expect_refused overrun_decimal "overrun.ini:8: expected an integer level in [1, 4294967295] for fault class tick_overrun, got '1.5'" "$sim" "$work/overrun.ini" --out "$work/out_x" --no-plots
+printf '[scenario]\nname = t\nseed = -1\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n' > "$work/seed.ini"
+expect_refused seed "seed.ini:3: expected scenario.seed to be an integer in [0, 4294967295], got '-1'" "$sim" "$work/seed.ini" --out "$work/out_x" --no-plots
+printf '[scenario]\nname = t\n[maneuver]\nv0_mps = 70\nv_end_mps = 69.99\n' > "$work/close.ini"
+expect_refused v_end_close "close.ini:5: expected maneuver.v_end_mps at least 1 m/s below maneuver.v0_mps = 70 (a shorter stop gives no braking figures), got 69.99" "$sim" "$work/close.ini" --out "$work/out_x" --no-plots
 
 # Exit 1: the run fails; outputs are written and summary.json is JSON with the error.
 printf '[scenario]\nname = short\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\nmax_time_s = 2\n' > "$work/short.ini"
