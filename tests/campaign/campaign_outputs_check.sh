@@ -6,7 +6,8 @@
 #  (2) a reused folder keeps no former figure (--no-plots) and no former worst/ file;
 #  (3) the statistics are of the finished runs, and campaign.json and the console say how many failed;
 #  (4) --merge refuses a corrupt shard row (each class of damage) with file:line, the value and what was
-#      expected, exit 2, nothing written; and an output folder that is one of its inputs.
+#      expected, exit 2, nothing written; and an output folder that is one of its inputs;
+#  (5) runs.csv and campaign.json are valid UTF-8 CSV and JSON whatever bytes a sampled text holds.
 # Usage: campaign_outputs_check.sh BCU_CAMPAIGN SOURCE_DIR WORK_DIR
 set -eu
 camp=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); src=$2; work=$3
@@ -142,4 +143,16 @@ set -e
 [ "$(cat "$work/s0/runs.csv" "$work/s0/campaign.json" | md5sum)" = "$s0sum" ] || fail "merge into an input changed it"
 echo "ok   merge into one of its inputs: refused"
 
+# (5) runs.csv and campaign.json are UTF-8 (and CSV and JSON) whatever bytes a sampled text holds
+printf '[campaign]\nname = utf\nruns = 2\n[maneuver]\nv0_mps = 60\nv_end_mps = 10\n[sample]\nscenario.description = choice caf\351,\377"x" ok\n' > "$work/utf.ini"
+"$camp" "$work/utf.ini" --out "$work/utf" --no-plots > /dev/null
+python3 - "$work/utf" <<'PY' || fail "runs.csv or campaign.json of a sampled text with invalid bytes is not UTF-8 CSV / JSON"
+import csv, io, json, sys
+text = open(sys.argv[1] + "/runs.csv", "rb").read().decode("utf-8")
+rows = list(csv.reader(io.StringIO(text)))
+assert all(len(r) == len(rows[0]) for r in rows), rows
+assert {r[rows[0].index("sample.scenario.description")] for r in rows[1:]} <= {"caf\ufffd;\ufffd'x'", "ok"}, rows
+json.loads(open(sys.argv[1] + "/campaign.json", "rb").read().decode("utf-8"))
+PY
+echo "ok   runs.csv and campaign.json are UTF-8 with invalid sampled bytes as U+FFFD"
 echo "campaign outputs check: all passed"
