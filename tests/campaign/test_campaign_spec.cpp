@@ -54,6 +54,29 @@ TEST(CampaignSpec, ParsesTheEnvelope) {
     EXPECT_EQ(s.sample[6].dist.choices.size(), 5U);
 }
 
+// A generator key's draw outside what its generator takes would be changed or dropped without a word.
+TEST(CampaignSpec, GeneratorKeysKeepToTheirRange) {
+    const std::string cond = "runway.condition = choice dry ice\n";
+    expect_prefix(kHead + cond + "runway.segments = int 1 100\n",
+                  "c.ini:9: expected runway.segments to be an integer in [1, 16], got '100'");
+    expect_prefix(kHead + cond + "runway.segments = int 0 3\n",
+                  "c.ini:9: expected runway.segments to be an integer in [1, 16], got '0'");
+    expect_prefix(kHead + cond + "runway.segments = uniform 1 3\n",
+                  "c.ini:9: expected runway.segments = int LO HI | choice N ..., got 'a continuous distribution'");
+    expect_prefix(kHead + cond + "runway.segments = choice 2 x\n",
+                  "c.ini:9: expected runway.segments to be an integer in [1, 16], got 'x'");
+    expect_prefix(kHead + cond + "runway.segments = int 1 3\nrunway.start_m = uniform -100 1500\n",
+                  "c.ini:10: expected runway.start_m to be a number >= 0 (metres after brake onset; 0 adds no "
+                  "segment), got '-100'");
+    expect_prefix(kHead + "fault.class = choice valve_stuck\nfault.after_onset_s = normal 1 1 -0.5 3\n",
+                  "c.ini:9: expected fault.after_onset_s to be a number >= 0");
+    campaign::Spec s;
+    std::string err;
+    EXPECT_TRUE(campaign::parse_spec(
+        "c.ini", kHead + "maneuver.v0_mps = choice 70\n" + cond + "runway.segments = choice 1 16\nrunway.start_m = uniform 0 900\n",
+        s, err)) << err;
+}
+
 TEST(CampaignSpec, SyntaxAndSchemaErrorsNameFileAndLine) {
     expect_prefix(kHead + kBody + "[bogus]\n", "c.ini:15: unknown section [bogus]");
     expect_prefix(kHead + "colour = red\n", "c.ini:8: cannot sample 'colour'");

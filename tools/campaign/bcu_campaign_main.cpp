@@ -3,8 +3,9 @@
 // Runs a campaign of scenarios drawn from a spec (campaign_spec.hpp), in process on J worker processes, and
 // writes runs.csv, campaign.json, worst/ and plots (campaign_outputs.hpp). Run i depends on (seed, i) alone.
 // Exit status: 0 campaign complete (failed runs are data: rc and error in runs.csv), 1 I/O or worker-pool
-// error, 2 bad command line, spec or folder (nothing written), 130 interrupted (SIGINT, SIGTERM: the finished
-// rows stay in DIR/runs.partial.csv and --resume continues).
+// error or a failed output write (summary in campaign.json "error"; the journal kept), 2 bad command line, spec or
+// folder, or a corrupt row in a shard or journal read back, or a merge into one of its inputs (nothing written),
+// 130 interrupted (SIGINT, SIGTERM: the finished rows stay in DIR/runs.partial.csv and --resume continues).
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign_console.hpp"
 #include "campaign_format.hpp"
 #include "campaign_outputs.hpp"
 #include "campaign_pool.hpp"
@@ -168,50 +170,6 @@ private:
     double last_ = -1.0;
 };
 
-void print_summary(const campaign::Table& t, const std::string& dir) {
-    std::vector<double> eff, ratio, uniform;
-    int64_t failed = 0;
-    int64_t locks = 0;
-    int64_t locks_at_step = 0;
-    const int c_rc = t.column("rc");
-    const int c_after = t.column("lock_after_step_s");   // absent from a runs.csv written before it
-    const int c_uniform = t.column("uniform_share_ratio");   // absent from a runs.csv written before it
-    for (const auto& kv : t.rows) {
-        const std::vector<std::string> f = campaign::split_row(kv.second);
-        double v = 0.0;
-        if (f[static_cast<size_t>(c_rc)] != "0") {
-            ++failed;   // no figure of a run that did not finish (campaign.json counts the same way)
-            continue;
-        }
-        if (campaign::parse_double(f[static_cast<size_t>(t.column("efficiency_pct"))], v)) eff.push_back(v);
-        if (campaign::parse_double(f[static_cast<size_t>(t.column("distance_ratio"))], v)) ratio.push_back(v);
-        if (c_uniform >= 0 && campaign::parse_double(f[static_cast<size_t>(c_uniform)], v) && v > 0.0) uniform.push_back(v);
-        if (campaign::parse_double(f[static_cast<size_t>(t.column("longest_lock_s"))], v) && v > campaign::kLockLimit_s) {
-            ++locks;
-            double after = -1.0;
-            locks_at_step += (c_after >= 0 && campaign::parse_double(f[static_cast<size_t>(c_after)], after) &&
-                              campaign::lock_at_step(after)) ? 1 : 0;
-        }
-    }
-    std::printf("  %zu runs, %lld failed; figures over the %lld finished: %lld with a lock over 0.1 s (%lld of them "
-                "within %.1f s of a friction step down)\n",
-                t.rows.size(), static_cast<long long>(failed),
-                static_cast<long long>(static_cast<int64_t>(t.rows.size()) - failed), static_cast<long long>(locks),
-                static_cast<long long>(locks_at_step), campaign::kStepLockWindow_s);
-    if (!eff.empty() && !ratio.empty()) {
-        std::printf("  e%% (eq. 47) min %.2f  p1 %.2f  p5 %.2f  median %.2f\n", campaign::percentile(eff, 0),
-                    campaign::percentile(eff, 1), campaign::percentile(eff, 5), campaign::percentile(eff, 50));
-        std::printf("  distance ratio median %.4f  p95 %.4f  p99 %.4f  max %.4f\n", campaign::percentile(ratio, 50),
-                    campaign::percentile(ratio, 95), campaign::percentile(ratio, 99), campaign::percentile(ratio, 100));
-    }
-    if (!uniform.empty()) {
-        std::printf("  the same runways braked at %.0f %% of the peak throughout: ratio median %.4f  p99 %.4f  max %.4f\n",
-                    100.0 * campaign::kUniformShareOfPeak, campaign::percentile(uniform, 50), campaign::percentile(uniform, 99),
-                    campaign::percentile(uniform, 100));
-    }
-    std::printf("  outputs in %s/ (runs.csv, campaign.json, worst/)\n", dir.c_str());
-}
-
 int run_campaign(const Options& o) {
     campaign::Spec spec;
     std::string error;
@@ -315,7 +273,7 @@ int run_campaign(const Options& o) {
     std::printf("campaign %s (shard %s): %zu runs in %.2f s (%.1f runs/s, %d jobs)\n", spec.name.c_str(),
                 info.shard_text().c_str(), todo.size(), wall_s, wall_s > 0.0 ? static_cast<double>(todo.size()) / wall_s : 0.0,
                 o.jobs);
-    print_summary(done, dir);
+    campaign::print_summary(done, dir);
     return 0;
 }
 
@@ -400,7 +358,7 @@ int merge_campaigns(const Options& o) {
         return 1;
     }
     std::printf("campaign %s: merged %zu folders\n", spec.name.c_str(), o.merge_dirs.size());
-    print_summary(merged, o.merge_out);
+    campaign::print_summary(merged, o.merge_out);
     return 0;
 }
 
