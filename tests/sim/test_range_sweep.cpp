@@ -2,7 +2,8 @@
 // at both ends of its documented range, on the dry aircraft RTO and the single-wheel dry RTO, either brakes well
 // (finite figures, v_end reached, no lock over 0.1 s, distance ratio at most kRatioMax, speed-estimate error at
 // most kSpeedErrorMax_pct; a scenario input that is a degradation may instead raise an alert) or is refused with a reason (the parser's "<file>:<line>: expected ...", params_valid's rule). The
-// keys whose end cannot reach v_end by their nature (a time limit) must fail the run honestly instead.
+// keys whose end cannot reach v_end by their nature (a time limit) must fail the run honestly instead. An end refused
+// by its own range check is a range that lies (it fails). Every fault level is swept the same way.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,7 +36,12 @@ const char* const kBases[] = {"rto_dry.ini", "rto_single_wheel_dry.ini"};
 // brake-gain monitor (supervisor/brake_gain_monitor.hpp), whose alert and slip-loop gain adaptation cover it.
 // The firmware's brake_gain_Nm_per_Pa off the installed brake's by the same factors is the same case seen from the
 // other side (a K_b set at half the brake's is a brake twice as strong as believed).
+// A single wheel with 1 % of its tone-ring teeth missing from 3 s: the BCU all but stops braking (e% 1.6, v_end
+// not reached in 180 s) and raises no alert; the aircraft with the same fault alerts it (0x40). The wheel-speed
+// sensor monitor and the loss-of-braking monitor (supervisor/) are to cover it.
 const std::set<std::string> kKnownPending = {
+    "faults.inject=3s 0 brake_gain 3@rto_single_wheel_dry.ini",   // grabby brake on the single wheel
+    "faults.inject=3s 0 missing_teeth 0.01@rto_single_wheel_dry.ini",
     "brake.gain_factor=2@rto_dry.ini", "brake.gain_factor=2@rto_single_wheel_dry.ini",
     "brake_gain_Nm_per_Pa=0.0022499999@rto_dry.ini", "brake_gain_Nm_per_Pa=0.0022499999@rto_single_wheel_dry.ini",
     "brake_gain_Nm_per_Pa=0.0149999997@rto_dry.ini", "brake_gain_Nm_per_Pa=0.0149999997@rto_single_wheel_dry.ini"};
@@ -73,9 +79,16 @@ std::string with_key(const std::string& base, const std::string& section, const 
     return placed ? out : out + "[" + section + "]\n" + key + " = " + value + "\n";
 }
 
+// A range end as a user writes it: an integer in full (4294967295, not 4.29e+09), else 15 significant digits
+// (0.3, not 0.29999999999999999).
 std::string text_of(double v) {
     std::ostringstream ss;
-    ss.precision(9);
+    if (v == std::floor(v) && std::fabs(v) < 1e15) {
+        ss << std::fixed;
+        ss.precision(0);
+    } else {
+        ss.precision(15);
+    }
     ss << v;
     return ss.str();
 }
@@ -157,9 +170,20 @@ TEST(RangeSweep, EveryNumericScenarioKeyAtBothEnds) {
             }
             const bool time_limit = std::string(k.section) == "maneuver" && std::string(k.key) == "max_time_s";
             for (const double v : {k.min, k.max}) {
-                const std::string label = std::string(k.section) + "." + k.key + "=" + text_of(v) + "@" + base_name;
-                report(label, judge_text(with_key(base, k.section, k.key, text_of(v)), bcu::default_params(), time_limit, true),
-                       failures);
+                const std::string id = std::string(k.section) + "." + k.key;
+                const std::string label = id + "=" + text_of(v) + "@" + base_name;
+                Verdict verdict =
+                    judge_text(with_key(base, k.section, k.key, text_of(v)), bcu::default_params(), time_limit, true);
+                std::ostringstream own;   // the refusal of the key's own range, as the parser words it
+                own << "expected " << id << " in [" << k.min << ", " << k.max << "], got";
+                const std::string own_int = "expected " + id + " to be an integer in [" +
+                                            std::to_string(static_cast<long long>(k.min)) + ", " +
+                                            std::to_string(static_cast<long long>(k.max)) + "], got";
+                if (verdict.what.find(own.str()) != std::string::npos ||
+                    verdict.what.find(own_int) != std::string::npos) {
+                    verdict.ok = false;   // an end of the key's own range refused by that range: the range lies
+                }
+                report(label, verdict, failures);
             }
         }
     }
@@ -174,7 +198,10 @@ TEST(RangeSweep, EveryFirmwareParameterAtBothEnds) {
             for (const float v : {e.min_value, e.max_value}) {
                 bcu::BcuParams p = bcu::default_params();
                 ASSERT_TRUE(bcu::param_set_by_name(p, e.name, v)) << e.name;
-                const std::string label = std::string(e.name) + "=" + text_of(static_cast<double>(v)) + "@" + base_name;
+                std::ostringstream value;
+                value.precision(9);   // a float's digits
+                value << v;
+                const std::string label = std::string(e.name) + "=" + value.str() + "@" + base_name;
                 report(label, judge_text(base, p, false, false), failures);
             }
         }
@@ -184,3 +211,34 @@ TEST(RangeSweep, EveryFirmwareParameterAtBothEnds) {
 
 }  // namespace
 
+
+namespace {
+
+// Every fault class with a level, at both ends of its level range, injected 3 s into the run on wheel 0 (on every
+// wheel for the unit-wide class): v_end reached with finite figures, and no lock over 0.1 s and a ratio and speed
+// error as above, unless the BCU raised an alert (a fault is a degradation: the alert is the answer).
+TEST(RangeSweep, EveryFaultLevelAtBothEnds) {
+    struct Level {
+        const char* fault;
+        double lo, hi;
+        bool unit_wide;
+    };
+    const Level levels[] = {{"sensor_noise", 1e-7, 1e-2, false}, {"sensor_spikes", 0.01, 1000, false},
+                            {"missing_teeth", 0.01, 0.9, false}, {"valve_slow", 1.0, 100, false},
+                            {"brake_gain", 0.1, 3.0, false},     {"tick_overrun", 1, 4294967295.0, true}};
+    std::vector<std::string> failures;
+    for (const char* base_name : kBases) {
+        const std::string base = read_base(base_name);
+        for (const Level& l : levels) {
+            for (const double v : {l.lo, l.hi}) {
+                const std::string inject = std::string("3s ") + (l.unit_wide ? "all " : "0 ") + l.fault + " " + text_of(v);
+                const std::string label = std::string("faults.inject=") + inject + "@" + base_name;
+                report(label, judge_text(base + "[faults]\ninject = " + inject + "\n", bcu::default_params(), false, true),
+                       failures);
+            }
+        }
+    }
+    EXPECT_TRUE(failures.empty()) << joined(failures);
+}
+
+}  // namespace
