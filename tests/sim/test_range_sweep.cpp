@@ -1,9 +1,10 @@
-// A range is a promise: every numeric scenario key (bcu_sim --keys) and every firmware parameter (bcu_tune --list)
-// at both ends of its documented range, on the dry aircraft RTO and the single-wheel dry RTO, either brakes well
-// (finite figures, v_end reached, no lock over 0.1 s, distance ratio at most kRatioMax, speed-estimate error at
-// most kSpeedErrorMax_pct; a scenario input that is a degradation may instead raise an alert) or is refused with a reason (the parser's "<file>:<line>: expected ...", params_valid's rule). The
-// keys whose end cannot reach v_end by their nature (a time limit) must fail the run honestly instead. An end refused
-// by its own range check is a range that lies (it fails). Every fault level is swept the same way.
+// A range is a promise: every numeric scenario key (bcu_sim --keys), every firmware parameter (bcu_tune --list)
+// and every fault level, at both ends of its documented range, on the dry aircraft RTO and the single-wheel dry RTO,
+// either brakes well (finite figures, v_end reached, no lock over 0.1 s, distance ratio at most kRatioMax,
+// speed-estimate error at most kSpeedErrorMax_pct; a scenario input that is a degradation may instead raise an
+// alert) or is refused with a reason (the parser's "<file>:<line>: expected ...", params_valid's rule). A key
+// whose end cannot reach v_end by its nature (a time limit) must fail the run honestly instead. An end refused by
+// its own range check is a range that lies (it fails).
 #include <gtest/gtest.h>
 
 #include <cmath>
