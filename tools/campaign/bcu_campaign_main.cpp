@@ -170,6 +170,54 @@ private:
     double last_ = -1.0;
 };
 
+// runs/campaigns/<name>[/shard-K-of-N] when --out is not given.
+std::string campaign_dir(const Options& o, const campaign::Spec& spec) {
+    if (!o.out_dir.empty()) {
+        return o.out_dir;
+    }
+    return "runs/campaigns/" + spec.name +
+           (o.shard_n > 1 ? "/shard-" + fmt(o.shard_k) + "-of-" + fmt(o.shard_n) : std::string());
+}
+
+// With --resume, the finished rows of dir (its journal, else its runs.csv) into done (its header set), each row
+// checked; without it, a folder holding an interrupted campaign is refused. False with error set.
+bool read_resumed(const campaign::Spec& spec, const campaign::RunInfo& info, const std::string& dir, bool resume,
+                  campaign::Table& done, std::string& error) {
+    const std::string journal = dir + "/" + kJournal;
+    if (!resume) {
+        if (campaign::file_exists(journal)) {
+            error = dir + " holds an interrupted campaign (" + kJournal + "): --resume continues it";
+            return false;
+        }
+        return true;
+    }
+    std::string text;
+    std::string run_text;
+    campaign::RunInfo old;
+    if (!campaign::read_file(dir + "/spec.ini", text) || text != spec.text ||
+        !campaign::read_file(dir + "/run.ini", run_text) ||
+        !campaign::parse_run_ini(dir + "/run.ini", run_text, old, error) ||
+        campaign::run_ini_text(old) != campaign::run_ini_text(info)) {
+        error = "--resume: " + dir + " does not hold this campaign (spec.ini and run.ini must match the spec, "
+                "--runs, --seed and --shard)";
+        return false;
+    }
+    const std::vector<std::string> header = done.header;
+    const std::string from = campaign::file_exists(journal) ? journal : dir + "/runs.csv";
+    if (campaign::read_file(from, text) && !campaign::parse_table(from, text, true, done, error)) {
+        return false;
+    }
+    if (done.header != header) {
+        error = "--resume: " + from + " has other columns than this spec gives";
+        return false;
+    }
+    if (!campaign::check_rows(spec, info, done, from, error)) {
+        error = "--resume: " + error;
+        return false;
+    }
+    return true;
+}
+
 int run_campaign(const Options& o) {
     campaign::Spec spec;
     std::string error;
@@ -185,38 +233,13 @@ int run_campaign(const Options& o) {
         spec.law = o.law;   // every run's law unless the spec samples or fixes [bcu] law
     }
     campaign::RunInfo info{spec.seed, spec.runs, o.shard_k, o.shard_n, spec.law};
-    std::string dir = o.out_dir;
-    if (dir.empty()) {
-        dir = "runs/campaigns/" + spec.name +
-              (o.shard_n > 1 ? "/shard-" + fmt(o.shard_k) + "-of-" + fmt(o.shard_n) : std::string());
-    }
+    const std::string dir = campaign_dir(o, spec);
     const std::string journal = dir + "/" + kJournal;
     const std::vector<std::string> header = campaign::csv_header(spec);
     campaign::Table done;
     done.header = header;
-    if (o.resume) {
-        std::string text;
-        std::string run_text;
-        campaign::RunInfo old;
-        if (!campaign::read_file(dir + "/spec.ini", text) || text != spec.text ||
-            !campaign::read_file(dir + "/run.ini", run_text) ||
-            !campaign::parse_run_ini(dir + "/run.ini", run_text, old, error) ||
-            campaign::run_ini_text(old) != campaign::run_ini_text(info)) {
-            return bad("--resume: " + dir + " does not hold this campaign (spec.ini and run.ini must match the spec, "
-                       "--runs, --seed and --shard)");
-        }
-        const std::string from = campaign::file_exists(journal) ? journal : dir + "/runs.csv";
-        if (campaign::read_file(from, text) && !campaign::parse_table(from, text, true, done, error)) {
-            return bad(error);
-        }
-        if (done.header != header) {
-            return bad("--resume: " + from + " has other columns than this spec gives");
-        }
-        if (!campaign::check_rows(spec, info, done, from, error)) {
-            return bad("--resume: " + error);
-        }
-    } else if (campaign::file_exists(journal)) {
-        return bad(dir + " holds an interrupted campaign (" + kJournal + "): --resume continues it");
+    if (!read_resumed(spec, info, dir, o.resume, done, error)) {
+        return bad(error);
     }
     std::vector<int64_t> todo;
     for (int64_t i = o.shard_k; i < spec.runs; i += o.shard_n) {
