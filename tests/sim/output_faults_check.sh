@@ -1,6 +1,6 @@
 #!/bin/sh
 # bcu_sim's outputs never claim more than was written:
-#  (1) a write that fails, at every write of a run (trace.csv, summary.json, each figure; the test hook
+#  (1) a write that fails, at every write of a run (trace.csv, summary.json, each figure, PIL tick_timing.csv; the test hook
 #      BCU_TEST_WRITE_FAULT, and a real full file with ulimit -f): exit 1, summary.json says in "error" what was
 #      not written (or, when summary.json itself failed, nothing of the run is left), no .tmp, no partial set of
 #      figures;
@@ -62,6 +62,20 @@ for name in trace.csv summary.json $( [ $plots = yes ] && echo $figures ); do
   esac
   echo "ok   write of $name fails: exit 1, the folder says so"
 done
+# PIL: tick_timing.csv (when the Cortex-M4F image and QEMU are there; else said and skipped).
+d="$work/fault_tick_timing"
+former_run "$d"
+set +e
+BCU_TEST_WRITE_FAULT=tick_timing.csv "$sim" "$dry" --pil --no-plots --out "$d" > "$d.stdout" 2> "$d.stderr"; rc=$?
+set -e
+if [ $rc -eq 2 ] && grep -q "not found" "$d.stderr"; then
+  echo "skip write of tick_timing.csv: $(head -1 "$d.stderr")"
+else
+  [ $rc -eq 1 ] || { cat "$d.stderr"; fail "tick_timing.csv write failed: exit $rc, expected 1"; }
+  summary_says "$d" "tick_timing.csv not written"
+  [ ! -e "$d/tick_timing.csv" ] && [ ! -e "$d/timing_report.txt" ] || fail "tick_timing.csv write failed, yet timing files are there"
+  echo "ok   write of tick_timing.csv fails: exit 1, the folder says so"
+fi
 # A real full file: the trace outgrows ulimit -f, SIGXFSZ ignored so write() fails with EFBIG.
 d="$work/ulimit"
 former_run "$d"
