@@ -57,11 +57,19 @@ add_executable(sim_tests
   sim/test_run_failure.cpp
   sim/test_baseline.cpp
   sim/test_scenario_keys.cpp
+  sim/test_refused_inputs.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim_core GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(sim_tests PROPERTIES LABELS sim)
+
+# Every numeric scenario key and firmware parameter at both ends of its documented range (tests/sim/test_range_sweep.cpp).
+add_executable(range_sweep_tests sim/test_range_sweep.cpp)
+target_link_libraries(range_sweep_tests PRIVATE sim_core GTest::gtest_main)
+target_compile_definitions(range_sweep_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(range_sweep_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(range_sweep_tests PROPERTIES LABELS sim)
 
 # Campaign tool: spec parser, draws, and the command line (jobs, shards, merge, resume, replay, Slurm, parallel).
 add_subdirectory(campaign)
@@ -93,6 +101,10 @@ set_tests_properties(firmware_headers_check PROPERTIES LABELS "gate")
 add_test(NAME bcu_sim_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/cli_check.sh $<TARGET_FILE:bcu_sim>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_check)
 set_tests_properties(bcu_sim_cli PROPERTIES LABELS "sim")
+# ... and its outputs when a write fails (every write), in a reused folder, with any description bytes.
+add_test(NAME bcu_sim_output_faults COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/output_faults_check.sh
+         $<TARGET_FILE:bcu_sim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output_faults_check)
+set_tests_properties(bcu_sim_output_faults PROPERTIES LABELS "sim" TIMEOUT 300)
 # ... and the gate fails on a planted violation.
 add_test(NAME firmware_headers_check_selftest
          COMMAND sh -c "d=$(mktemp -d) && mkdir $d/firmware && printf '#include <vector>\\n' > $d/firmware/x.cpp && ! sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_headers_check.sh $d >/dev/null; r=$?; rm -rf $d; exit $r")
@@ -124,6 +136,10 @@ set_tests_properties(firmware_float_constants_selftest PROPERTIES LABELS "gate")
 add_test(NAME bcu_tune_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/bcu_tune_check.sh $<TARGET_FILE:bcu_tune>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(bcu_tune_cli PROPERTIES LABELS "sim")
+# bcu_table1 refuses an option it does not know (exit 2, the option named), never reads it as a folder.
+add_test(NAME bcu_table1_cli COMMAND sh -c "out=$($0 --bogus 2>&1); rc=$?; [ $rc -eq 2 ] && echo \"$out\" | grep -q 'unknown option --bogus' && ! echo \"$out\" | grep -q 'cannot open'"
+         $<TARGET_FILE:bcu_table1>)
+set_tests_properties(bcu_table1_cli PROPERTIES LABELS "sim")
 
 # The static-analysis gate fails on a firmware function over its size limit (.clang-tidy readability-function-size).
 add_test(NAME function_size_selftest COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/function_size_selftest.sh
