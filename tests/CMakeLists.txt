@@ -65,6 +65,8 @@ gtest_discover_tests(sim_tests PROPERTIES LABELS sim)
 
 # Campaign tool: spec parser, draws, and the command line (jobs, shards, merge, resume, replay, Slurm, parallel).
 add_subdirectory(campaign)
+# The fixed-point foundation: unit tests and the Cortex-M3 soft-float evidence.
+add_subdirectory(common)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plant/CMakeLists.txt)
   add_subdirectory(plant)
