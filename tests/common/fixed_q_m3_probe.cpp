@@ -27,8 +27,9 @@ uint32_t u(const int32_t v) { return static_cast<uint32_t>(v); }
 uint32_t same_format(const Q<16> a, const Q<16> b) {
     const Q<16> c = fx::clamp((a + b) - (a * b), fx::min_of(a, b), fx::max_of(a, b));
     const Q<16> d = (a / b) + fx::abs_of(-c) + Q<16>::from_int(g_in[3]) + kGainKnm;
-    const bool order = (a < b) || (a <= b) || (a > b) || (a >= b) || (a == b) || (a != b);
-    return u(d.raw()) + u(c.to_int()) + (order ? 1U : 0U) + u(Q<16>::max().raw()) + u(Q<16>::min().raw());
+    const uint32_t order = ((a < b) ? 1U : 0U) | ((a <= b) ? 2U : 0U) | ((a > b) ? 4U : 0U) |
+                           ((a >= b) ? 8U : 0U) | ((a == b) ? 16U : 0U) | ((a != b) ? 32U : 0U);
+    return u(d.raw()) + u(c.to_int()) + order + u(Q<16>::max().raw()) + u(Q<16>::min().raw());
 }
 
 uint32_t mixed_format(const Q<16> a, const Q<29> s) {
