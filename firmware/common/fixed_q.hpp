@@ -189,10 +189,11 @@ template <int32_t R, int32_t A, int32_t B>
 constexpr Q<R> div(const Q<A> a, const Q<B> b) {
     constexpr int32_t kShift = R - A + B;
     static_assert((kShift >= -31) && (kShift <= 32), "div: formats whose quotient alignment exceeds 64 bits");
-    if (kShift >= 0) {
+    if constexpr (kShift >= 0) {
         return Q<R>::from_raw(detail::div_round(static_cast<int64_t>(a.raw()) * detail::pow2(kShift), b.raw()));
+    } else {
+        return Q<R>::from_raw(detail::div_round(a.raw(), static_cast<int64_t>(b.raw()) * detail::pow2(-kShift)));
     }
-    return Q<R>::from_raw(detail::div_round(a.raw(), static_cast<int64_t>(b.raw()) * detail::pow2(-kShift)));
 }
 
 // 1 / x: 2^(R + A) / raw x.

@@ -37,9 +37,10 @@ uint32_t mixed_format(const Q<16> a, const Q<29> s) {
     const Q<12> diff = fx::sub<12>(s, a);
     const Q<24> prod = fx::mul<24>(s, kSlip);
     const Q<8> quot = fx::div<8>(a, s);
+    const Q<0> quot_low = fx::div<0>(fx::convert<30>(s), a);  // alignment on the divisor's side
     const Q<16> rate = fx::reciprocal<16>(kTick_s);
     const Q<30> conv = fx::convert<30>(s);
-    return u(sum.raw()) + u(diff.raw()) + u(prod.raw()) + u(quot.raw()) + u(rate.raw()) + u(conv.raw());
+    return u(sum.raw()) + u(diff.raw()) + u(prod.raw()) + u(quot.raw()) + u(quot_low.raw()) + u(rate.raw()) + u(conv.raw());
 }
 
 uint32_t kernels(const Q<16> a, const Q<29> s) {

@@ -162,6 +162,12 @@ TEST_F(FixedQ, DivOfMixedFormatsWithinHalfLsb) {
         if (a.raw() != 0) {
             EXPECT_EQ(fx::div<30>(b, a).raw(), expected_raw(value(b) / value(a), 30));
         }
+        // Alignment on the divisor's side (R - A + B < 0).
+        const Q<30> c = Q<30>::from_raw(s.next_raw());
+        const Q<2> d = Q<2>::from_raw(s.next_raw());
+        if (d.raw() != 0) {
+            EXPECT_EQ(fx::div<8>(c, d).raw(), expected_raw(value(c) / value(d), 8)) << value(c) << " / " << value(d);
+        }
     }
 }
 
