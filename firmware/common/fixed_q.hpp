@@ -86,6 +86,8 @@ constexpr int32_t rescale(const int64_t v, const int32_t from, const int32_t to)
     return shift_left_saturate(v, to - from);
 }
 
+constexpr int32_t larger(const int32_t a, const int32_t b) { return (a > b) ? a : b; }
+
 constexpr uint64_t magnitude(const int64_t v) {
     return (v >= 0) ? static_cast<uint64_t>(v) : (static_cast<uint64_t>(-(v + 1)) + 1U);
 }
@@ -117,7 +119,7 @@ class Q {
     static_assert((F >= 0) && (F <= 31), "Q<F>: 0 to 31 fractional bits in an int32_t");
 
 public:
-    static constexpr int32_t kFracBits = F;
+    static constexpr int32_t frac_bits() { return F; }
 
     constexpr Q() = default;
 
@@ -165,7 +167,7 @@ private:
 // a + b: both aligned exactly to the finer input format in 64 bits, summed, then rescaled to R.
 template <int32_t R, int32_t A, int32_t B>
 constexpr Q<R> add(const Q<A> a, const Q<B> b) {
-    constexpr int32_t kM = (A > B) ? A : B;
+    constexpr int32_t kM = detail::larger(A, B);
     const int64_t sum = (static_cast<int64_t>(a.raw()) * detail::pow2(kM - A)) +
                         (static_cast<int64_t>(b.raw()) * detail::pow2(kM - B));
     return Q<R>::from_raw(detail::rescale(sum, kM, R));
