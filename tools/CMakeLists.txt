@@ -32,7 +32,7 @@ target_link_libraries(param_overrides PUBLIC bcu_firmware)
 add_library(campaign_core STATIC
   campaign/campaign_rng.cpp campaign/campaign_format.cpp campaign/campaign_spec.cpp campaign/campaign_sampler.cpp
   campaign/campaign_run.cpp campaign/campaign_pool.cpp campaign/campaign_table.cpp campaign/campaign_stats.cpp
-  campaign/campaign_outputs.cpp)
+  campaign/campaign_outputs.cpp campaign/campaign_landing_draw.cpp campaign/campaign_landing_stats.cpp)
 target_include_directories(campaign_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
 target_compile_options(campaign_core PRIVATE -Wall -Wextra -ffp-contract=off)
 target_compile_definitions(campaign_core PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "plant/aircraft_params.hpp"
+
 namespace sim {
 
 constexpr int kMaxBrakedWheels = 4;
@@ -42,6 +44,7 @@ struct LandingConfig {
     double pitch_deg = 5.0;          // pitch attitude at main-gear contact, 2..9 (tail strike beyond)
     bool ground_spoilers = true;     // deploy at main-gear touchdown (lift dump, more drag)
     double reverse_thrust_N = 0.0;   // reverse thrust after touchdown (schedule in touchdown_model.hpp), 0 = off
+    double reverse_delay_s = params::kReverseDelay_s;  // main-gear contact to the start of the reverse spool-up
 };
 
 // Aircraft only: who steers (pilot_model.hpp documents the law).

@@ -41,7 +41,7 @@ LandingInputs TouchdownModel::update(double t_s, double h_s, const Airframe& air
     if (c_.ground_spoilers && spoiler_trigger_s_ >= 0.0 && t_s >= spoiler_trigger_s_ + kSpoilerDelay_s) {
         spoilers_01_ = std::min(spoilers_01_ + h_s / kSpoilerDeploy_s, 1.0);
     }
-    const bool reverse_on = main_contact_s_ >= 0.0 && t_s >= main_contact_s_ + kReverseDelay_s &&
+    const bool reverse_on = main_contact_s_ >= 0.0 && t_s >= main_contact_s_ + c_.reverse_delay_s &&
                             x[Airframe::kU] > kReverseStow_mps;
     reverse_01_ = std::clamp(reverse_01_ + (reverse_on ? h_s : -h_s) / kReverseSpool_s, 0.0, 1.0);
     thrust_N_ = idle_N_ - reverse_01_ * c_.reverse_thrust_N;

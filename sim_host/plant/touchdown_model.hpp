@@ -9,8 +9,8 @@
 //   the wing lift blends into the ground-roll lift; parasite drag rises from kCleanDragShare to the full k_d);
 // - derotation: the attitude held is the touchdown pitch until kDerotationDelay_s after main contact, then falls at
 //   kDerotationRate_rad_s; the elevator is released over kElevatorFade_s once the nose gear touches;
-// - reverse thrust: the configured reverse (0 = off) spools up over kReverseSpool_s from kReverseDelay_s after main
-//   contact, and back to idle at the same rate below kReverseStow_mps.
+// - reverse thrust: the configured reverse (0 = off) spools up over kReverseSpool_s from LandingConfig::reverse_delay_s
+//   (default kReverseDelay_s) after main contact, and back to idle at the same rate below kReverseStow_mps.
 #ifndef SIM_PLANT_TOUCHDOWN_MODEL_HPP
 #define SIM_PLANT_TOUCHDOWN_MODEL_HPP
 

@@ -217,6 +217,10 @@ private:
         // A landing's estimate counts from the first brake torque: before it the wheels spin up (and roll at the
         // light-load radius while the wing carries the weight), and no slip is controlled on it.
         const bool estimating = !landing_ || recorder_.braking();
+        if (landing_ && recorder_.spun_up() && v_true > sc_.v_end_mps) {
+            const double err = std::fabs(static_cast<double>(out_.v_hat_mps) - v_true) / v_true * 100.0;
+            r_.max_speed_error_spinup_pct = std::max(r_.max_speed_error_spinup_pct, err);
+        }
         if (v_true > sc_.v_end_mps && estimating) {
             const double err_mps = std::fabs(static_cast<double>(out_.v_hat_mps) - v_true);
             const double err = err_mps / v_true * 100.0;
@@ -310,15 +314,18 @@ double mean_ndi_share(const RunResult& r) {
     return r.wheel.empty() ? 0.0 : share / static_cast<double>(r.wheel.size());
 }
 
-double run_min_distance(const Scenario& sc) { return run_uniform_share_distance(sc, 1.0); }
-
-double run_uniform_share_distance(const Scenario& sc, double share_of_peak) {
+namespace {
+// Peak-hold stop of run_uniform_share_distance, the hold starting at hold_from_s (>= brake onset).
+double peak_hold_distance(const Scenario& sc, double share_of_peak, double hold_from_s) {
     std::unique_ptr<Plant> plant = make_plant(sc.plant);
     const uint64_t onset_tick = static_cast<uint64_t>(std::llround(sc.brake_onset_s / kTick_s));
+    const uint64_t hold_tick = static_cast<uint64_t>(std::llround(hold_from_s / kTick_s));
     const uint64_t max_ticks = static_cast<uint64_t>(std::llround(sc.max_time_s / kTick_s));
     for (uint64_t tick = 0; tick < max_ticks; ++tick) {
         if (tick == onset_tick) {
             plant->mark_brake_onset();
+        }
+        if (tick == hold_tick) {
             plant->set_peak_hold(true, share_of_peak);
         }
         if (tick >= onset_tick && plant->speed_mps() <= sc.v_end_mps) {
@@ -327,6 +334,17 @@ double run_uniform_share_distance(const Scenario& sc, double share_of_peak) {
         plant->advance(kTick_s);
     }
     return plant->distance_since_onset_m();
+}
+}  // namespace
+
+double run_min_distance(const Scenario& sc) { return run_uniform_share_distance(sc, 1.0); }
+
+double run_uniform_share_distance(const Scenario& sc, double share_of_peak) {
+    return peak_hold_distance(sc, share_of_peak, sc.brake_onset_s);
+}
+
+double run_peak_hold_from(const Scenario& sc, double hold_from_s) {
+    return peak_hold_distance(sc, 1.0, std::max(hold_from_s, sc.brake_onset_s));
 }
 
 }  // namespace sim

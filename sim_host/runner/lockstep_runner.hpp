@@ -67,6 +67,7 @@ struct RunResult {
     double max_speed_error_pct = 0.0;   // |v_hat - v| / v over the braking process, max
     double max_speed_error_fast_pct = 0.0;  // the same above kSpeedErrorSplit_mps
     double max_speed_error_slow_mps = 0.0;  // |v_hat - v| at or below kSpeedErrorSplit_mps (above v_end), max
+    double max_speed_error_spinup_pct = 0.0;  // landing: |v_hat - v| / v from every wheel's spin-up to v_end, max
     uint64_t ticks = 0;
     int wheels = 0;
     std::vector<WheelMetrics> wheel;
@@ -123,6 +124,9 @@ double run_min_distance(const Scenario& sc);
 // The same stop with every wheel's grip held at share_of_peak of the peak (a stop of uniform efficiency: eq. 47
 // equals the share). Its distance over run_min_distance is what that efficiency costs on this runway layout.
 double run_uniform_share_distance(const Scenario& sc, double share_of_peak);
+// The peak-hold stop (distance from brake onset) with the wheels free until hold_from_s and at their friction peak
+// from then on: from a landing's first brake torque, it is what the touchdown protection leaves of the minimum.
+double run_peak_hold_from(const Scenario& sc, double hold_from_s);
 
 }  // namespace sim
 

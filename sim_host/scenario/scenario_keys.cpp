@@ -136,6 +136,10 @@ void aircraft_section(std::vector<ScenarioKey>& t) {
                            "start = touchdown: reverse thrust after main-gear contact (0: off; schedule in "
                            "sim_host/plant/touchdown_model.hpp)",
                            [](Scenario& s, double v) { s.plant.landing.reverse_thrust_N = v; }));
+    t.push_back(number_key("aircraft", "reverse_delay_s", 0.0, 20.0, "s", num(params::kReverseDelay_s),
+                           "start = touchdown: main-gear contact to the start of the reverse spool-up (the crew's "
+                           "selection and the reverser's deployment)",
+                           [](Scenario& s, double v) { s.plant.landing.reverse_delay_s = v; }));
     t.push_back(enum_key("aircraft", "ground_spoilers", {"true", "false"}, "true",
                          "start = touchdown: ground spoilers deploy after main-gear touchdown",
                          [](Scenario& s, size_t i) { s.plant.landing.ground_spoilers = i == 0U; }));

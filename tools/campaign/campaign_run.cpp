@@ -8,6 +8,7 @@
 
 #include "app/bcu_app.hpp"
 #include "campaign_format.hpp"
+#include "campaign_landing_stats.hpp"
 #include "campaign_sampler.hpp"
 #include "link/firmware_link.hpp"
 #include "param_overrides.hpp"
@@ -89,6 +90,7 @@ std::vector<std::string> csv_header(const Spec& spec) {
     for (const char* c : kSummaryColumns) {
         h.emplace_back(c);
     }
+    h.insert(h.end(), landing_columns().begin(), landing_columns().end());
     return h;
 }
 
@@ -106,7 +108,7 @@ std::string RunEngine::failed_row(int64_t index, int rc, const std::string& erro
     for (size_t k = 2; k < sizeof kSummaryColumns / sizeof kSummaryColumns[0]; ++k) {
         s += ",";
     }
-    return s;
+    return s + landing_empty_fields();
 }
 
 std::string RunEngine::crashed_row(int64_t index, const std::string& why) const {
@@ -155,7 +157,8 @@ std::string RunEngine::row(int64_t index) {
              fmt(alert_delay) + "," + fmt(r.ticks) + "," +
              fmt(r.min_distance_m > 0.0 ? uniform_distance_m / r.min_distance_m : 0.0) + "," +
              fmt(r.max_lock_s > 0.0 ? r.lock_after_step_s : -1.0);
-        return s;
+        const double first_torque_s = r.landing.first_torque_s;
+        return s + landing_fields(sc, r, first_torque_s >= 0.0 ? sim::run_peak_hold_from(sc, first_torque_s) : 0.0);
     } catch (const std::exception& e) {
         return failed_row(index, kRcBadScenario, std::string("exception: ") + e.what());
     }

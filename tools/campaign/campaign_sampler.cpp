@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "campaign_format.hpp"
+#include "campaign_landing_draw.hpp"
 #include "campaign_rng.hpp"
 #include "scenario/scenario.hpp"
 
@@ -17,7 +18,6 @@ const char* const kGeneratorKeys[] = {"aircraft.bus_weight_error", "runway.segme
                                       "runway.condition", "runway.layout", "fault.class", "fault.wheel",
                                       "fault.after_onset_s"};
 const char* const kFaultLevelPrefix = "fault.level.";
-
 bool is_runway_segment_key(const std::string& n) { return n == "runway.start_m" || n == "runway.condition"; }
 bool is_fault_level_key(const std::string& n) { return n.rfind(kFaultLevelPrefix, 0) == 0; }
 
@@ -202,6 +202,8 @@ Built build(const Spec& spec, int64_t index, const Picker& pick) {
             drawn[k.name] = pick(k);
         }
     }
+    std::map<std::string, std::string> gen;   // generator columns
+    add_landing_keys(spec, pick, drawn, gen, [&](const ScenarioLine& l) { ini.add(l.section, l.key, l.value, l.spec_line); });
     const std::string number = fmt(index);
     ini.add("scenario", "name", spec.name + "_" + std::string(6U - std::min<size_t>(6U, number.size()), '0') + number, 0);
     ini.add("scenario", "model", spec.model, 0);
@@ -224,7 +226,6 @@ Built build(const Spec& spec, int64_t index, const Picker& pick) {
             ini.add(k.name.substr(0, dot), k.name.substr(dot + 1), drawn[k.name], k.line);
         }
     }
-    std::map<std::string, std::string> gen;   // generator columns
     if (const SampledKey* e = find_sampled(spec, "aircraft.bus_weight_error")) {
         const std::string err_text = pick(*e);
         double mass = 0.0;
@@ -281,7 +282,7 @@ Built build(const Spec& spec, int64_t index, const Picker& pick) {
 }  // namespace
 
 bool is_generator_key(const std::string& name) {
-    return is_fault_level_key(name) ||
+    return is_fault_level_key(name) || is_landing_generator_key(name) ||
            std::any_of(std::begin(kGeneratorKeys), std::end(kGeneratorKeys), [&](const char* k) { return name == k; });
 }
 
@@ -290,7 +291,7 @@ std::string generator_key_list() {
     for (const char* k : kGeneratorKeys) {
         s += std::string(s.empty() ? "" : ", ") + k;
     }
-    return s + ", fault.level.<class>";
+    return s + ", fault.level.<class>, " + landing_generator_key_list();
 }
 
 std::vector<std::string> sample_columns(const Spec& spec) {

@@ -9,6 +9,7 @@
 //   fault.wheel                 its wheel (0..3 or all; default 0)
 //   fault.after_onset_s         its time after brake onset [s]
 //   fault.level.<class>         its level when that class is drawn
+//   crew.braking, crew.pedal_*, aircraft.reverse: landing campaigns (campaign_landing_draw.hpp)
 #ifndef TOOLS_CAMPAIGN_CAMPAIGN_SAMPLER_HPP
 #define TOOLS_CAMPAIGN_CAMPAIGN_SAMPLER_HPP
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "campaign_format.hpp"
+#include "campaign_landing_draw.hpp"
 #include "campaign_sampler.hpp"
 #include "config/bcu_params.hpp"
 #include "param_overrides.hpp"
@@ -272,7 +273,7 @@ bool parse_spec(const std::string& path, const std::string& text, Spec& out, std
         }
     }
     // Every bound of every distribution must make a valid scenario (the schema's ranges, generator rules).
-    if (!check_spec_bounds(s, error)) {
+    if (!(error = landing_spec_error(s)).empty() || !check_spec_bounds(s, error)) {
         return false;
     }
     out = s;

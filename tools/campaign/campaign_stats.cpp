@@ -5,6 +5,7 @@
 #include <map>
 
 #include "campaign_format.hpp"
+#include "campaign_landing_stats.hpp"
 
 namespace campaign {
 
@@ -183,6 +184,7 @@ std::string campaign_json(const Spec& spec, const Table& t, const std::string& s
     }
     s += "  \"worst_runs\": [" + w + "],\n";
     s += group_body(t, all, "") + ",\n";
+    s += has_landing_rows(t) ? landing_json(t) + ",\n" : "";
     s += "  \"by_runway_class\": " + split_json(t, c.cls, "  ") + ",\n";
     s += "  \"by_gain_band\": " + split_json(t, c.band, "  ") + "\n";
     return s + "}\n";

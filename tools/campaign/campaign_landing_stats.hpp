@@ -1,0 +1,46 @@
+// The landing figures of a campaign: runs.csv columns appended after the summary columns (empty for a ground
+// start), and campaign.json's "landing" block, over all landings and by braking mode (written only when the
+// table holds landings, so that an RTO campaign's campaign.json is unchanged). Definitions:
+// - braking_mode: lo | med | max (autobrake), pedals (a constant pedal demand), profile (a pedal profile),
+//   rto (the maximum-braking trigger of a ground start), off;
+// - protection_ratio: the peak-hold stop whose wheels roll free until the run's first brake torque, over the
+//   peak-hold stop from brake onset (min_distance_m); protection_share: (protection_ratio - 1) / (distance_ratio - 1),
+//   the share of the distance lost that the touchdown protection costs (1 when the ratio is at or below it);
+// - first_torque_s, spinup_s, ground_mode_s: after main-gear contact (runner/landing_metrics.hpp);
+//   torque_before_spinup: the first brake torque came before every braked wheel had spun up;
+// - wow_ok: the unit reached its ground mode within kWowLatency_s of main-gear contact and never went back to
+//   air or touchdown (brakes released) while rolling above v_end;
+// - decel_*: the autobrake's regulated phase (LO, MED); decel_mean_err_pct = 100 (mean - target) / target;
+// - speed_err_pct: |v_hat - v| / v from the first brake torque to v_end; speed_err_spinup_pct from spin-up.
+#ifndef TOOLS_CAMPAIGN_CAMPAIGN_LANDING_STATS_HPP
+#define TOOLS_CAMPAIGN_CAMPAIGN_LANDING_STATS_HPP
+
+#include <string>
+#include <vector>
+
+#include "campaign_table.hpp"
+
+namespace sim {
+struct Scenario;
+struct RunResult;
+}  // namespace sim
+
+namespace campaign {
+
+// A landing's unit must be in its ground mode this long after main-gear contact at the latest: the touchdown
+// protection's 3 s with weight on wheels plus margin.
+constexpr double kWowLatency_s = 4.0;
+
+const std::vector<std::string>& landing_columns();
+std::string braking_mode_name(const sim::Scenario& sc);
+// ",f1,f2,...": the landing columns of a finished run (protection_distance_m: run_peak_hold_from at the first
+// torque; <= 0 when the run had no torque).
+std::string landing_fields(const sim::Scenario& sc, const sim::RunResult& r, double protection_distance_m);
+std::string landing_empty_fields();
+bool has_landing_rows(const Table& t);
+// "  \"landing\": {...}" (no trailing comma or newline).
+std::string landing_json(const Table& t);
+
+}  // namespace campaign
+
+#endif  // TOOLS_CAMPAIGN_CAMPAIGN_LANDING_STATS_HPP
