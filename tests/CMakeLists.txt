@@ -6,6 +6,7 @@ add_executable(firmware_tests
   firmware/test_grip_observer.cpp
   firmware/test_slip_control.cpp
   firmware/test_speed_estimator.cpp
+  firmware/test_landing_speed_reference.cpp
   firmware/test_bcu_core.cpp
   firmware/test_slip_setpoint.cpp
   firmware/test_coverage_params.cpp

@@ -55,6 +55,11 @@ struct BcuParams {
     Real scale_drift_sigma;
     Real anchor_radius_share_per_N;
     Real anchor_gate_sigmas;
+    Real landing_kd_prior_Ns2pm2;
+    Real landing_bias_sigma_mps2;
+    Real landing_bias_drift_mps2;
+    Real landing_bias_max_mps2;
+    Real landing_bias_window_s;
     Real speed_est_min_mps;
     Real gross_weight_default_kg;
     Real gross_weight_min_kg;
@@ -132,6 +137,8 @@ struct BcuParams {
     Real touchdown_ground_s;
     Real spinup_detect_mps;
     Real liftoff_delay_s;
+    Real touchdown_spinup_alone_s;
+    Real liftoff_min_mps;
     Real pedal_tolerance_01;
     Real demand_min_Nm;
     Real alternate_pressure_max_Pa;

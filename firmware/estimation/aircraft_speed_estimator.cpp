@@ -38,6 +38,11 @@ void AircraftSpeedEstimator::reset() {
     gate_armed_ = false;
     refused_ = false;
     last_error_mps_ = 0.0f;
+    spinup_level_ = false;
+    landing_ticks_ = 0U;
+    landing_stop_ = false;
+    bias_mps2_ = 0.0f;
+    bias_var_ = 0.0f;
 }
 
 void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_mps) {
@@ -73,10 +78,17 @@ Real AircraftSpeedEstimator::window_decel_mps2() const {
     return -slope_mps_per_tick / tick_s_;
 }
 
-void AircraftSpeedEstimator::start_braking() {
+void AircraftSpeedEstimator::start_braking(const Real landing_window_s, const Real drag_prior_1_m) {
+    const bool after_touchdown = landing_window_s > 0.0f;
     // Eq. 46: k_d / m = (free-rolling deceleration) / v0^2; negative or implausible values are bounded.
     const Real v0 = max_of(v_hat_mps_, speed_min_mps_);
-    kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), 0.0f, kKdOverMMax_1_m);
+    const Real floor_1_m = after_touchdown ? clamp(drag_prior_1_m, 0.0f, kKdOverMMax_1_m) : 0.0f;
+    kd_over_m_1_m_ = clamp(window_decel_mps2() / (v0 * v0), floor_1_m, kKdOverMMax_1_m);
+    spinup_level_ = after_touchdown;
+    landing_stop_ = after_touchdown && (a_.bias_sigma_mps2 > 0.0f);
+    bias_mps2_ = 0.0f;
+    bias_var_ = a_.bias_sigma_mps2 * a_.bias_sigma_mps2;
+    landing_ticks_ = static_cast<uint32_t>(clamp(landing_window_s, 0.0f, 60.0f) / tick_s_);
     discard_window();
     anchor_requested_ = false;   // a change before braking: the stop's first probe anchors anyway
     gate_armed_ = false;         // nor is the level known yet (a touchdown's spin-up)
@@ -93,7 +105,13 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     const Real grip_drop_mps = (grip_scale_ * psi * tick_s_) / (radius_m_ * m);
     const Real drag_drop_mps = kd_over_m_1_m_ * v * v * tick_s_;
     const Real max_drop_mps = kDecelMax_mps2 * tick_s_;
-    Real v_next = v - clamp(grip_drop_mps + drag_drop_mps, -max_drop_mps, max_drop_mps);
+    const Real bias_drop_mps = bias_mps2_ * tick_s_;   // 0 but on a landing
+    Real v_next = v - clamp(grip_drop_mps + drag_drop_mps + bias_drop_mps, -max_drop_mps, max_drop_mps);
+    if (landing_stop_) {
+        window_time_s_ = min_of(window_time_s_ + tick_s_, 60.0f);
+        bias_var_ = min_of(bias_var_ + ((a_.bias_drift_mps2 * a_.bias_drift_mps2) * tick_s_),
+                           a_.bias_sigma_mps2 * a_.bias_sigma_mps2);
+    }
     anchor_drop_mps_ = clamp(anchor_drop_mps_ + grip_drop_mps, -kSpeedMax_mps, kSpeedMax_mps);
 
     // Anchors: a speed the aircraft certainly has (a free-rolling wheel) or at least has (the fastest wheel).
@@ -136,6 +154,16 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         // no free-rolling wheel
     }
     track_anchor_episode(free_anchor, anchor_error_mps, v_next - predicted_mps);
+    // After a touchdown, while the wheels still spin up or roll free in a bounce (an unbraked wheel in the air
+    // passes for a free-rolling anchor), v_hat rides the fastest wheel and the window starts after it, until the
+    // braked wheels' slip takes the fastest one clearly below the prediction. Within the landing window a later
+    // lift by a braked wheel faster than any deceleration error can build up in one tick is the same: a wheel
+    // that spun up again on touching down after the bounce, not a model error to learn from.
+    spinup_level_ = spinup_level_ && (fastest > (predicted_mps - a_.anchor_noise_mps));
+    if (spinup_level_ || ((landing_ticks_ > 0U) && !free_anchor && ((fastest - predicted_mps) > max_drop_mps))) {
+        discard_window();
+    }
+    landing_ticks_ = (landing_ticks_ > 0U) ? (landing_ticks_ - 1U) : 0U;
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
     scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
 }
@@ -167,6 +195,10 @@ void AircraftSpeedEstimator::track_anchor_episode(const bool free_anchor, const 
             return;
         }
         episode_ = false;
+        if (landing_stop_) {
+            learn_bias(episode_corr_mps_, episode_time_s_);
+            return;
+        }
         // The first anchor of a stop teaches the scale too: with the first probe probe_first_s after onset the
         // load transfer of brake application (a step in the loaded rolling radius, so in r omega) is complete and
         // small beside anchor_noise_mps; taken as a level only, it left the scale at its prior spread and the
@@ -174,15 +206,20 @@ void AircraftSpeedEstimator::track_anchor_episode(const bool free_anchor, const 
         learn_scale(episode_drop_mps_, episode_corr_mps_);
     }
     const Real window_corr_mps = clamp(window_corr_mps_ + corr_mps, -kSpeedMax_mps, kSpeedMax_mps);
-    if (free_anchor && (anchor_drop_mps_ > a_.anchor_min_drop_mps)) {
+    const bool judged = (anchor_drop_mps_ > a_.anchor_min_drop_mps) ||
+                        (landing_stop_ && (window_time_s_ >= a_.bias_window_s));
+    if (free_anchor && judged) {
         episode_ = true;
         episode_drop_mps_ = anchor_drop_mps_;
         episode_corr_mps_ = window_corr_mps;
+        episode_time_s_ = window_time_s_;
         anchor_drop_mps_ = 0.0f;
         window_corr_mps_ = 0.0f;
+        window_time_s_ = 0.0f;
     } else if (free_anchor && (abs_of(anchor_error_mps) < a_.anchor_settled_mps)) {
         anchor_drop_mps_ = 0.0f;   // consistent anchor: restart the comparison window from here
         window_corr_mps_ = 0.0f;
+        window_time_s_ = 0.0f;
     } else {
         window_corr_mps_ = window_corr_mps;
     }
@@ -199,9 +236,21 @@ void AircraftSpeedEstimator::learn_scale(const Real drop_mps, const Real correct
     scale_var_ = max_of((scale_var_ * meas_var) / (scale_var_ + meas_var), (a_.scale_sigma_min * a_.scale_sigma_min));
 }
 
+void AircraftSpeedEstimator::learn_bias(const Real correction_mps, const Real window_s) {
+    // The deceleration the model lacked over the window (a correction down: v_hat was high, b too small), weighed
+    // against the anchor's noise spread over the window.
+    const Real t = max_of(window_s, a_.bias_window_s);
+    const Real rate_mps2 = -correction_mps / t;
+    const Real noise = a_.anchor_noise_mps / t;
+    const Real gain = bias_var_ / (bias_var_ + (noise * noise));
+    bias_mps2_ = clamp(bias_mps2_ + (gain * rate_mps2), -a_.bias_max_mps2, a_.bias_max_mps2);
+    bias_var_ = (bias_var_ * (noise * noise)) / (bias_var_ + (noise * noise));
+}
+
 void AircraftSpeedEstimator::discard_window() {
     anchor_drop_mps_ = 0.0f;
     window_corr_mps_ = 0.0f;
+    window_time_s_ = 0.0f;
     episode_ = false;
 }
 
@@ -217,8 +266,11 @@ bool AircraftSpeedEstimator::anchor_wanted(const Real error_budget_mps) const {
     const Real d = anchor_drop_mps_;
     // Or the fastest-wheel bound has lifted v_hat by more than the budget since the last free-rolling anchor:
     // evidence of at least that much model error, while the truth lies higher by the slip of a braked wheel.
+    // On a landing, the residual's spread over the time since the last anchor too.
+    const Real t = window_time_s_;
+    const Real var_mps2 = (scale_var_ * d * d) + (landing_stop_ ? (bias_var_ * t * t) : 0.0f);
     return anchor_requested_ || (window_corr_mps_ > error_budget_mps) ||
-           ((scale_var_ * d * d) > (error_budget_mps * error_budget_mps));
+           (var_mps2 > (error_budget_mps * error_budget_mps));
 }
 
 Real slip_estimate(const Real wheel_speed_mps, const Real v_hat_mps, const Real speed_min_mps) {

@@ -29,13 +29,18 @@ struct SpeedAnchorConfig {
     Real scale_drift_sigma;     // growth of the spread per square-root second
     Real radius_share_per_N;    // a free-rolling main wheel's r omega reads low by this share per newton of m a
     Real gate_sigmas;           // a low anchor further below v_hat than this many of its likely errors is refused
+    Real bias_sigma_mps2;       // landing: prior spread of the residual deceleration (0: no residual term)
+    Real bias_drift_mps2;       // landing: its growth per square-root second
+    Real bias_max_mps2;         // landing: its bound
+    Real bias_window_s;         // landing: shortest window judged on the residual
 };
 
 constexpr SpeedAnchorConfig speed_anchor_config(const BcuParams& p) {
     return SpeedAnchorConfig{p.free_wheel_slip,     p.free_wheel_gain,   p.anchor_min_drop_mps, p.anchor_settled_mps,
                              p.scale_ratio_min,     p.scale_ratio_max,   p.grip_scale_est_min,  p.grip_scale_est_max,
                              p.scale_prior_sigma,   p.scale_sigma_min,   p.anchor_noise_mps,    p.scale_drift_sigma,
-                             p.anchor_radius_share_per_N, p.anchor_gate_sigmas};
+                             p.anchor_radius_share_per_N, p.anchor_gate_sigmas, p.landing_bias_sigma_mps2,
+                             p.landing_bias_drift_mps2, p.landing_bias_max_mps2, p.landing_bias_window_s};
 }
 
 class AircraftSpeedEstimator {
@@ -50,7 +55,11 @@ public:
     // Before braking the slip is null: v_hat follows the fastest wheel and the eq. 46 window fills.
     void update_free_rolling(Real fastest_wheel_speed_mps);
     // First braking tick: v0 = max r omega_m (eq. 44 initial value) and k_d / m frozen (eq. 46).
-    void start_braking();
+    // landing_window_s > 0: the stop begins on a landing, where the eq. 46 window may hold the spin-up or a bounce
+    // (the wheels at a constant speed in the air): k_d / m is then at least drag_prior_1_m, and for this long the
+    // fastest-wheel bound's lifts that are the end of the spin-up are a level, not a model error (nothing is
+    // learnt from them: the stop's first anchor is the spin-up's end).
+    void start_braking(Real landing_window_s = 0.0f, Real drag_prior_1_m = 0.0f);
     // Braking tick: eq. 43 integrated over one tick (eq. 44). sum_psi_Nm: the braked wheels' grip moments over
     // the tick (estimation/grip_momentum.hpp). The deceleration is bounded by what friction can give (mu <= 1.2
     // plus drag), so no corrupt grip value can collapse the estimate.
@@ -62,12 +71,14 @@ public:
     //  - a wheel that transmits almost no grip moment has almost no slip (the friction curve passes through 0):
     //    its r omega is the aircraft speed (free_wheel_speed_mps, < 0 when no wheel is free).
     // Each anchor also adapts a scale c on the grip term, v_dot = -(k_d/m) v^2 - c sum(Psi)/(r m), from the speed
-    // drop predicted since the previous anchor, so the model error is learnt rather than corrected again and again.
+    // drop predicted since the previous anchor, so the model error is learnt rather than corrected again and again
+    // (on a landing a residual deceleration instead: landing_stop_ below).
     void update_braking(Real sum_psi_Nm, Real mass_kg, Real fastest_wheel_speed_mps, Real free_wheel_speed_mps);
 
 
     Real speed_mps() const { return v_hat_mps_; }
     Real drag_over_mass_1_m() const { return kd_over_m_1_m_; }
+    Real residual_decel_mps2() const { return bias_mps2_; }   // landing: b (0 in an RTO)
     // The speed error that the grip-scale uncertainty may have built up since the last anchor exceeds
     // error_budget_mps: a reference probe is worth its cost now.
     bool anchor_wanted(Real error_budget_mps) const;
@@ -100,6 +111,19 @@ private:
     bool refused_{false};          // the free-rolling contact now (or just ended) was refused by the gate
     Real last_error_mps_{0.0f};    // the error the last taken anchor corrected on its first tick
     bool episode_{false};          // an anchor episode is running (anchored on consecutive ticks)
+    bool spinup_level_{false};     // after a touchdown, until the braked wheels' slip shows below the prediction
+    uint32_t landing_ticks_{0U};   // ticks left of the landing window (0: none, or not a landing)
+    // Landing: v_dot = -(k_d/m) v^2 - c sum(Psi)/(r m) - b. The residual deceleration b is what eq. 43 does not
+    // hold after a touchdown (reverse thrust above all, the spoilers' drag, lift-dependent rolling resistance); it
+    // is additive, not a share of the grip, and changes within the stop (reverse deploy and stow), so it is learnt
+    // as a scalar Kalman state from the anchors (the deceleration the model lacked over the window since the last
+    // anchor), its spread growing between them; the grip scale keeps its prior on a landing.
+    bool landing_stop_{false};
+    Real bias_mps2_{0.0f};
+    Real bias_var_{0.0f};
+    Real window_time_s_{0.0f};     // time since the last anchor (landing)
+    Real episode_time_s_{0.0f};    // that time when the episode began (read while episode_)
+    void learn_bias(Real correction_mps, Real window_s);
     Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began (read while episode_)
     Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far (read while episode_)
     void learn_scale(Real drop_mps, Real correction_mps);

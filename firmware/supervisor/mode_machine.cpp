@@ -11,8 +11,9 @@ constexpr uint32_t kGuardUnitFault = 1U << 0U;
 constexpr uint32_t kGuardTestPassGround = 1U << 1U;
 constexpr uint32_t kGuardTestPassAir = 1U << 2U;
 constexpr uint32_t kGuardTouchdownSeen = 1U << 3U;   // weight on wheels or a wheel spinning
-constexpr uint32_t kGuardTouchdownDone = 1U << 4U;   // spin-up delay or ground delay expired
-constexpr uint32_t kGuardBounce = 1U << 6U;          // weight off for the lift-off delay and no wheel spinning
+constexpr uint32_t kGuardTouchdownDone = 1U << 4U;   // spin-up delay or ground delay (weight or wheels) expired
+constexpr uint32_t kGuardBounce = 1U << 6U;          // weight off for the lift-off delay at a flying speed, and
+                                                     // no wheel spinning
 constexpr uint32_t kGuardBelowCutout = 1U << 7U;
 constexpr uint32_t kGuardAboveCutout = 1U << 8U;     // above cut-out + hysteresis
 
@@ -57,6 +58,9 @@ void ModeMachine::reset() {
     wow_s_ = 0.0f;
     no_wow_s_ = 0.0f;
     spun_up_s_ = 0.0f;
+    landed_ = false;
+    wow_seen_ = false;
+    spinning_s_ = 0.0f;
 }
 
 uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
@@ -66,14 +70,17 @@ uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
     no_wow_s_ = count_up(!in.weight_on_wheels, no_wow_s_, c_.tick_s);
     spun_up_s_ = count_up(fastest >= c_.spinup_full_mps, spun_up_s_, c_.tick_s);
     const bool spinning = fastest >= c_.spinup_detect_mps;
-    const bool lift_off = no_wow_s_ >= c_.liftoff_delay_s;
+    spinning_s_ = count_up(spinning, spinning_s_, c_.tick_s);
+    wow_seen_ = (mode_ != BrakeMode::kAir) && (wow_seen_ || in.weight_on_wheels);
+    const bool lift_off = (no_wow_s_ >= c_.liftoff_delay_s) && (v_ref >= c_.liftoff_min_mps);
+    const bool spun_up = (spun_up_s_ >= c_.spinup_delay_s) && (wow_seen_ || (spun_up_s_ >= c_.spinup_alone_s));
 
     uint32_t g = 0U;
     g |= in.unit_fault ? kGuardUnitFault : 0U;
     g |= (in.test_done && in.weight_on_wheels) ? kGuardTestPassGround : 0U;
     g |= (in.test_done && !in.weight_on_wheels) ? kGuardTestPassAir : 0U;
     g |= (in.weight_on_wheels || spinning) ? kGuardTouchdownSeen : 0U;
-    g |= ((spun_up_s_ >= c_.spinup_delay_s) || (wow_s_ >= c_.ground_delay_s)) ? kGuardTouchdownDone : 0U;
+    g |= (spun_up || (wow_s_ >= c_.ground_delay_s) || (spinning_s_ >= c_.ground_delay_s)) ? kGuardTouchdownDone : 0U;
     g |= (lift_off && !spinning) ? kGuardBounce : 0U;
     g |= (v_ref < c_.cutout_mps) ? kGuardBelowCutout : 0U;
     g |= (v_ref > (c_.cutout_mps + c_.cutout_hyst_mps)) ? kGuardAboveCutout : 0U;
@@ -82,7 +89,9 @@ uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
 
 BrakeMode ModeMachine::update(const ModeInputs& in) {
     const uint32_t guards = evaluate_guards(in);
+    const BrakeMode before = mode_;
     entered_ = take_transition(kTable, guards, mode_);
+    landed_ = (mode_ != BrakeMode::kAir) && (landed_ || ((before == BrakeMode::kTouchdown) && (mode_ == BrakeMode::kGround)));
     if (entered_) {
         time_in_mode_s_ = 0.0f;
     } else {

@@ -2,7 +2,12 @@
 // first transition row whose source is the current mode and whose guard is set is taken (at most one per tick).
 // Touchdown protection (737NG, data sheet section 4): brakes released in the air and after touchdown until
 // the wheels have been spun up above touchdown_spinup_mps for touchdown_delay_s, or weight has been on wheels for
-// touchdown_ground_s (parameter table).
+// touchdown_ground_s (parameter table). The strut discretes and the wheels vote (either alone may be wrong: the
+// struts of a light aircraft stay extended, the wheels spin up in a bounce or lock on ice):
+// - the spin-up ends the protection after touchdown_delay_s only if weight was on wheels since the touchdown, else
+//   after touchdown_spinup_alone_s; a wheel spinning for touchdown_ground_s counts as the weight does;
+// - the ground modes leave for kAir only with weight off, no wheel spinning and the reference speed at or above
+//   liftoff_min_mps (no aircraft of the class flies slower).
 #ifndef BCU_SUPERVISOR_MODE_MACHINE_HPP
 #define BCU_SUPERVISOR_MODE_MACHINE_HPP
 
@@ -31,6 +36,9 @@ struct ModeConfig {
     Real liftoff_delay_s;    // weight off wheels this long = airborne
     Real cutout_mps;         // antiskid low-speed cut-out
     Real cutout_hyst_mps;    // re-enable above cut-out + this
+    Real spinup_alone_s;     // the spin-up without weight on wheels seen since touchdown ends the protection this
+                             // late (0: after spinup_delay_s, weight or not)
+    Real liftoff_min_mps;    // no lift-off below this reference speed (0: none)
 };
 
 class ModeMachine {
@@ -42,6 +50,8 @@ public:
     BrakeMode mode() const { return mode_; }
     bool entered_this_tick() const { return entered_; }
     Real time_in_mode_s() const { return time_in_mode_s_; }
+    // The ground modes were entered through kTouchdown (a landing, not a power-up on the ground), until kAir.
+    bool landed() const { return landed_; }
 
 private:
     uint32_t evaluate_guards(const ModeInputs& in);
@@ -49,13 +59,17 @@ private:
     ModeConfig c_{kDefaultParams.tick_s,             kDefaultParams.spinup_detect_mps,
                   kDefaultParams.touchdown_spinup_mps, kDefaultParams.touchdown_delay_s,
                   kDefaultParams.touchdown_ground_s,   kDefaultParams.liftoff_delay_s,
-                  kDefaultParams.antiskid_cutout_mps,  kDefaultParams.cutout_hyst_mps};
+                  kDefaultParams.antiskid_cutout_mps,  kDefaultParams.cutout_hyst_mps,
+                  kDefaultParams.touchdown_spinup_alone_s, kDefaultParams.liftoff_min_mps};
     BrakeMode mode_{BrakeMode::kPowerUpTest};
     bool entered_{false};
     Real time_in_mode_s_{0.0f};
     Real wow_s_{0.0f};        // continuous weight on wheels
     Real no_wow_s_{0.0f};     // continuous weight off wheels
     Real spun_up_s_{0.0f};    // continuous fastest wheel above spinup_full_mps
+    bool landed_{false};
+    bool wow_seen_{false};    // weight on wheels since the touchdown was seen (kTouchdown and the ground modes)
+    Real spinning_s_{0.0f};   // continuous fastest wheel above spinup_detect_mps
 };
 
 }  // namespace bcu

@@ -61,6 +61,7 @@ public:
     void report(BcuOutput& out) const;
 
     BrakeMode mode() const { return modes_.mode(); }
+    bool landed() const { return modes_.landed(); }
     Real v_ref_mps() const { return guard_.speed_mps(); }
     Real fastest_valid_mps() const { return fastest_valid_mps_; }
     // Validated gross weight of this tick (the default when the bus weight is invalid).
