@@ -33,6 +33,7 @@ add_executable(sim_tests
   sim/test_family.cpp
   sim/test_landing.cpp
   sim/test_landing_keys.cpp
+  sim/test_landing_envelope.cpp
   sim/test_g7_format.cpp
   sim/test_trace_writer.cpp
   sim/test_loss_of_braking.cpp

@@ -139,6 +139,7 @@ struct BcuParams {
     Real liftoff_delay_s;
     Real touchdown_spinup_alone_s;
     Real liftoff_min_mps;
+    Real spinup_settle_s;
     Real pedal_tolerance_01;
     Real demand_min_Nm;
     Real alternate_pressure_max_Pa;

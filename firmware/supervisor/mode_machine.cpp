@@ -39,6 +39,9 @@ constexpr Transition<BrakeMode> kTable[] = {
     {BrakeMode::kLowSpeed, kGuardAboveCutout, BrakeMode::kGround},
 };
 
+// A wheel gaining less than this over spinup_settle_s has spun up (tooth quantisation is ~0.01 m/s at 70 m/s).
+constexpr Real kSpinUpStep_mps = 0.5f;
+
 Real count_up(const bool condition, const Real timer_s, const Real dt_s) {
     return condition ? min_of(timer_s + dt_s, 1.0e4f) : 0.0f;
 }
@@ -61,6 +64,8 @@ void ModeMachine::reset() {
     landed_ = false;
     wow_seen_ = false;
     spinning_s_ = 0.0f;
+    spin_peak_mps_ = 0.0f;
+    settled_s_ = 0.0f;
 }
 
 uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
@@ -71,7 +76,11 @@ uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
     spun_up_s_ = count_up(fastest >= c_.spinup_full_mps, spun_up_s_, c_.tick_s);
     const bool spinning = fastest >= c_.spinup_detect_mps;
     spinning_s_ = count_up(spinning, spinning_s_, c_.tick_s);
-    wow_seen_ = (mode_ != BrakeMode::kAir) && (wow_seen_ || in.weight_on_wheels);
+    const bool gained = fastest > (spin_peak_mps_ + kSpinUpStep_mps);
+    spin_peak_mps_ = gained ? fastest : spin_peak_mps_;
+    settled_s_ = count_up(!gained, settled_s_, c_.tick_s);
+    const bool settled = settled_s_ >= c_.spinup_settle_s;
+    wow_seen_ = wow_seen_ || in.weight_on_wheels;   // cleared in kAir (update)
     const bool lift_off = (no_wow_s_ >= c_.liftoff_delay_s) && (v_ref >= c_.liftoff_min_mps);
     const bool spun_up = (spun_up_s_ >= c_.spinup_delay_s) && (wow_seen_ || (spun_up_s_ >= c_.spinup_alone_s));
 
@@ -80,7 +89,8 @@ uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
     g |= (in.test_done && in.weight_on_wheels) ? kGuardTestPassGround : 0U;
     g |= (in.test_done && !in.weight_on_wheels) ? kGuardTestPassAir : 0U;
     g |= (in.weight_on_wheels || spinning) ? kGuardTouchdownSeen : 0U;
-    g |= (spun_up || (wow_s_ >= c_.ground_delay_s) || (spinning_s_ >= c_.ground_delay_s)) ? kGuardTouchdownDone : 0U;
+    const bool wheels_down = spun_up || (spinning_s_ >= c_.ground_delay_s);
+    g |= ((wheels_down && settled) || (wow_s_ >= c_.ground_delay_s)) ? kGuardTouchdownDone : 0U;
     g |= (lift_off && !spinning) ? kGuardBounce : 0U;
     g |= (v_ref < c_.cutout_mps) ? kGuardBelowCutout : 0U;
     g |= (v_ref > (c_.cutout_mps + c_.cutout_hyst_mps)) ? kGuardAboveCutout : 0U;
@@ -92,6 +102,11 @@ BrakeMode ModeMachine::update(const ModeInputs& in) {
     const BrakeMode before = mode_;
     entered_ = take_transition(kTable, guards, mode_);
     landed_ = (mode_ != BrakeMode::kAir) && (landed_ || ((before == BrakeMode::kTouchdown) && (mode_ == BrakeMode::kGround)));
+    if (mode_ == BrakeMode::kAir) {
+        // Airborne: the next touchdown's votes start afresh (a wheel spinning down in the air gains nothing).
+        wow_seen_ = false;
+        spin_peak_mps_ = finite_or(in.fastest_wheel_mps, 0.0f);
+    }
     if (entered_) {
         time_in_mode_s_ = 0.0f;
     } else {

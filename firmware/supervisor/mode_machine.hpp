@@ -7,7 +7,8 @@
 // - the spin-up ends the protection after touchdown_delay_s only if weight was on wheels since the touchdown, else
 //   after touchdown_spinup_alone_s; a wheel spinning for touchdown_ground_s counts as the weight does;
 // - the ground modes leave for kAir only with weight off, no wheel spinning and the reference speed at or above
-//   liftoff_min_mps (no aircraft of the class flies slower).
+//   liftoff_min_mps (no aircraft of the class flies slower);
+// - and neither ends the protection while the fastest wheel still gains speed (spinup_settle_s).
 #ifndef BCU_SUPERVISOR_MODE_MACHINE_HPP
 #define BCU_SUPERVISOR_MODE_MACHINE_HPP
 
@@ -39,6 +40,7 @@ struct ModeConfig {
     Real spinup_alone_s;     // the spin-up without weight on wheels seen since touchdown ends the protection this
                              // late (0: after spinup_delay_s, weight or not)
     Real liftoff_min_mps;    // no lift-off below this reference speed (0: none)
+    Real spinup_settle_s;    // ... and not before the fastest wheel stopped gaining speed this long (0: not waited)
 };
 
 class ModeMachine {
@@ -60,7 +62,8 @@ private:
                   kDefaultParams.touchdown_spinup_mps, kDefaultParams.touchdown_delay_s,
                   kDefaultParams.touchdown_ground_s,   kDefaultParams.liftoff_delay_s,
                   kDefaultParams.antiskid_cutout_mps,  kDefaultParams.cutout_hyst_mps,
-                  kDefaultParams.touchdown_spinup_alone_s, kDefaultParams.liftoff_min_mps};
+                  kDefaultParams.touchdown_spinup_alone_s, kDefaultParams.liftoff_min_mps,
+                  kDefaultParams.spinup_settle_s};
     BrakeMode mode_{BrakeMode::kPowerUpTest};
     bool entered_{false};
     Real time_in_mode_s_{0.0f};
@@ -70,6 +73,8 @@ private:
     bool landed_{false};
     bool wow_seen_{false};    // weight on wheels since the touchdown was seen (kTouchdown and the ground modes)
     Real spinning_s_{0.0f};   // continuous fastest wheel above spinup_detect_mps
+    Real spin_peak_mps_{0.0f};  // the fastest wheel's highest speed, raised in steps of kSpinUpStep_mps ...
+    Real settled_s_{0.0f};      // ... and the time since the last step (the spin-up is over once it is long)
 };
 
 }  // namespace bcu

@@ -27,7 +27,7 @@ void Supervisor::configure(const BcuParams& p, const bool params_ok, const Real 
     wheels_ = 0U;
     modes_.configure(ModeConfig{p.tick_s, p.spinup_detect_mps, p.touchdown_spinup_mps, p.touchdown_delay_s,
                                 p.touchdown_ground_s, p.liftoff_delay_s, p.antiskid_cutout_mps, p.cutout_hyst_mps,
-                                p.touchdown_spinup_alone_s, p.liftoff_min_mps});
+                                p.touchdown_spinup_alone_s, p.liftoff_min_mps, p.spinup_settle_s});
     autobrake_.configure(AutobrakeConfig{p.tick_s, p.autobrake_lo_mps2, p.autobrake_med_mps2, p.autobrake_lo_delay_s,
                                          p.autobrake_med_delay_s, p.autobrake_disarm_pedal_01, p.autobrake_jerk_mps3,
                                          p.autobrake_decel_kp, p.autobrake_decel_ki_1_s, p.autobrake_decel_filter_s});

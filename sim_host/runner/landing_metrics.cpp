@@ -11,6 +11,7 @@ namespace {
 constexpr uint8_t kModeGround = static_cast<uint8_t>(bcu::BrakeMode::kGround);
 constexpr uint8_t kModeAir = static_cast<uint8_t>(bcu::BrakeMode::kAir);
 constexpr uint8_t kModeTouchdown = static_cast<uint8_t>(bcu::BrakeMode::kTouchdown);
+constexpr uint8_t kModeLowSpeed = static_cast<uint8_t>(bcu::BrakeMode::kLowSpeed);
 constexpr uint8_t kAutobrakeActive = static_cast<uint8_t>(bcu::AutobrakeState::kActive);
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 }  // namespace
@@ -51,9 +52,9 @@ double LandingRecorder::add(const LandingSample& s) {
         m_.touchdown_to_spinup_s = s.time_s - m_.main_contact_s;
     }
     if (m_.spun_up_70kt_s < 0.0 && fastest >= spinup_70kt_mps_) m_.spun_up_70kt_s = s.time_s;
-    if (m_.main_contact_s >= 0.0 && m_.ground_mode_s < 0.0 && s.unit_mode == kModeGround) m_.ground_mode_s = s.time_s;
-    const bool released = s.unit_mode == kModeAir || s.unit_mode == kModeTouchdown;
-    if (m_.ground_mode_s >= 0.0 && released) m_.air_after_ground_s += tick_s_;
+    const bool on_ground = s.unit_mode == kModeGround || s.unit_mode == kModeTouchdown || s.unit_mode == kModeLowSpeed;
+    if (m_.main_contact_s >= 0.0 && m_.ground_mode_s < 0.0 && on_ground) m_.ground_mode_s = s.time_s;
+    if (m_.ground_mode_s >= 0.0 && s.unit_mode == kModeAir) m_.air_after_ground_s += tick_s_;
     m_.max_lateral_deviation_m = std::max(m_.max_lateral_deviation_m, std::fabs(s.truth.lateral_m));
     if (m_.runway_exit_s < 0.0 && std::fabs(s.truth.lateral_m) > kRunwayHalfWidth_m) m_.runway_exit_s = s.time_s;
     m_.max_heading_error_deg = std::max(m_.max_heading_error_deg, std::fabs(s.truth.heading_rad) * kRadToDeg);

@@ -43,8 +43,8 @@ struct LandingMetrics {
     double max_heading_error_deg = 0.0;
     bool split_friction = false;
     double runway_exit_s = -1.0;          // first time the CG is more than kRunwayHalfWidth_m off the centreline
-    // Weight on wheels as the BCU decided it: the first tick in the ground mode after main-gear contact, and the
-    // time spent back in the air or touchdown mode (brakes released) after that while the aircraft rolls.
+    // Weight on wheels as the BCU decided it: the first tick out of the air mode (touchdown, ground or low speed)
+    // after main-gear contact, and the time spent back in the air mode after that while the aircraft rolls.
     double ground_mode_s = -1.0;
     double air_after_ground_s = 0.0;
 };

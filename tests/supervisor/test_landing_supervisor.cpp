@@ -3,9 +3,11 @@
 // sequence (spin-up without weight on wheels stays on the ground).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "config/bcu_params.hpp"
+#include "config/param_table.hpp"
 #include "supervisor/autobrake.hpp"
 #include "supervisor/mode_machine.hpp"
 #include "supervisor/yaw_limit.hpp"
@@ -127,6 +129,88 @@ TEST(ModeMachineLanding, LightTouchdownSpunUpWithoutWeightStaysOnTheGround) {
     while (m.update(in) == bcu::BrakeMode::kGround && ticks < 1000) ++ticks;
     EXPECT_EQ(m.mode(), bcu::BrakeMode::kAir);
     EXPECT_LE(ticks, 2);
+}
+
+// The strut discretes and the wheels vote (mode_machine.hpp), with the flight set's values.
+bcu::ModeMachine voting_machine() {
+    bcu::ModeMachine m;
+    const bcu::BcuParams& p = bcu::kDefaultParams;
+    m.configure(bcu::ModeConfig{kDt, p.spinup_detect_mps, p.touchdown_spinup_mps, p.touchdown_delay_s,
+                                p.touchdown_ground_s, p.liftoff_delay_s, p.antiskid_cutout_mps, p.cutout_hyst_mps,
+                                p.touchdown_spinup_alone_s, p.liftoff_min_mps, p.spinup_settle_s});
+    return m;
+}
+
+float seconds_to_ground(bcu::ModeMachine& m, bcu::ModeInputs& in, bool wow_after_first_tick) {
+    int ticks = 0;
+    while (m.update(in) != bcu::BrakeMode::kGround && ticks < 5000) {
+        in.weight_on_wheels = wow_after_first_tick && in.weight_on_wheels;
+        ++ticks;
+    }
+    return static_cast<float>(ticks) * kDt;
+}
+
+TEST(ModeMachineVote, SpinUpWithWeightSeenEndsTheProtectionAfterTheDelayWithoutAfterLonger) {
+    const bcu::BcuParams& p = bcu::kDefaultParams;
+    {   // weight on wheels seen at the impact, then the struts extend again (a light aircraft): 0.7 s
+        bcu::ModeMachine m = voting_machine();
+        bcu::ModeInputs in{true, false, false, 0.0f, 60.0f};
+        m.update(in);
+        in.fastest_wheel_mps = 60.0f;
+        in.weight_on_wheels = true;
+        EXPECT_NEAR(seconds_to_ground(m, in, false), p.touchdown_delay_s, 2.0f * kDt);
+    }
+    {   // spun up to 40 m/s in a bounce, never weight on wheels: the spin-up alone, later
+        bcu::ModeMachine m = voting_machine();
+        bcu::ModeInputs in{true, false, false, 0.0f, 60.0f};
+        m.update(in);
+        in.fastest_wheel_mps = 40.0f;
+        EXPECT_NEAR(seconds_to_ground(m, in, false), p.touchdown_spinup_alone_s, 2.0f * kDt);
+    }
+}
+
+TEST(ModeMachineVote, NoProtectionEndsWhileTheFastestWheelStillSpinsUp) {
+    // Ice: the wheels gain speed for 2.5 s after contact; the struts compressed at once.
+    const bcu::BcuParams& p = bcu::kDefaultParams;
+    bcu::ModeMachine m = voting_machine();
+    bcu::ModeInputs in{true, false, false, 0.0f, 60.0f};
+    m.update(in);
+    in.weight_on_wheels = true;
+    float t = 0.0f;
+    while (m.update(in) != bcu::BrakeMode::kGround && t < 10.0f) {
+        t += kDt;
+        in.fastest_wheel_mps = std::min(60.0f, 24.0f * t);   // 24 m/s^2 of spin-up
+    }
+    EXPECT_GE(t, 2.5f + p.spinup_settle_s - 2.0f * kDt);
+    EXPECT_LE(t, p.touchdown_ground_s + kDt) << "weight on wheels for 3 s ends it anyway (737NG rule)";
+}
+
+TEST(ModeMachineVote, WheelsSpinningWithoutWeightForTheGroundDelayAreOnTheGround) {
+    // Struts never compressed, wheels never at 70 kt (a slow touchdown of a light aircraft): 3 s of spinning.
+    const bcu::BcuParams& p = bcu::kDefaultParams;
+    bcu::ModeMachine m = voting_machine();
+    bcu::ModeInputs in{true, false, false, 0.0f, 30.0f};
+    m.update(in);
+    in.fastest_wheel_mps = 30.0f;
+    EXPECT_NEAR(seconds_to_ground(m, in, false), p.touchdown_ground_s, 2.0f * kDt);
+}
+
+TEST(ModeMachineVote, StoppedWheelsBelowFlyingSpeedAreALockNotALiftOff) {
+    bcu::ModeMachine m = voting_machine();
+    bcu::ModeInputs in{true, false, false, 0.0f, 60.0f};
+    m.update(in);
+    in.fastest_wheel_mps = 60.0f;
+    in.weight_on_wheels = true;
+    seconds_to_ground(m, in, false);   // weight seen, then the struts extend (a light aircraft)
+    in.fastest_wheel_mps = 0.0f;       // every wheel locked on ice, the estimate at 20 m/s
+    in.v_ref_mps = 20.0f;
+    for (int k = 0; k < 1000; ++k) {
+        ASSERT_EQ(m.update(in), bcu::BrakeMode::kGround) << k;
+    }
+    in.v_ref_mps = 70.0f;   // the same at a flying speed: a lift-off
+    int ticks = 0;
+    while (m.update(in) == bcu::BrakeMode::kGround && ticks < 1000) ++ticks;
+    EXPECT_EQ(m.mode(), bcu::BrakeMode::kAir);
 }
 
 }  // namespace

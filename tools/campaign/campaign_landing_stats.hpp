@@ -8,8 +8,8 @@
 //   the share of the distance lost that the touchdown protection costs (1 when the ratio is at or below it);
 // - first_torque_s, spinup_s, ground_mode_s: after main-gear contact (runner/landing_metrics.hpp);
 //   torque_before_spinup: the first brake torque came before every braked wheel had spun up;
-// - wow_ok: the unit reached its ground mode within kWowLatency_s of main-gear contact and never went back to
-//   air or touchdown (brakes released) while rolling above v_end;
+// - wow_ok: the unit left its air mode (touchdown seen) within kWowLatency_s of main-gear contact and never went
+//   back to it while rolling above v_end (when the touchdown protection then ends is first_torque_s's matter);
 // - decel_*: the autobrake's regulated phase (LO, MED); decel_mean_err_pct = 100 (mean - target) / target;
 // - speed_err_pct: |v_hat - v| / v from the first brake torque to v_end; speed_err_spinup_pct from spin-up.
 #ifndef TOOLS_CAMPAIGN_CAMPAIGN_LANDING_STATS_HPP
@@ -27,9 +27,9 @@ struct RunResult;
 
 namespace campaign {
 
-// A landing's unit must be in its ground mode this long after main-gear contact at the latest: the touchdown
-// protection's 3 s with weight on wheels plus margin.
-constexpr double kWowLatency_s = 4.0;
+// A landing's unit must have seen the touchdown this long after main-gear contact at the latest (a wheel spins
+// above spinup_detect_mps within ~0.1 s on dry, ~0.3 s on ice).
+constexpr double kWowLatency_s = 1.0;
 
 const std::vector<std::string>& landing_columns();
 std::string braking_mode_name(const sim::Scenario& sc);
