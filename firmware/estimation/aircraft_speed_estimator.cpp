@@ -108,9 +108,7 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     const Real bias_drop_mps = bias_mps2_ * tick_s_;   // 0 but on a landing
     Real v_next = v - clamp(grip_drop_mps + drag_drop_mps + bias_drop_mps, -max_drop_mps, max_drop_mps);
     if (landing_stop_) {
-        window_time_s_ = min_of(window_time_s_ + tick_s_, 60.0f);
-        bias_var_ = min_of(bias_var_ + ((a_.bias_drift_mps2 * a_.bias_drift_mps2) * tick_s_),
-                           a_.bias_sigma_mps2 * a_.bias_sigma_mps2);
+        grow_bias_spread();
     }
     anchor_drop_mps_ = clamp(anchor_drop_mps_ + grip_drop_mps, -kSpeedMax_mps, kSpeedMax_mps);
 
@@ -154,18 +152,31 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         // no free-rolling wheel
     }
     track_anchor_episode(free_anchor, anchor_error_mps, v_next - predicted_mps);
+    if (landing_ticks_ > 0U) {
+        level_spin_up(predicted_mps, fastest, free_anchor, max_drop_mps);
+    }
+    v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
+    scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
+}
+
+void AircraftSpeedEstimator::grow_bias_spread() {
+    window_time_s_ = min_of(window_time_s_ + tick_s_, 60.0f);
+    bias_var_ = min_of(bias_var_ + ((a_.bias_drift_mps2 * a_.bias_drift_mps2) * tick_s_),
+                       a_.bias_sigma_mps2 * a_.bias_sigma_mps2);
+}
+
+void AircraftSpeedEstimator::level_spin_up(const Real predicted_mps, const Real fastest_mps, const bool free_anchor,
+                                           const Real max_drop_mps) {
     // After a touchdown, while the wheels still spin up or roll free in a bounce (an unbraked wheel in the air
     // passes for a free-rolling anchor), v_hat rides the fastest wheel and the window starts after it, until the
     // braked wheels' slip takes the fastest one clearly below the prediction. Within the landing window a later
     // lift by a braked wheel faster than any deceleration error can build up in one tick is the same: a wheel
     // that spun up again on touching down after the bounce, not a model error to learn from.
-    spinup_level_ = spinup_level_ && (fastest > (predicted_mps - a_.anchor_noise_mps));
-    if (spinup_level_ || ((landing_ticks_ > 0U) && !free_anchor && ((fastest - predicted_mps) > max_drop_mps))) {
+    spinup_level_ = spinup_level_ && (fastest_mps > (predicted_mps - a_.anchor_noise_mps));
+    if (spinup_level_ || (!free_anchor && ((fastest_mps - predicted_mps) > max_drop_mps))) {
         discard_window();
     }
-    landing_ticks_ = (landing_ticks_ > 0U) ? (landing_ticks_ - 1U) : 0U;
-    v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
-    scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
+    landing_ticks_ = landing_ticks_ - 1U;
 }
 
 bool AircraftSpeedEstimator::beyond_likely_error(const Real error_mps) const {

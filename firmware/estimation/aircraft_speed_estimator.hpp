@@ -124,6 +124,8 @@ private:
     Real window_time_s_{0.0f};     // time since the last anchor (landing)
     Real episode_time_s_{0.0f};    // that time when the episode began (read while episode_)
     void learn_bias(Real correction_mps, Real window_s);
+    void grow_bias_spread();
+    void level_spin_up(Real predicted_mps, Real fastest_mps, bool free_anchor, Real max_drop_mps);
     Real episode_drop_mps_{0.0f};  // grip-term drop predicted before the episode began (read while episode_)
     Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far (read while episode_)
     void learn_scale(Real drop_mps, Real correction_mps);

@@ -68,29 +68,35 @@ void ModeMachine::reset() {
     settled_s_ = 0.0f;
 }
 
+bool ModeMachine::touchdown_done(const bool wow, const Real fastest_mps, const bool spinning) {
+    // The votes of the struts and the wheels (mode_machine.hpp). Their timers count in kAir and kTouchdown only:
+    // a ground mode is left for kAir with weight off and no wheel spinning, which restarts them.
+    wow_s_ = count_up(wow, wow_s_, c_.tick_s);
+    spun_up_s_ = count_up(fastest_mps >= c_.spinup_full_mps, spun_up_s_, c_.tick_s);
+    spinning_s_ = count_up(spinning, spinning_s_, c_.tick_s);
+    const bool gained = fastest_mps > (spin_peak_mps_ + kSpinUpStep_mps);
+    spin_peak_mps_ = gained ? fastest_mps : spin_peak_mps_;
+    settled_s_ = count_up(!gained, settled_s_, c_.tick_s);
+    wow_seen_ = wow_seen_ || wow;   // cleared in kAir (update)
+    const bool spun_up = (spun_up_s_ >= c_.spinup_delay_s) && (wow_seen_ || (spun_up_s_ >= c_.spinup_alone_s));
+    const bool wheels_down = spun_up || (spinning_s_ >= c_.ground_delay_s);
+    return (wheels_down && (settled_s_ >= c_.spinup_settle_s)) || (wow_s_ >= c_.ground_delay_s);
+}
+
 uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
     const Real fastest = finite_or(in.fastest_wheel_mps, 0.0f);
     const Real v_ref = finite_or(in.v_ref_mps, 0.0f);
-    wow_s_ = count_up(in.weight_on_wheels, wow_s_, c_.tick_s);
     no_wow_s_ = count_up(!in.weight_on_wheels, no_wow_s_, c_.tick_s);
-    spun_up_s_ = count_up(fastest >= c_.spinup_full_mps, spun_up_s_, c_.tick_s);
     const bool spinning = fastest >= c_.spinup_detect_mps;
-    spinning_s_ = count_up(spinning, spinning_s_, c_.tick_s);
-    const bool gained = fastest > (spin_peak_mps_ + kSpinUpStep_mps);
-    spin_peak_mps_ = gained ? fastest : spin_peak_mps_;
-    settled_s_ = count_up(!gained, settled_s_, c_.tick_s);
-    const bool settled = settled_s_ >= c_.spinup_settle_s;
-    wow_seen_ = wow_seen_ || in.weight_on_wheels;   // cleared in kAir (update)
     const bool lift_off = (no_wow_s_ >= c_.liftoff_delay_s) && (v_ref >= c_.liftoff_min_mps);
-    const bool spun_up = (spun_up_s_ >= c_.spinup_delay_s) && (wow_seen_ || (spun_up_s_ >= c_.spinup_alone_s));
+    const bool touching = (mode_ == BrakeMode::kAir) || (mode_ == BrakeMode::kTouchdown);
 
     uint32_t g = 0U;
     g |= in.unit_fault ? kGuardUnitFault : 0U;
     g |= (in.test_done && in.weight_on_wheels) ? kGuardTestPassGround : 0U;
     g |= (in.test_done && !in.weight_on_wheels) ? kGuardTestPassAir : 0U;
     g |= (in.weight_on_wheels || spinning) ? kGuardTouchdownSeen : 0U;
-    const bool wheels_down = spun_up || (spinning_s_ >= c_.ground_delay_s);
-    g |= ((wheels_down && settled) || (wow_s_ >= c_.ground_delay_s)) ? kGuardTouchdownDone : 0U;
+    g |= (touching && touchdown_done(in.weight_on_wheels, fastest, spinning)) ? kGuardTouchdownDone : 0U;
     g |= (lift_off && !spinning) ? kGuardBounce : 0U;
     g |= (v_ref < c_.cutout_mps) ? kGuardBelowCutout : 0U;
     g |= (v_ref > (c_.cutout_mps + c_.cutout_hyst_mps)) ? kGuardAboveCutout : 0U;

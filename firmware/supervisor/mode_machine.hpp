@@ -57,6 +57,7 @@ public:
 
 private:
     uint32_t evaluate_guards(const ModeInputs& in);
+    bool touchdown_done(bool wow, Real fastest_mps, bool spinning);
 
     ModeConfig c_{kDefaultParams.tick_s,             kDefaultParams.spinup_detect_mps,
                   kDefaultParams.touchdown_spinup_mps, kDefaultParams.touchdown_delay_s,
