@@ -1,4 +1,4 @@
-add_executable(campaign_tests test_campaign_spec.cpp)
+add_executable(campaign_tests test_campaign_spec.cpp test_campaign_landing.cpp)
 target_link_libraries(campaign_tests PRIVATE campaign_core GTest::gtest_main)
 gtest_discover_tests(campaign_tests PROPERTIES LABELS campaign)
 

@@ -268,7 +268,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Crew, R03_TouchdownWithPedalsPressedNoTorqueBeforeDelay) {
     // Weight on wheels at 1.0 s, pedals fully pressed from brake onset (0.5 s); the wheels roll above 70 kt
-    // from the start, so the 0.7 s spin-up delay runs from the end of the power-up test (70 ms).
+    // from the start. The spin-up delay (0.7 s) ends the protection only with weight on wheels seen (the strut
+    // and wheel vote, mode_machine.hpp): at 1.0 s, before the spin-up alone would (1.5 s).
     const sim::Scenario sc = from_text(
         "[scenario]\nname = td\nmodel = single_wheel\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n"
         "max_time_s = 200\n[crew]\nbrake_enable = false\npedal_01 = 1.0\ntouchdown_s = 1.0\n");
@@ -278,8 +279,8 @@ TEST(Crew, R03_TouchdownWithPedalsPressedNoTorqueBeforeDelay) {
     for (const sim::TraceRow& row : r.trace) {
         if (row.wheel[0].torque_cmd_Nm > 0.0f && first < 0.0) first = row.time_s;
     }
-    EXPECT_GE(first, 0.7 - 0.008);   // spun up above 70 kt since t = 0: brakes 0.7 s later, pedals or not
-    EXPECT_LE(first, 0.7 + 0.03);
+    EXPECT_GE(first, 1.0 - 0.008);   // spun up above 70 kt since t = 0, weight at 1.0 s: brakes then, pedals or not
+    EXPECT_LE(first, 1.0 + 0.03);
 }
 
 TEST(Crew, AutobrakeMedHoldsItsDeceleration) {
