@@ -20,6 +20,7 @@ add_executable(firmware_tests
   supervisor/test_autobrake.cpp
   supervisor/test_wheel_monitor.cpp
   supervisor/test_protections.cpp
+  estimation/test_landing_speed_reference.cpp
   supervisor/test_decel_monitor.cpp
   supervisor/test_power_up_test.cpp
   supervisor/test_chain_test_pulse.cpp
@@ -50,6 +51,7 @@ add_executable(sim_tests
   sim/test_family.cpp
   sim/test_landing.cpp
   sim/test_landing_keys.cpp
+  sim/test_landing_envelope.cpp
   sim/test_g7_format.cpp
   sim/test_trace_writer.cpp
   sim/test_loss_of_braking.cpp

@@ -11,8 +11,9 @@ constexpr uint32_t kGuardUnitFault = 1U << 0U;
 constexpr uint32_t kGuardTestPassGround = 1U << 1U;
 constexpr uint32_t kGuardTestPassAir = 1U << 2U;
 constexpr uint32_t kGuardTouchdownSeen = 1U << 3U;   // weight on wheels or a wheel spinning
-constexpr uint32_t kGuardTouchdownDone = 1U << 4U;   // spin-up delay or ground delay expired
-constexpr uint32_t kGuardBounce = 1U << 6U;          // weight off for the lift-off delay and no wheel spinning
+constexpr uint32_t kGuardTouchdownDone = 1U << 4U;   // spin-up delay or ground delay (weight or wheels) expired
+constexpr uint32_t kGuardBounce = 1U << 6U;          // weight off for the lift-off delay at a flying speed, and
+                                                     // no wheel spinning
 constexpr uint32_t kGuardBelowCutout = 1U << 7U;
 constexpr uint32_t kGuardAboveCutout = 1U << 8U;     // above cut-out + hysteresis
 
@@ -38,6 +39,9 @@ constexpr Transition<BrakeMode> kTable[] = {
     {BrakeMode::kLowSpeed, kGuardAboveCutout, BrakeMode::kGround},
 };
 
+// A wheel gaining less than this over spinup_settle_s has spun up (tooth quantisation is ~0.01 m/s at 70 m/s).
+constexpr Real kSpinUpStep_mps = 0.5f;
+
 Real count_up(const bool condition, const Real timer_s, const Real dt_s) {
     return condition ? min_of(timer_s + dt_s, 1.0e4f) : 0.0f;
 }
@@ -57,23 +61,42 @@ void ModeMachine::reset() {
     wow_s_ = 0.0f;
     no_wow_s_ = 0.0f;
     spun_up_s_ = 0.0f;
+    landed_ = false;
+    wow_seen_ = false;
+    spinning_s_ = 0.0f;
+    spin_peak_mps_ = 0.0f;
+    settled_s_ = 0.0f;
+}
+
+bool ModeMachine::touchdown_done(const bool wow, const Real fastest_mps, const bool spinning) {
+    // The votes of the struts and the wheels (mode_machine.hpp). Their timers count in kAir and kTouchdown only:
+    // a ground mode is left for kAir with weight off and no wheel spinning, which restarts them.
+    wow_s_ = count_up(wow, wow_s_, c_.tick_s);
+    spun_up_s_ = count_up(fastest_mps >= c_.spinup_full_mps, spun_up_s_, c_.tick_s);
+    spinning_s_ = count_up(spinning, spinning_s_, c_.tick_s);
+    const bool gained = fastest_mps > (spin_peak_mps_ + kSpinUpStep_mps);
+    spin_peak_mps_ = gained ? fastest_mps : spin_peak_mps_;
+    settled_s_ = count_up(!gained, settled_s_, c_.tick_s);
+    wow_seen_ = wow_seen_ || wow;   // cleared in kAir (update)
+    const bool spun_up = (spun_up_s_ >= c_.spinup_delay_s) && (wow_seen_ || (spun_up_s_ >= c_.spinup_alone_s));
+    const bool wheels_down = spun_up || (spinning_s_ >= c_.ground_delay_s);
+    return (wheels_down && (settled_s_ >= c_.spinup_settle_s)) || (wow_s_ >= c_.ground_delay_s);
 }
 
 uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
     const Real fastest = finite_or(in.fastest_wheel_mps, 0.0f);
     const Real v_ref = finite_or(in.v_ref_mps, 0.0f);
-    wow_s_ = count_up(in.weight_on_wheels, wow_s_, c_.tick_s);
     no_wow_s_ = count_up(!in.weight_on_wheels, no_wow_s_, c_.tick_s);
-    spun_up_s_ = count_up(fastest >= c_.spinup_full_mps, spun_up_s_, c_.tick_s);
     const bool spinning = fastest >= c_.spinup_detect_mps;
-    const bool lift_off = no_wow_s_ >= c_.liftoff_delay_s;
+    const bool lift_off = (no_wow_s_ >= c_.liftoff_delay_s) && (v_ref >= c_.liftoff_min_mps);
+    const bool touching = (mode_ == BrakeMode::kAir) || (mode_ == BrakeMode::kTouchdown);
 
     uint32_t g = 0U;
     g |= in.unit_fault ? kGuardUnitFault : 0U;
     g |= (in.test_done && in.weight_on_wheels) ? kGuardTestPassGround : 0U;
     g |= (in.test_done && !in.weight_on_wheels) ? kGuardTestPassAir : 0U;
     g |= (in.weight_on_wheels || spinning) ? kGuardTouchdownSeen : 0U;
-    g |= ((spun_up_s_ >= c_.spinup_delay_s) || (wow_s_ >= c_.ground_delay_s)) ? kGuardTouchdownDone : 0U;
+    g |= (touching && touchdown_done(in.weight_on_wheels, fastest, spinning)) ? kGuardTouchdownDone : 0U;
     g |= (lift_off && !spinning) ? kGuardBounce : 0U;
     g |= (v_ref < c_.cutout_mps) ? kGuardBelowCutout : 0U;
     g |= (v_ref > (c_.cutout_mps + c_.cutout_hyst_mps)) ? kGuardAboveCutout : 0U;
@@ -82,7 +105,14 @@ uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
 
 BrakeMode ModeMachine::update(const ModeInputs& in) {
     const uint32_t guards = evaluate_guards(in);
+    const BrakeMode before = mode_;
     entered_ = take_transition(kTable, guards, mode_);
+    landed_ = (mode_ != BrakeMode::kAir) && (landed_ || ((before == BrakeMode::kTouchdown) && (mode_ == BrakeMode::kGround)));
+    if (mode_ == BrakeMode::kAir) {
+        // Airborne: the next touchdown's votes start afresh (a wheel spinning down in the air gains nothing).
+        wow_seen_ = false;
+        spin_peak_mps_ = finite_or(in.fastest_wheel_mps, 0.0f);
+    }
     if (entered_) {
         time_in_mode_s_ = 0.0f;
     } else {
