@@ -1,5 +1,6 @@
 #include "campaign_row_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "campaign_format.hpp"
@@ -83,6 +84,24 @@ bool value_ok(const ColumnRule& r, const std::string& v) {
     }
 }
 
+// A landing column (campaign_landing_stats.hpp): empty for a ground start; braking_mode a word of its list; every
+// other one a finite decimal.
+bool landing_value_ok(const std::string& column, const std::string& v) {
+    if (v.empty()) {
+        return true;
+    }
+    if (column == "braking_mode") {
+        for (const char* w : {"lo", "med", "max", "pedals", "profile", "rto", "off"}) {
+            if (v == w) {
+                return true;
+            }
+        }
+        return false;
+    }
+    double x = 0.0;
+    return parse_double(v, x) && std::isfinite(x);
+}
+
 }  // namespace
 
 bool check_rows(const Spec& spec, const RunInfo& info, const Table& t, const std::string& path, std::string& error) {
@@ -92,7 +111,13 @@ bool check_rows(const Spec& spec, const RunInfo& info, const Table& t, const std
                 sim::shown(join_row(t.header));
         return false;
     }
-    const size_t first = header.size() - (sizeof kRules / sizeof kRules[0]) - 2U;   // the rc column
+    // The rc column: after the sampled columns; the landing columns follow the summary rules.
+    const size_t first = static_cast<size_t>(std::find(header.begin(), header.end(), "rc") - header.begin());
+    const size_t landing_first = first + 2U + (sizeof kRules / sizeof kRules[0]);
+    if (first >= header.size() || landing_first > header.size()) {
+        error = path + ":1: no rc column followed by the summary columns in " + sim::shown(join_row(header));
+        return false;
+    }
     for (const auto& kv : t.rows) {
         const auto line_it = t.lines.find(kv.first);
         const std::string where = path + ":" + fmt(line_it != t.lines.end() ? line_it->second : 0) + ": run " +
@@ -129,6 +154,11 @@ bool check_rows(const Spec& spec, const RunInfo& info, const Table& t, const std
         }
         if (rc == kRcOk && f[first + 2U + 7U] != "1") {
             return bad("reached_v_end", f[first + 2U + 7U], "1 with rc 0");
+        }
+        for (size_t k = landing_first; k < header.size(); ++k) {
+            if (!landing_value_ok(header[k], f[k])) {
+                return bad(header[k], f[k], "nothing (a ground start), a braking mode, or a finite decimal");
+            }
         }
     }
     return true;
