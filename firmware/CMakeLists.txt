@@ -43,7 +43,7 @@ bcu_layer(supervisor
           supervisor/power_up_test.cpp supervisor/chain_test_pulse.cpp supervisor/yaw_limit.cpp
           supervisor/brake_gain_monitor.cpp supervisor/supervisor.cpp
   DEPS bcu_common bcu_config)
-bcu_layer(core SOURCES core/bcu_core.cpp
+bcu_layer(core SOURCES core/bcu_core.cpp core/brake_gain_adapt.cpp
   DEPS bcu_common bcu_config bcu_sensing bcu_estimation bcu_control bcu_supervisor)
 # Application layer: the only firmware code that touches the HAL.
 bcu_layer(app SOURCES app/bcu_app.cpp DEPS bcu_core bcu_hal_api)

@@ -221,6 +221,12 @@ struct BcuParams {
     Real decel_steady_slip;
     uint32_t decel_settle_ticks;
     Real decel_released_torque_Nm;
+    // Brakes too strong (the same window: supervisor/decel_monitor.hpp, FAULTS.md)
+    Real decel_high_ratio;
+    uint32_t decel_high_ticks;
+    Real decel_high_expected_min_mps2;
+    Real decel_high_gain_max;
+    Real decel_high_step_ratio;
     Real silent_slip;
     Real silent_time_s;
     Real silent_spin_up_rad_s;

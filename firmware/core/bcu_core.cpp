@@ -18,6 +18,8 @@ bool BcuCore::configure(const BcuParams& p) {
     n_wheels_ = 0U;   // latched from the program pins on the first tick
     braking_ = false;
     torque_max_Nm_ = p_.brake_gain_Nm_per_Pa * p_.pressure_max_Pa;
+    torque_per_pa_ = p_.brake_gain_Nm_per_Pa;   // the nominal gain until the brakes-too-strong rule finds another
+    gain_ratio_ = 1.0f;
 
     SlipPi pi{};
     pi.configure(p_.pi_alpha_1_s, p_.gamma0_Nm, p_.gamma1_Nm, p_.wheel_inertia_kgm2, p_.rolling_radius_m,
@@ -242,7 +244,7 @@ void BcuCore::sense_wheels(const BcuInput& in) {
             i, WheelSample{omega_raw, wi.tooth_count, wi.last_edge_time_us, w.speedometer.has_reference(), wi.pressure_Pa},
             p_);
         w.omega_rad_s = c.omega_rad_s;
-        const Real torque_Nm = c.pressure_Pa * p_.brake_gain_Nm_per_Pa;
+        const Real torque_Nm = c.pressure_Pa * torque_per_pa_;
         w.torque_applied_Nm = torque_Nm;
         if (!w.observer_started && (c.omega_rad_s > 0.0f)) {
             // Start the ESO on the first speed reading rather than from rest: no power-up transient in Psi_hat.
@@ -306,6 +308,7 @@ void BcuCore::estimate(const bool brake_request) {
         free_rolling_[i] = (i < n_wheels_) && wheel_free(i);
     }
     estimate_speed(brake_request, grip_sum_Nm(), supervisor_.fastest_valid_mps());
+    supervisor_.set_drag_over_mass(speed_.drag_over_mass_1_m());
     if (baseline_selected(p_)) {
         update_baseline_references();
     }
@@ -332,6 +335,7 @@ Real BcuCore::plan(WheelPlan (&plan)[kMaxWheels]) {
                               antiskid && ((w.law == ActiveLaw::kPiLaw) || (w.law == ActiveLaw::kNdiLaw))};
     }
     const Real v_ref = supervisor_.plan_wheels(speed_.speed_mps(), state, plan, p_);
+    adapt_brake_gain();
     apply_probe(v_ref, plan);
     return v_ref;
 }
@@ -369,7 +373,7 @@ void BcuCore::command(BcuOutput& out) {
         WheelDiag& d = out.wheel[i];
         const Real torque = used ? clamp(w.torque_cmd_Nm, 0.0f, torque_max_Nm_) : 0.0f;
         // The one place a command leaves the core: finite and within [0, p_max] whatever happened upstream.
-        out.valve_cmd_Pa[i] = supervisor_.valve_command(i, torque / p_.brake_gain_Nm_per_Pa,
+        out.valve_cmd_Pa[i] = supervisor_.valve_command(i, torque / torque_per_pa_,
                                                         w.mode == WheelMode::kAntiskid, p_);
         d.omega_meas_rad_s = used ? w.omega_rad_s : 0.0f;
         d.omega_hat_rad_s = used ? w.observer.omega_hat_rad_s() : 0.0f;

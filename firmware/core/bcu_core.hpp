@@ -38,7 +38,7 @@ struct WheelChannel {
     Real probe_resume_Nm;     // torque to resume from when the probe ends
     Real resume_lead_Nm;      // valve lead added to the command on the next slip-control tick (a probe's end)
     Real torque_cmd_Nm;
-    Real torque_applied_Nm;   // measured pressure x nominal brake gain
+    Real torque_applied_Nm;   // measured pressure x the torque model's brake gain (BcuCore::torque_per_pa_)
     Real slip_hat;
     Real lambda_c;
     Real omega_rad_s;         // validated by the supervisor's input monitor
@@ -76,6 +76,9 @@ private:
     // The one writer of BcuOutput: valve commands (through the supervisor's chain-test pulse and valve model),
     // the diagnostics, then the supervisor's report.
     void command(BcuOutput& out);
+    // Once the supervisor's brakes-too-strong rule has latched a brake-gain multiple: the torque model takes it
+    // (core/brake_gain_adapt.cpp).
+    void adapt_brake_gain();
 
     BcuParams p_{};
     WheelChannel wheel_[kMaxWheels]{};
@@ -85,6 +88,11 @@ private:
     uint8_t n_wheels_{0U};
     bool braking_{false};
     Real torque_max_Nm_{0.0f};
+    // The torque model's brake gain [Nm/Pa]: converts every measured pressure into a brake torque and every
+    // torque command into a pressure, so the grip moments, the speed estimate (eq. 43) and the slip loop's gain
+    // (eqs. 23, 27: torque per unit slip, which reaches the wheel through this gain) all see the brake the unit has.
+    Real torque_per_pa_{0.0f};
+    Real gain_ratio_{1.0f};   // torque_per_pa_ over the nominal gain
     Real grip_peak_decay_{1.0f};   // set by configure()
     Real spinup_max_Nm_{0.0f};     // J a / r of free_spinup_max_mps2: set by configure()
     bool free_rolling_[kMaxWheels]{};

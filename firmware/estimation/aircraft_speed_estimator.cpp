@@ -211,6 +211,15 @@ void AircraftSpeedEstimator::trusted_wheels_changed() {
     gate_armed_ = false;
 }
 
+void AircraftSpeedEstimator::brake_gain_rescaled(const Real ratio) {
+    // The grip moments now come ratio times larger from the same pressures: the scale learnt on the old ones
+    // (which held part of that ratio) is divided by it. v_hat has drifted while the nominal gain drove it, and
+    // nothing in the scale's spread says so: as after a change of the trusted wheels, an anchor is wanted.
+    grip_scale_ = clamp(grip_scale_ / clamp(ratio, 0.1f, 10.0f), a_.scale_min, a_.scale_max);
+    scale_var_ = a_.scale_prior_sigma * a_.scale_prior_sigma;
+    trusted_wheels_changed();
+}
+
 bool AircraftSpeedEstimator::anchor_wanted(const Real error_budget_mps) const {
     // Standard deviation of the speed error the scale uncertainty has built up since the last anchor, against the
     // budget (squared: no square root in the tick).

@@ -77,6 +77,9 @@ public:
     // fastest-wheel bound, a corrupt grip moment drags it), and nothing in the scale's spread says so: an anchor
     // is wanted until a free-rolling wheel has given one.
     void trusted_wheels_changed();
+    // The brake-torque model's gain was multiplied by ratio (core/brake_gain_model.hpp): the grip moments of the
+    // same pressures are that much larger from now on.
+    void brake_gain_rescaled(Real ratio);
 
 private:
     Real window_decel_mps2() const;

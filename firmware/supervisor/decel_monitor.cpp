@@ -15,6 +15,9 @@ void DecelMonitor::reset(const BcuParams& p) {
     achieved_f_mps2_ = 0.0f;
     expected_f_mps2_ = 0.0f;
     low_ticks_ = 0U;
+    wheel_f_mps2_ = 0.0f;
+    high_ticks_ = 0U;
+    high_gain_ = 0.0f;
     settle_ = p.decel_settle_ticks;
     decel_low_ = false;
     silent_mask_ = 0U;
@@ -31,12 +34,15 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
     if (!judge) {
         achieved_f_mps2_ = 0.0f;
         expected_f_mps2_ = 0.0f;
+        wheel_f_mps2_ = 0.0f;
         low_ticks_ = 0U;
+        high_ticks_ = 0U;
         settle_ = p.decel_settle_ticks;
         return;
     }
     const Real r = p.rolling_radius_m;
     Real force_N = 0.0f;
+    Real wheel_drop_rad_s = 0.0f;   // sum over the wheels of omega_prev - omega
     bool steady = true;
     for (uint8_t i = 0U; (i < in.wheels) && (i < kMaxWheels); ++i) {
         const DecelWheel& w = in.wheel[i];
@@ -47,6 +53,7 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
         // Eq. 1 of the wheel: J dw/dt = r F_x - T, so the tyre force is (T + J dw/dt) / r.
         const Real dw = (omega - omega_prev_rad_s_[i]) / p.tick_s;
         force_N += (torque + (p.wheel_inertia_kgm2 * dw)) / r;
+        wheel_drop_rad_s += omega_prev_rad_s_[i] - omega;
     }
     // A skid, a release or a probe moves the reference by re-anchoring, not by deceleration: the window is frozen
     // through it and for decel_settle_ticks after.
@@ -66,6 +73,28 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
     low_ticks_ = low ? ((low_ticks_ < kCountMax) ? (low_ticks_ + 1U) : kCountMax) : 0U;
     if (low_ticks_ >= p.decel_low_ticks) {
         decel_low_ = true;
+    }
+    const Real n = (in.wheels > 0U) ? static_cast<Real>(in.wheels) : 1.0f;
+    update_high(((wheel_drop_rad_s * r) / n) / p.tick_s, finite_or(in.drag_mps2, 0.0f), p);
+}
+
+void DecelMonitor::update_high(const Real wheel_decel_mps2, const Real drag_mps2, const BcuParams& p) {
+    // The same leaky window as the expected deceleration (k = tick / decel_window_s), judged on the same ticks.
+    const Real k = clamp(p.tick_s / p.decel_window_s, 0.0f, 1.0f);
+    wheel_f_mps2_ += k * (clamp(wheel_decel_mps2, -100.0f, 100.0f) - wheel_f_mps2_);
+    const Real braked_mps2 = wheel_f_mps2_ - clamp(drag_mps2, 0.0f, 10.0f);
+    // Once latched, the multiple is raised again when the wheels still decelerate decel_high_step_ratio times
+    // faster than it explains: at the first latch the estimate had drifted high and the slip loop was backing
+    // the brakes off, so the wheels under-read the aircraft's deceleration (never lowered: a multiple taken too
+    // high only makes the speed estimate fall faster, which the fastest wheel bounds).
+    const bool latched = high_gain_ > 0.0f;
+    const Real needed = latched ? (p.decel_high_step_ratio * high_gain_) : p.decel_high_ratio;
+    const bool judged = expected_f_mps2_ >= p.decel_high_expected_min_mps2;
+    const bool high = judged && (high_gain_ < p.decel_high_gain_max) && (braked_mps2 > (needed * expected_f_mps2_));
+    high_ticks_ = high ? ((high_ticks_ < kCountMax) ? (high_ticks_ + 1U) : kCountMax) : 0U;
+    if (high_ticks_ >= p.decel_high_ticks) {
+        high_gain_ = clamp(braked_mps2 / expected_f_mps2_, max_of(high_gain_, 1.0f), p.decel_high_gain_max);
+        high_ticks_ = 0U;
     }
 }
 

@@ -9,6 +9,14 @@
 //    wheel skids, is released or is probed, and for a settling time after (a locked brake transmits less than its
 //    torque, and the reference re-anchors then); a rise of the reference counts as no deceleration. Both can only
 //    over-state what the brakes achieve.
+//  - brakes too strong: the same window, but the deceleration taken from the wheels (the mean of r omega, less
+//    the drag deceleration of eq. 43) against the same expected deceleration, above decel_high_ratio of it. A
+//    brake that gives more torque per pascal than the nominal gain (grabby carbon, a gain fault of every brake)
+//    shows here: every torque-based estimate of the unit (grip moments, eq. 43's speed estimate, the PI's loop
+//    gain) is then off by that factor, and the speed estimate, driven by the nominal torques, falls slower than
+//    the aircraft, so its deceleration cannot be judged; the wheels, held near the slip setpoint, follow the
+//    aircraft. The ratio at the latch is the unit's brake-gain multiple (high_gain()), which the core's torque
+//    model takes (core/brake_gain_model.hpp).
 //  - silent wheel: a wheel that reads stopped, far below the reference, while its brake has held no torque for
 //    silent_time_s cannot be a locked wheel (with no brake torque the tyre's grip spins it up on every runway,
 //    ice included): its speed sensor has gone open. At low speed the tooth estimate only decays towards zero,
@@ -38,6 +46,7 @@ struct DecelInputs {
     bool judge;           // the unit brakes with antiskid or open loop on the ground (kGround, kLowSpeed)
     Real v_ref_mps;       // reference speed of this tick: never below the fastest valid wheel (ReferenceGuard)
     Real mass_kg;         // bus gross weight (or the default)
+    Real drag_mps2;       // the drag deceleration the speed estimate assumes at this speed (k_d/m v^2, eq. 43)
     uint8_t wheels;
     DecelWheel wheel[kMaxWheels];
 };
@@ -57,9 +66,14 @@ public:
     Real achieved_mps2() const { return achieved_f_mps2_; }
     Real expected_mps2() const { return expected_f_mps2_; }
     bool frozen() const { return settle_ > 0U; }
+    // Brakes too strong (latched), and the ratio of the wheels' deceleration to the expected one at the latch.
+    bool decel_high() const { return high_gain_ > 0.0f; }
+    Real high_gain() const { return high_gain_; }
+    Real wheel_achieved_mps2() const { return wheel_f_mps2_; }
 
 private:
     void update_decel(const DecelInputs& in, bool fresh, const BcuParams& p);
+    void update_high(Real wheel_decel_mps2, Real drag_mps2, const BcuParams& p);
     void update_silent(const DecelInputs& in, bool fresh, const BcuParams& p);
 
     bool have_prev_{false};
@@ -68,6 +82,9 @@ private:
     Real achieved_f_mps2_{0.0f};
     Real expected_f_mps2_{0.0f};
     uint32_t low_ticks_{0U};
+    Real wheel_f_mps2_{0.0f};     // filtered deceleration of the wheels' mean r omega
+    uint32_t high_ticks_{0U};
+    Real high_gain_{0.0f};        // 0 until the brakes-too-strong rule latches
     uint32_t settle_{0U};
     bool decel_low_{false};
     Real silent_s_[kMaxWheels]{};

@@ -231,8 +231,9 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
 
 void Supervisor::update_decel_monitor(const Real v_ref_mps, const BcuParams& p) {
     const BrakeMode m = modes_.mode();
-    DecelInputs d{braking_ && ((m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed)), v_ref_mps, mass_kg_, wheels_,
-                  {}};
+    const Real drag_mps2 = drag_over_mass_1_m_ * v_ref_mps * v_ref_mps;
+    DecelInputs d{braking_ && ((m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed)), v_ref_mps, mass_kg_,
+                  drag_mps2, wheels_, {}};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const bool known = (monitor_[i].faults() & (fault::kTransducer | fault::kBrakeChain)) == 0U;
         d.wheel[i] = DecelWheel{omega_valid_[i], pressure_Pa_[i] * p.brake_gain_Nm_per_Pa, monitor_[i].speed_valid(),
@@ -348,6 +349,7 @@ void Supervisor::report(BcuOutput& out) const {
     alerts |= ((unit_faults_ & fault::kOverrun) != 0U) ? alert::kOverrun : 0U;
     faults |= decel_.decel_low() ? fault::kDecelLow : 0U;
     alerts |= decel_.decel_low() ? alert::kDecelLow : 0U;
+    alerts |= decel_.decel_high() ? alert::kBrakeGainHigh : 0U;
     alerts |= (autobrake_.state() == AutobrakeState::kDisarmed) ? alert::kAutobrakeOff : 0U;
     alerts |= ((faults & (fault::kNonFinite | fault::kWeightInvalid | fault::kInputInvalid)) != 0U) ? alert::kAdvisory
                                                                                                   : 0U;

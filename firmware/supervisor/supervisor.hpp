@@ -65,6 +65,10 @@ public:
     Real fastest_valid_mps() const { return fastest_valid_mps_; }
     // Validated gross weight of this tick (the default when the bus weight is invalid).
     Real mass_kg() const { return mass_kg_; }
+    // The speed estimate's drag constant k_d/m (eq. 46), for the brakes-too-strong rule of the decel monitor.
+    void set_drag_over_mass(const Real kd_over_m_1_m) { drag_over_mass_1_m_ = clamp(finite_or(kd_over_m_1_m, 0.0f), 0.0f, 1.0f); }
+    // The brake-gain multiple found by that rule (1 until it latches): the core's torque model takes it.
+    Real brake_gain_ratio() const { return decel_.decel_high() ? decel_.high_gain() : 1.0f; }
     // No fault at all on this wheel: its grip moment can be trusted.
     bool wheel_antiskid_ok(uint8_t wheel) const;
     // Its speed reading is valid and its valve answers: slip control can run on it.
@@ -96,6 +100,7 @@ private:
     Real demand_Nm_[kMaxWheels]{};
     Real omega_valid_[kMaxWheels]{};
     Real fastest_valid_mps_{0.0f};
+    Real drag_over_mass_1_m_{0.0f};
     Real mass_kg_{0.0f};
     bool braking_{false};
     uint32_t unit_faults_{0U};

@@ -66,6 +66,9 @@ constexpr uint32_t kReleaseActive = 1U << 11U;  // a protection release is holdi
 constexpr uint32_t kAutobrakeLimited = 1U << 12U;  // the antiskid limits the autobrake: the runway cannot give the
                                                    // selected deceleration (status, not fault)
 constexpr uint32_t kDecelLow = 1U << 13U;       // loss of braking: deceleration below the pressures' (BRAKES EFFICIENCY)
+// Brakes too strong: the wheels decelerate far more than the brake pressures give with the nominal gain (BRAKES
+// GRABBING; latched; no fault bit: BcuOutput::faults has none left, the alert bit is its record).
+constexpr uint32_t kBrakeGainHigh = 1U << 14U;
 }  // namespace alert
 
 }  // namespace bcu

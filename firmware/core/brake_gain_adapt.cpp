@@ -1,0 +1,39 @@
+// The torque model takes the brake gain the supervisor found (decel_monitor.hpp, brakes too strong).
+//
+// Every torque the core handles is pressure x torque_per_pa_. With the nominal gain on brakes that give q times
+// more torque per pascal, the momentum-balance grip moments read 1/q of the grip, the speed estimate (eq. 43)
+// falls q times slower than the aircraft and drifts high, the slip estimate reads high (eq. 45), and the PI, whose
+// gains (eqs. 23, 27) are torque per unit slip, reaches the wheel with q times its design gain: the wheels are
+// held at a fraction of their grip while the estimate believes them at the setpoint. Taking q into the model
+// restores all of them at once. The switch is bumpless: every torque state the core holds is multiplied by q, so
+// the commanded pressures do not step; the ESO and the trusted grip moment re-converge within their own time
+// constants (eq. 41, grip_trust_tau_s).
+#include "core/bcu_core.hpp"
+
+namespace bcu {
+
+void BcuCore::adapt_brake_gain() {
+    // The supervisor's multiple only ever rises; q is this step of it.
+    const Real target = supervisor_.brake_gain_ratio();
+    if (!(target > gain_ratio_)) {
+        return;
+    }
+    const Real q = target / gain_ratio_;
+    gain_ratio_ = target;
+    torque_per_pa_ = p_.brake_gain_Nm_per_Pa * target;
+    for (uint8_t i = 0U; i < n_wheels_; ++i) {
+        WheelChannel& w = wheel_[i];
+        w.torque_cmd_Nm = clamp(w.torque_cmd_Nm * q, 0.0f, torque_max_Nm_);
+        w.torque_applied_Nm *= q;
+        w.grip_peak_Nm *= q;
+        w.grip_seen_Nm *= q;
+        w.probe_resume_Nm *= q;
+        psi_wheel_Nm_[i] *= q;
+        if (w.mode == WheelMode::kAntiskid) {
+            w.control.engage(w.torque_cmd_Nm);
+        }
+    }
+    speed_.brake_gain_rescaled(q);
+}
+
+}  // namespace bcu
