@@ -227,6 +227,10 @@ struct BcuParams {
     Real decel_high_expected_min_mps2;
     Real decel_high_gain_max;
     Real decel_high_step_ratio;
+    Real decel_high_suspect_ratio;
+    Real decel_high_scale;
+    uint32_t decel_high_settle_ticks;
+    Real decel_high_min_mps;
     Real silent_slip;
     Real silent_time_s;
     Real silent_spin_up_rad_s;

@@ -13,6 +13,15 @@
 namespace bcu {
 
 void BcuCore::adapt_brake_gain() {
+    // The speed estimate's anchors measure the same: its learnt grip scale is the unit's brake gain (times the bus
+    // weight's error) over the model's. Past decel_high_ratio, outside the healthy envelope, it is the finding.
+    if (supervisor_.brake_gain_suspect()) {
+        speed_.request_anchor();
+    }
+    const Real c = speed_.grip_scale();
+    if (c >= p_.decel_high_scale) {
+        supervisor_.report_brake_gain_high(gain_ratio_ * c, p_);
+    }
     // The supervisor's multiple only ever rises; q is this step of it.
     const Real target = supervisor_.brake_gain_ratio();
     if (!(target > gain_ratio_)) {

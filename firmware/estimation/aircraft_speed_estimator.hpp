@@ -68,6 +68,8 @@ public:
 
     Real speed_mps() const { return v_hat_mps_; }
     Real drag_over_mass_1_m() const { return kd_over_m_1_m_; }
+    // The learnt scale c of the grip term (brake-gain and bus-weight errors together).
+    Real grip_scale() const { return grip_scale_; }
     // The speed error that the grip-scale uncertainty may have built up since the last anchor exceeds
     // error_budget_mps: a reference probe is worth its cost now.
     bool anchor_wanted(Real error_budget_mps) const;
@@ -80,6 +82,9 @@ public:
     // The brake-torque model's gain was multiplied by ratio (core/brake_gain_model.hpp): the grip moments of the
     // same pressures are that much larger from now on.
     void brake_gain_rescaled(Real ratio);
+    // Another monitor suspects the model (the wheels decelerate faster than it explains): an anchor is wanted,
+    // the window since the last one is kept (its anchor will measure the scale).
+    void request_anchor() { anchor_requested_ = true; }
 
 private:
     Real window_decel_mps2() const;

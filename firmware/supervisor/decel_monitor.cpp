@@ -16,6 +16,10 @@ void DecelMonitor::reset(const BcuParams& p) {
     expected_f_mps2_ = 0.0f;
     low_ticks_ = 0U;
     wheel_f_mps2_ = 0.0f;
+    high_exp_f_mps2_ = 0.0f;
+    high_window_ = 0U;
+    high_settle_ = p.decel_high_settle_ticks;
+    suspect_ = false;
     high_ticks_ = 0U;
     high_gain_ = 0.0f;
     settle_ = p.decel_settle_ticks;
@@ -35,6 +39,10 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
         achieved_f_mps2_ = 0.0f;
         expected_f_mps2_ = 0.0f;
         wheel_f_mps2_ = 0.0f;
+        high_exp_f_mps2_ = 0.0f;
+        high_window_ = 0U;
+        high_settle_ = p.decel_high_settle_ticks;
+        suspect_ = false;
         low_ticks_ = 0U;
         high_ticks_ = 0U;
         settle_ = p.decel_settle_ticks;
@@ -59,6 +67,8 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
     // through it and for decel_settle_ticks after.
     settle_ = steady ? ((settle_ > 0U) ? (settle_ - 1U) : 0U) : p.decel_settle_ticks;
     if (settle_ > 0U) {
+        suspect_ = false;
+        high_settle_ = p.decel_high_settle_ticks;
         return;
     }
     const Real expected = force_N / max_of(finite_or(in.mass_kg, 0.0f), kMassMin_kg);
@@ -75,27 +85,44 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
         decel_low_ = true;
     }
     const Real n = (in.wheels > 0U) ? static_cast<Real>(in.wheels) : 1.0f;
-    update_high(((wheel_drop_rad_s * r) / n) / p.tick_s, finite_or(in.drag_mps2, 0.0f), p);
+    update_high(expected, ((wheel_drop_rad_s * r) / n) / p.tick_s, in, p);
 }
 
-void DecelMonitor::update_high(const Real wheel_decel_mps2, const Real drag_mps2, const BcuParams& p) {
-    // The same leaky window as the expected deceleration (k = tick / decel_window_s), judged on the same ticks.
+void DecelMonitor::update_high(const Real expected_mps2, const Real wheel_decel_mps2, const DecelInputs& in,
+                               const BcuParams& p) {
+    // Its own window (decel_window_s), frozen while any wheel is not under the PI law and for decel_settle_ticks
+    // after: a skid handed to the NDI, and a friction step with it, moves the wheels' speeds by their slip, not
+    // by the aircraft's deceleration. The first window after brake onset (the wheels spinning down to their slip)
+    // is not judged either.
+    high_settle_ = in.all_pi ? ((high_settle_ > 0U) ? (high_settle_ - 1U) : 0U) : p.decel_high_settle_ticks;
+    if (high_settle_ > 0U) {
+        suspect_ = false;
+        return;
+    }
     const Real k = clamp(p.tick_s / p.decel_window_s, 0.0f, 1.0f);
+    high_exp_f_mps2_ += k * (clamp(expected_mps2, -100.0f, 100.0f) - high_exp_f_mps2_);
     wheel_f_mps2_ += k * (clamp(wheel_decel_mps2, -100.0f, 100.0f) - wheel_f_mps2_);
-    const Real braked_mps2 = wheel_f_mps2_ - clamp(drag_mps2, 0.0f, 10.0f);
+    high_window_ = (high_window_ < kCountMax) ? (high_window_ + 1U) : kCountMax;
+    const Real braked_mps2 = wheel_f_mps2_ - clamp(finite_or(in.drag_mps2, 0.0f), 0.0f, 10.0f);
     // Once latched, the multiple is raised again when the wheels still decelerate decel_high_step_ratio times
     // faster than it explains: at the first latch the estimate had drifted high and the slip loop was backing
     // the brakes off, so the wheels under-read the aircraft's deceleration (never lowered: a multiple taken too
     // high only makes the speed estimate fall faster, which the fastest wheel bounds).
-    const bool latched = high_gain_ > 0.0f;
-    const Real needed = latched ? (p.decel_high_step_ratio * high_gain_) : p.decel_high_ratio;
-    const bool judged = expected_f_mps2_ >= p.decel_high_expected_min_mps2;
-    const bool high = judged && (high_gain_ < p.decel_high_gain_max) && (braked_mps2 > (needed * expected_f_mps2_));
+    const Real needed = (high_gain_ > 0.0f) ? (p.decel_high_step_ratio * high_gain_) : p.decel_high_ratio;
+    const Real window_ticks = p.decel_window_s / p.tick_s;
+    const bool judged = (high_exp_f_mps2_ >= p.decel_high_expected_min_mps2) && (in.v_ref_mps >= p.decel_high_min_mps) &&
+                        (static_cast<Real>(high_window_) >= window_ticks);
+    const bool high = judged && (high_gain_ < p.decel_high_gain_max) && (braked_mps2 > (needed * high_exp_f_mps2_));
+    suspect_ = judged && (braked_mps2 > (p.decel_high_suspect_ratio * max_of(high_gain_, 1.0f) * high_exp_f_mps2_));
     high_ticks_ = high ? ((high_ticks_ < kCountMax) ? (high_ticks_ + 1U) : kCountMax) : 0U;
     if (high_ticks_ >= p.decel_high_ticks) {
-        high_gain_ = clamp(braked_mps2 / expected_f_mps2_, max_of(high_gain_, 1.0f), p.decel_high_gain_max);
+        high_gain_ = clamp(braked_mps2 / high_exp_f_mps2_, max_of(high_gain_, 1.0f), p.decel_high_gain_max);
         high_ticks_ = 0U;
     }
+}
+
+void DecelMonitor::raise_high(const Real multiple, const BcuParams& p) {
+    high_gain_ = max_of(high_gain_, clamp(finite_or(multiple, 1.0f), 1.0f, p.decel_high_gain_max));
 }
 
 void DecelMonitor::update_silent(const DecelInputs& in, const bool fresh, const BcuParams& p) {

@@ -47,6 +47,7 @@ struct DecelInputs {
     Real v_ref_mps;       // reference speed of this tick: never below the fastest valid wheel (ReferenceGuard)
     Real mass_kg;         // bus gross weight (or the default)
     Real drag_mps2;       // the drag deceleration the speed estimate assumes at this speed (k_d/m v^2, eq. 43)
+    bool all_pi;          // every braked wheel is under the PI law (none in the NDI, probed or released)
     uint8_t wheels;
     DecelWheel wheel[kMaxWheels];
 };
@@ -69,11 +70,15 @@ public:
     // Brakes too strong (latched), and the ratio of the wheels' deceleration to the expected one at the latch.
     bool decel_high() const { return high_gain_ > 0.0f; }
     Real high_gain() const { return high_gain_; }
+    // This tick the wheels decelerate more than decel_high_suspect_ratio times what the model explains (not latched).
+    bool high_suspect() const { return suspect_; }
     Real wheel_achieved_mps2() const { return wheel_f_mps2_; }
+    // The same finding from the speed estimate's anchors (its learnt grip scale, the core): latched with multiple.
+    void raise_high(Real multiple, const BcuParams& p);
 
 private:
     void update_decel(const DecelInputs& in, bool fresh, const BcuParams& p);
-    void update_high(Real wheel_decel_mps2, Real drag_mps2, const BcuParams& p);
+    void update_high(Real expected_mps2, Real wheel_decel_mps2, const DecelInputs& in, const BcuParams& p);
     void update_silent(const DecelInputs& in, bool fresh, const BcuParams& p);
 
     bool have_prev_{false};
@@ -82,9 +87,13 @@ private:
     Real achieved_f_mps2_{0.0f};
     Real expected_f_mps2_{0.0f};
     uint32_t low_ticks_{0U};
-    Real wheel_f_mps2_{0.0f};     // filtered deceleration of the wheels' mean r omega
+    Real wheel_f_mps2_{0.0f};     // filtered deceleration of the wheels' mean r omega (brakes too strong) ...
+    Real high_exp_f_mps2_{0.0f};  // ... and the expected deceleration over the same ticks
+    uint32_t high_window_{0U};    // ticks that window has run since brake onset
+    uint32_t high_settle_{0U};
     uint32_t high_ticks_{0U};
     Real high_gain_{0.0f};        // 0 until the brakes-too-strong rule latches
+    bool suspect_{false};
     uint32_t settle_{0U};
     bool decel_low_{false};
     Real silent_s_[kMaxWheels]{};

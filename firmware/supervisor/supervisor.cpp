@@ -193,7 +193,11 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     }
     const bool collective = (unit_mode == BrakeMode::kGround) && (valid > 0U) && (deep == valid);
     const Real v_ref = guard_.update(v_est_mps, fastest_valid_mps_, collective, braking_);
-    update_decel_monitor(v_ref, p);
+    uint8_t pi_wheels = 0U;
+    for (uint8_t i = 0U; i < wheels_; ++i) {
+        pi_wheels = wheel[i].steady ? static_cast<uint8_t>(pi_wheels + 1U) : pi_wheels;
+    }
+    update_decel_monitor(v_ref, pi_wheels == wheels_, p);
 
     Real cmd_Nm[kMaxWheels]{};
     Real deficit_mps[kMaxWheels]{};
@@ -229,11 +233,11 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     return v_ref;
 }
 
-void Supervisor::update_decel_monitor(const Real v_ref_mps, const BcuParams& p) {
+void Supervisor::update_decel_monitor(const Real v_ref_mps, const bool all_pi, const BcuParams& p) {
     const BrakeMode m = modes_.mode();
     const Real drag_mps2 = drag_over_mass_1_m_ * v_ref_mps * v_ref_mps;
     DecelInputs d{braking_ && ((m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed)), v_ref_mps, mass_kg_,
-                  drag_mps2, wheels_, {}};
+                  drag_mps2, all_pi, wheels_, {}};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const bool known = (monitor_[i].faults() & (fault::kTransducer | fault::kBrakeChain)) == 0U;
         d.wheel[i] = DecelWheel{omega_valid_[i], pressure_Pa_[i] * p.brake_gain_Nm_per_Pa, monitor_[i].speed_valid(),

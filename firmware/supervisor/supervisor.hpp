@@ -68,6 +68,9 @@ public:
     // The speed estimate's drag constant k_d/m (eq. 46), for the brakes-too-strong rule of the decel monitor.
     void set_drag_over_mass(const Real kd_over_m_1_m) { drag_over_mass_1_m_ = clamp(finite_or(kd_over_m_1_m, 0.0f), 0.0f, 1.0f); }
     // The brake-gain multiple found by that rule (1 until it latches): the core's torque model takes it.
+    // The speed estimate's anchors found the brakes q times stronger than the model (core/brake_gain_adapt.cpp).
+    void report_brake_gain_high(const Real multiple, const BcuParams& p) { decel_.raise_high(multiple, p); }
+    bool brake_gain_suspect() const { return decel_.high_suspect(); }
     Real brake_gain_ratio() const { return decel_.decel_high() ? decel_.high_gain() : 1.0f; }
     // No fault at all on this wheel: its grip moment can be trusted.
     bool wheel_antiskid_ok(uint8_t wheel) const;
@@ -84,7 +87,7 @@ private:
     void run_power_up_test(const BcuInput& in);
     void update_fastest_valid(const BcuParams& p);
     void limit_yaw(const WheelState wheel[kMaxWheels], Real v_ref_mps, WheelPlan plan[kMaxWheels], const BcuParams& p);
-    void update_decel_monitor(Real v_ref_mps, const BcuParams& p);
+    void update_decel_monitor(Real v_ref_mps, bool all_pi, const BcuParams& p);
 
     Real torque_max_Nm_{0.0f};   // set by configure()
     Real torque_alt_Nm_{0.0f};

@@ -28,7 +28,7 @@ DecelMonitor configured() {
 }
 
 DecelInputs rolling(float v_mps, float torque_Nm) {
-    DecelInputs in{true, v_mps, kMass_kg, 0.0f, 4U, {}};
+    DecelInputs in{true, v_mps, kMass_kg, 0.0f, true, 4U, {}};
     for (auto& w : in.wheel) w = DecelWheel{v_mps / kRadius_m, torque_Nm, true, true};
     return in;
 }
