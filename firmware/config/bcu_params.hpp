@@ -226,8 +226,6 @@ struct BcuParams {
     uint32_t decel_high_ticks;
     Real decel_high_expected_min_mps2;
     Real decel_high_gain_max;
-    Real decel_high_step_ratio;
-    Real decel_high_suspect_ratio;
     Real decel_high_scale;
     uint32_t decel_high_settle_ticks;
     Real decel_high_min_mps;

@@ -104,21 +104,17 @@ void DecelMonitor::update_high(const Real expected_mps2, const Real wheel_decel_
     wheel_f_mps2_ += k * (clamp(wheel_decel_mps2, -100.0f, 100.0f) - wheel_f_mps2_);
     high_window_ = (high_window_ < kCountMax) ? (high_window_ + 1U) : kCountMax;
     const Real braked_mps2 = wheel_f_mps2_ - clamp(finite_or(in.drag_mps2, 0.0f), 0.0f, 10.0f);
-    // Once latched, the multiple is raised again when the wheels still decelerate decel_high_step_ratio times
-    // faster than it explains: at the first latch the estimate had drifted high and the slip loop was backing
-    // the brakes off, so the wheels under-read the aircraft's deceleration (never lowered: a multiple taken too
-    // high only makes the speed estimate fall faster, which the fastest wheel bounds).
-    const Real needed = (high_gain_ > 0.0f) ? (p.decel_high_step_ratio * high_gain_) : p.decel_high_ratio;
+    // Beyond what the model (its multiple, once found) explains by decel_high_ratio for decel_high_ticks: the
+    // speed estimate is asked for an anchor (suspect_, one tick), whose probe measures the multiple. The window
+    // alone is no finding: slip changes of the wheels (onset, friction steps, the PI/NDI cycles of snow and ice)
+    // move it past the ratio in healthy runs.
     const Real window_ticks = p.decel_window_s / p.tick_s;
     const bool judged = (high_exp_f_mps2_ >= p.decel_high_expected_min_mps2) && (in.v_ref_mps >= p.decel_high_min_mps) &&
                         (static_cast<Real>(high_window_) >= window_ticks);
-    const bool high = judged && (high_gain_ < p.decel_high_gain_max) && (braked_mps2 > (needed * high_exp_f_mps2_));
-    suspect_ = judged && (braked_mps2 > (p.decel_high_suspect_ratio * max_of(high_gain_, 1.0f) * high_exp_f_mps2_));
+    const bool high = judged && (braked_mps2 > (p.decel_high_ratio * max_of(high_gain_, 1.0f) * high_exp_f_mps2_));
     high_ticks_ = high ? ((high_ticks_ < kCountMax) ? (high_ticks_ + 1U) : kCountMax) : 0U;
-    if (high_ticks_ >= p.decel_high_ticks) {
-        high_gain_ = clamp(braked_mps2 / high_exp_f_mps2_, max_of(high_gain_, 1.0f), p.decel_high_gain_max);
-        high_ticks_ = 0U;
-    }
+    suspect_ = high_ticks_ >= p.decel_high_ticks;
+    high_ticks_ = suspect_ ? 0U : high_ticks_;
 }
 
 void DecelMonitor::raise_high(const Real multiple, const BcuParams& p) {
