@@ -9,14 +9,17 @@
 //    wheel skids, is released or is probed, and for a settling time after (a locked brake transmits less than its
 //    torque, and the reference re-anchors then); a rise of the reference counts as no deceleration. Both can only
 //    over-state what the brakes achieve.
-//  - brakes too strong: the same window, but the deceleration taken from the wheels (the mean of r omega, less
-//    the drag deceleration of eq. 43) against the same expected deceleration, above decel_high_ratio of it. A
-//    brake that gives more torque per pascal than the nominal gain (grabby carbon, a gain fault of every brake)
-//    shows here: every torque-based estimate of the unit (grip moments, eq. 43's speed estimate, the PI's loop
-//    gain) is then off by that factor, and the speed estimate, driven by the nominal torques, falls slower than
-//    the aircraft, so its deceleration cannot be judged; the wheels, held near the slip setpoint, follow the
-//    aircraft. The ratio at the latch is the unit's brake-gain multiple (high_gain()), which the core's torque
-//    model takes (core/brake_gain_model.hpp).
+//  - brakes too strong (more torque per pascal than the nominal gain: grabby carbon, a gain fault of every
+//    brake): every torque-based estimate of the unit (grip moments, eq. 43's speed estimate, the PI's loop gain)
+//    is then off by that multiple, and the speed estimate, driven by the nominal torques, falls slower than the
+//    aircraft. Its evidence is the speed estimate's anchors: its learnt grip scale (the core reports it with
+//    raise_high() past decel_high_scale) is the unit's brake gain over the model's. The monitor latches it
+//    (high_gain(), alert BRAKES GRABBING) and the core's torque model takes it (core/brake_gain_adapt.cpp).
+//    Anchors come with probes, so the monitor asks for one (high_suspect()) when the wheels, in a window of
+//    their own (frozen unless every wheel is under the PI law, judged above decel_high_min_mps after one full
+//    window), decelerate (less the drag of eq. 43) more than decel_high_ratio times the expected deceleration for
+//    decel_high_ticks. That window alone is no finding: the wheels' slip changes (onset, friction steps, PI/NDI
+//    cycles) carry it past the ratio in healthy runs (11 % of the envelope campaign when it latched).
 //  - silent wheel: a wheel that reads stopped, far below the reference, while its brake has held no torque for
 //    silent_time_s cannot be a locked wheel (with no brake torque the tyre's grip spins it up on every runway,
 //    ice included): its speed sensor has gone open. At low speed the tooth estimate only decays towards zero,
@@ -70,7 +73,8 @@ public:
     // Brakes too strong (latched), and the ratio of the wheels' deceleration to the expected one at the latch.
     bool decel_high() const { return high_gain_ > 0.0f; }
     Real high_gain() const { return high_gain_; }
-    // This tick the wheels decelerate more than decel_high_suspect_ratio times what the model explains (not latched).
+    // The wheels have decelerated decel_high_ratio times faster than the model explains for decel_high_ticks:
+    // one tick, each time the count fills (the speed estimate is asked for an anchor; no finding by itself).
     bool high_suspect() const { return suspect_; }
     Real wheel_achieved_mps2() const { return wheel_f_mps2_; }
     // The same finding from the speed estimate's anchors (its learnt grip scale, the core): latched with multiple.

@@ -148,6 +148,34 @@ TEST(AircraftSpeedEstimator, TheBoundsLiftsTeachTheScaleWithTheNextFreeAnchor) {
     EXPECT_NEAR(model_drop / true_drop, 1.0f, 0.05f) << "the learnt scale predicts the true deceleration";
 }
 
+TEST(AircraftSpeedEstimator, ABrakeGainRescaleDividesTheLearntScaleAndAsksForAnAnchor) {
+    // Learn a scale on a low-gain stop, then the torque model's gain is multiplied by 1.2: the same pressures now
+    // give 1.2 x the grip moments, so the scale is divided by 1.2 and the model's deceleration is unchanged.
+    LowGainStop s(bcu::speed_anchor_config(bcu::kDefaultParams));
+    for (int k = 0; k < 214; ++k) {
+        s.tick(false);
+    }
+    s.free_episode();
+    const float c = s.e.grip_scale();
+    EXPECT_LT(c, 0.95f);   // it learnt the 0.7
+    EXPECT_FALSE(s.e.anchor_wanted(10.0f));
+    s.e.brake_gain_rescaled(1.2f);
+    EXPECT_NEAR(s.e.grip_scale(), c / 1.2f, 1e-6f);
+    s.e.brake_gain_rescaled(4.0f);   // within the scale's range whatever the ratio
+    EXPECT_NEAR(s.e.grip_scale(), bcu::kDefaultParams.grip_scale_est_min, 1e-6f);
+    EXPECT_TRUE(s.e.anchor_wanted(10.0f));   // v_hat may have drifted while the old gain drove it
+    // A request alone keeps the learnt scale.
+    LowGainStop r(bcu::speed_anchor_config(bcu::kDefaultParams));
+    for (int k = 0; k < 214; ++k) {
+        r.tick(false);
+    }
+    r.free_episode();
+    const float c2 = r.e.grip_scale();
+    r.e.request_anchor();
+    EXPECT_TRUE(r.e.anchor_wanted(10.0f));
+    EXPECT_FLOAT_EQ(r.e.grip_scale(), c2);
+}
+
 TEST(GripMomentum, MomentumBalanceOfEquation2) {
     bcu::GripMomentum g;
     g.configure(40.0f, kDt, 120000.0f, 0.05f);

@@ -167,8 +167,8 @@ TEST(DecelMonitor, UncheckedPressureAddsNothingToTheExpectedDeceleration) {
 // --- Brakes too strong: the wheels' deceleration (less the drag) against the same expected deceleration ---
 
 struct HighRun {
-    int latch_tick = -1;     // first tick with decel_high(), or -1
-    bool suspected = false;  // high_suspect() seen on some tick
+    int suspect_tick = -1;   // first tick with high_suspect() (the anchor request), or -1
+    int suspects = 0;        // ticks with it (a one-tick request each time the confirmation count fills)
 };
 
 // Four wheels rolling with the aircraft, all under the PI law unless all_pi is false, decelerating at
@@ -182,55 +182,53 @@ HighRun run_high(DecelMonitor& m, float torque_Nm, float ratio, int ticks, float
         in.drag_mps2 = drag_mps2;
         in.all_pi = all_pi;
         m.update(in, bcu::kDefaultParams);
-        r.suspected = r.suspected || m.high_suspect();
-        if (m.decel_high() && (r.latch_tick < 0)) r.latch_tick = k;
+        if (m.high_suspect()) {
+            ++r.suspects;
+            if (r.suspect_tick < 0) r.suspect_tick = k;
+        }
         v -= (ratio * expected_mps2(torque_Nm) + drag_mps2) * kTick_s;
     }
     return r;
 }
 
-TEST(DecelMonitorHigh, BrakesThreeTimesTooStrongLatchWithTheirMultiple) {
+TEST(DecelMonitorHigh, WheelsFallingThreeTimesTooFastAskForAnAnchorAfterAWindow) {
     DecelMonitor m = configured();
     const HighRun r = run_high(m, 15000.0f, 3.0f, 600);
-    ASSERT_GE(r.latch_tick, 0);
+    ASSERT_GE(r.suspect_tick, 0);
     // Settle (0.3 s) + a full window before judging (1 s) + the confirmation (0.3 s): 1.6 s, within 2.2 s.
-    EXPECT_GE(r.latch_tick * kTick_s, 1.55f);
-    EXPECT_LE(r.latch_tick * kTick_s, 2.2f);
-    // The multiple is the ratio the window measured (the wheels' inertia share makes it read a little high).
-    EXPECT_NEAR(m.high_gain(), 3.0f, 0.15f);
+    EXPECT_GE(r.suspect_tick * kTick_s, 1.55f);
+    EXPECT_LE(r.suspect_tick * kTick_s, 2.2f);
+    // One tick per confirmation period (decel_high_ticks) while it lasts, never every tick.
+    EXPECT_LE(r.suspects, 600 / static_cast<int>(bcu::kDefaultParams.decel_high_ticks));
+    EXPECT_GE(r.suspects, 2);
+    // The window alone is no finding: the speed estimate's anchors make it (raise_high).
+    EXPECT_FALSE(m.decel_high());
     EXPECT_FALSE(m.decel_low());
 }
 
-TEST(DecelMonitorHigh, BelowTheRatioOnlySuspects) {
+TEST(DecelMonitorHigh, BelowTheRatioNothing) {
     DecelMonitor m = configured();
-    const HighRun r = run_high(m, 15000.0f, 1.8f, 600);
-    EXPECT_EQ(r.latch_tick, -1);
-    EXPECT_TRUE(r.suspected);   // 1.8 > decel_high_suspect_ratio 1.3: the speed estimate is asked for an anchor
-    DecelMonitor h = configured();
-    const HighRun healthy = run_high(h, 15000.0f, 1.2f, 600);
-    EXPECT_EQ(healthy.latch_tick, -1);
-    EXPECT_FALSE(healthy.suspected);
-    EXPECT_NEAR(h.high_gain(), 0.0f, 0.0f);
+    EXPECT_EQ(run_high(m, 15000.0f, 1.9f, 600).suspect_tick, -1);   // decel_high_ratio 2.0
 }
 
 TEST(DecelMonitorHigh, TheDragIsNotTheBrakes) {
     // The wheels fall at 3 x expected, but 2 x expected of it is drag: the brakes give what they should.
     DecelMonitor m = configured();
     const float t = 15000.0f;
-    const HighRun r = run_high(m, t, 1.0f, 600, 70.0f, 2.0f * expected_mps2(t));
-    EXPECT_EQ(r.latch_tick, -1);
-    EXPECT_FALSE(r.suspected);
+    EXPECT_EQ(run_high(m, t, 1.0f, 600, 70.0f, 2.0f * expected_mps2(t)).suspect_tick, -1);
 }
 
 TEST(DecelMonitorHigh, JudgedOnlyUnderThePiLawAndAboveItsSpeed) {
     DecelMonitor a = configured();
-    EXPECT_EQ(run_high(a, 15000.0f, 3.0f, 600, 70.0f, 0.0f, false).latch_tick, -1);   // a wheel in the NDI throughout
+    EXPECT_EQ(run_high(a, 15000.0f, 3.0f, 600, 70.0f, 0.0f, false).suspect_tick, -1);   // a wheel in the NDI throughout
     DecelMonitor b = configured();
-    EXPECT_EQ(run_high(b, 15000.0f, 3.0f, 600, 29.0f).latch_tick, -1);   // below decel_high_min_mps (30 m/s)
+    EXPECT_EQ(run_high(b, 15000.0f, 3.0f, 600, 29.0f).suspect_tick, -1);   // below decel_high_min_mps (30 m/s)
 }
 
-TEST(DecelMonitorHigh, AnAnchorFindingLatchesAndTheMultipleOnlyRises) {
+TEST(DecelMonitorHigh, TheFindingLatchesOnlyRisesAndMovesTheWindowsReference) {
     DecelMonitor m = configured();
+    EXPECT_FALSE(m.decel_high());
+    EXPECT_NEAR(m.high_gain(), 0.0f, 0.0f);
     m.raise_high(2.2f, bcu::kDefaultParams);
     EXPECT_TRUE(m.decel_high());
     EXPECT_NEAR(m.high_gain(), 2.2f, 1e-6f);
@@ -238,9 +236,13 @@ TEST(DecelMonitorHigh, AnAnchorFindingLatchesAndTheMultipleOnlyRises) {
     EXPECT_NEAR(m.high_gain(), 2.2f, 1e-6f);
     m.raise_high(100.0f, bcu::kDefaultParams);  // capped at decel_high_gain_max
     EXPECT_NEAR(m.high_gain(), bcu::kDefaultParams.decel_high_gain_max, 1e-6f);
-    // Latched at 2.2 while the wheels show 3.0 (> decel_high_step_ratio x 2.2): the window raises it.
+    m.reset(bcu::kDefaultParams);
+    EXPECT_FALSE(m.decel_high());
+    // Found at 2.2: the window now asks for an anchor only past 2.0 x 2.2 = 4.4 x the nominal expectation.
     DecelMonitor s = configured();
     s.raise_high(2.2f, bcu::kDefaultParams);
-    run_high(s, 15000.0f, 3.0f, 600);
-    EXPECT_NEAR(s.high_gain(), 3.0f, 0.15f);
+    EXPECT_EQ(run_high(s, 15000.0f, 4.0f, 600).suspect_tick, -1);
+    DecelMonitor u = configured();
+    u.raise_high(2.2f, bcu::kDefaultParams);
+    EXPECT_GE(run_high(u, 15000.0f, 5.0f, 600).suspect_tick, 0);
 }
