@@ -84,8 +84,8 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
     if (low_ticks_ >= p.decel_low_ticks) {
         decel_low_ = true;
     }
-    const Real n = (in.wheels > 0U) ? static_cast<Real>(in.wheels) : 1.0f;
-    update_high(expected, ((wheel_drop_rad_s * r) / n) / p.tick_s, in, p);
+    const Real n_ticks = ((in.wheels > 0U) ? static_cast<Real>(in.wheels) : 1.0f) * p.tick_s;
+    update_high(expected, (wheel_drop_rad_s * r) / n_ticks, in, p);
 }
 
 void DecelMonitor::update_high(const Real expected_mps2, const Real wheel_decel_mps2, const DecelInputs& in,
@@ -108,9 +108,8 @@ void DecelMonitor::update_high(const Real expected_mps2, const Real wheel_decel_
     // speed estimate is asked for an anchor (suspect_, one tick), whose probe measures the multiple. The window
     // alone is no finding: slip changes of the wheels (onset, friction steps, the PI/NDI cycles of snow and ice)
     // move it past the ratio in healthy runs.
-    const Real window_ticks = p.decel_window_s / p.tick_s;
     const bool judged = (high_exp_f_mps2_ >= p.decel_high_expected_min_mps2) && (in.v_ref_mps >= p.decel_high_min_mps) &&
-                        (static_cast<Real>(high_window_) >= window_ticks);
+                        ((static_cast<Real>(high_window_) * p.tick_s) >= p.decel_window_s);
     const bool high = judged && (braked_mps2 > (p.decel_high_ratio * max_of(high_gain_, 1.0f) * high_exp_f_mps2_));
     high_ticks_ = high ? ((high_ticks_ < kCountMax) ? (high_ticks_ + 1U) : kCountMax) : 0U;
     suspect_ = high_ticks_ >= p.decel_high_ticks;

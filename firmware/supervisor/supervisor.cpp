@@ -193,11 +193,6 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     }
     const bool collective = (unit_mode == BrakeMode::kGround) && (valid > 0U) && (deep == valid);
     const Real v_ref = guard_.update(v_est_mps, fastest_valid_mps_, collective, braking_);
-    uint8_t pi_wheels = 0U;
-    for (uint8_t i = 0U; i < wheels_; ++i) {
-        pi_wheels = wheel[i].steady ? static_cast<uint8_t>(pi_wheels + 1U) : pi_wheels;
-    }
-    update_decel_monitor(v_ref, pi_wheels == wheels_, p);
 
     Real cmd_Nm[kMaxWheels]{};
     Real deficit_mps[kMaxWheels]{};
@@ -215,6 +210,8 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
         at_cap = (cmd_Nm[i] >= (p.brake_gain_cap_share * cap_Nm_[i])) ? static_cast<uint8_t>(at_cap | (1U << i))
                                                                        : at_cap;
     }
+    // Every wheel under the PI law with a healthy chain: the brakes-too-strong window may run.
+    update_decel_monitor(v_ref, steady == static_cast<uint8_t>((1U << wheels_) - 1U), p);
     gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, controlled, yaw_held_mask_, at_cap}, wheels_, p);
     release_active_ = false;
     bool limited = false;
