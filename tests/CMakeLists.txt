@@ -25,6 +25,7 @@ add_executable(sim_tests
   sim/test_closed_loop.cpp
   faults/test_fault_scenarios.cpp
   faults/test_fault_matrix.cpp
+  faults/test_brakes_too_strong.cpp
   sim/test_aircraft_rto.cpp
   sim/test_speed_estimate_recovery.cpp
   sim/test_ice_step_lock_bound.cpp
