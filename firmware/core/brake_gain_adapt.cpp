@@ -14,12 +14,15 @@ namespace bcu {
 
 void BcuCore::adapt_brake_gain() {
     // The speed estimate's anchors measure the same: its learnt grip scale is the unit's brake gain (times the bus
-    // weight's error) over the model's. Past decel_high_ratio, outside the healthy envelope, it is the finding.
+    // weight's error) over the model's. Past decel_high_scale, outside the healthy envelope, it is the finding;
+    // but only while every wheel is trusted: a wheel fault (missing teeth, a transducer failed low) corrupts the
+    // grip sum the scale was learnt on before its monitor found it.
     if (supervisor_.brake_gain_suspect()) {
         speed_.request_anchor();
     }
     const Real c = speed_.grip_scale();
-    if (c >= p_.decel_high_scale) {
+    const bool all_trusted = trusted_now_ == static_cast<uint8_t>((1U << n_wheels_) - 1U);
+    if (all_trusted && (c >= p_.decel_high_scale)) {
         supervisor_.report_brake_gain_high(gain_ratio_ * c, p_);
     }
     // The supervisor's multiple only ever rises; q is this step of it.
