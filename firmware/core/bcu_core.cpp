@@ -20,6 +20,7 @@ bool BcuCore::configure(const BcuParams& p) {
     torque_max_Nm_ = p_.brake_gain_Nm_per_Pa * p_.pressure_max_Pa;
     torque_per_pa_ = p_.brake_gain_Nm_per_Pa;   // the nominal gain until the brakes-too-strong rule finds another
     gain_ratio_ = 1.0f;
+    gain_suspected_ = false;
 
     SlipPi pi{};
     pi.configure(p_.pi_alpha_1_s, p_.gamma0_Nm, p_.gamma1_Nm, p_.wheel_inertia_kgm2, p_.rolling_radius_m,

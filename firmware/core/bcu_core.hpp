@@ -93,6 +93,7 @@ private:
     // (eqs. 23, 27: torque per unit slip, which reaches the wheel through this gain) all see the brake the unit has.
     Real torque_per_pa_{0.0f};
     Real gain_ratio_{1.0f};   // torque_per_pa_ over the nominal gain
+    bool gain_suspected_{false};   // the wheels' window asked for an anchor since the last brake-gain step
     Real grip_peak_decay_{1.0f};   // set by configure()
     Real spinup_max_Nm_{0.0f};     // J a / r of free_spinup_max_mps2: set by configure()
     bool free_rolling_[kMaxWheels]{};
