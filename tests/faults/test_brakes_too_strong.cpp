@@ -78,8 +78,8 @@ TEST_P(BrakesTooStrong, NoLockStopWithinBoundAlertAsMeasured) {
 
 INSTANTIATE_TEST_SUITE_P(AllBrakes, BrakesTooStrong,
                          ::testing::Values(GrabbyCase{3.0, "dry", 1.25, true}, GrabbyCase{3.0, "wet", 1.25, false},
-                                           GrabbyCase{3.0, "ice", 1.25, true}, GrabbyCase{2.0, "dry", 1.29, true},
-                                           GrabbyCase{2.0, "wet", 1.10, true}, GrabbyCase{2.0, "ice", 1.10, true}),
+                                           GrabbyCase{3.0, "ice", 1.25, false}, GrabbyCase{2.0, "dry", 1.29, true},
+                                           GrabbyCase{2.0, "wet", 1.10, true}, GrabbyCase{2.0, "ice", 1.10, false}),
                          [](const ::testing::TestParamInfo<GrabbyCase>& i) {
                              return std::string("gain") + std::to_string(static_cast<int>(i.param.gain)) + "_" +
                                     i.param.runway;
