@@ -19,7 +19,8 @@
 //    their own (frozen unless every wheel is under the PI law, judged above decel_high_min_mps after one full
 //    window), decelerate (less the drag of eq. 43) more than decel_high_ratio times the expected deceleration for
 //    decel_high_ticks. That window alone is no finding: the wheels' slip changes (onset, friction steps, PI/NDI
-//    cycles) carry it past the ratio in healthy runs (11 % of the envelope campaign when it latched).
+//    cycles) carry it past the ratio in healthy runs (11 % of the envelope campaign when it latched). The core
+//    takes the anchors' finding only while every wheel is trusted and after such a request.
 //  - silent wheel: a wheel that reads stopped, far below the reference, while its brake has held no torque for
 //    silent_time_s cannot be a locked wheel (with no brake torque the tyre's grip spins it up on every runway,
 //    ice included): its speed sensor has gone open. At low speed the tooth estimate only decays towards zero,
