@@ -15,6 +15,13 @@ void DecelMonitor::reset(const BcuParams& p) {
     achieved_f_mps2_ = 0.0f;
     expected_f_mps2_ = 0.0f;
     low_ticks_ = 0U;
+    wheel_f_mps2_ = 0.0f;
+    high_exp_f_mps2_ = 0.0f;
+    high_window_ = 0U;
+    high_settle_ = p.decel_high_settle_ticks;
+    suspect_ = false;
+    high_ticks_ = 0U;
+    high_gain_ = 0.0f;
     settle_ = p.decel_settle_ticks;
     decel_low_ = false;
     silent_mask_ = 0U;
@@ -31,12 +38,19 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
     if (!judge) {
         achieved_f_mps2_ = 0.0f;
         expected_f_mps2_ = 0.0f;
+        wheel_f_mps2_ = 0.0f;
+        high_exp_f_mps2_ = 0.0f;
+        high_window_ = 0U;
+        high_settle_ = p.decel_high_settle_ticks;
+        suspect_ = false;
         low_ticks_ = 0U;
+        high_ticks_ = 0U;
         settle_ = p.decel_settle_ticks;
         return;
     }
     const Real r = p.rolling_radius_m;
     Real force_N = 0.0f;
+    Real wheel_drop_rad_s = 0.0f;   // sum over the wheels of omega_prev - omega
     bool steady = true;
     for (uint8_t i = 0U; (i < in.wheels) && (i < kMaxWheels); ++i) {
         const DecelWheel& w = in.wheel[i];
@@ -47,11 +61,14 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
         // Eq. 1 of the wheel: J dw/dt = r F_x - T, so the tyre force is (T + J dw/dt) / r.
         const Real dw = (omega - omega_prev_rad_s_[i]) / p.tick_s;
         force_N += (torque + (p.wheel_inertia_kgm2 * dw)) / r;
+        wheel_drop_rad_s += omega_prev_rad_s_[i] - omega;
     }
     // A skid, a release or a probe moves the reference by re-anchoring, not by deceleration: the window is frozen
     // through it and for decel_settle_ticks after.
     settle_ = steady ? ((settle_ > 0U) ? (settle_ - 1U) : 0U) : p.decel_settle_ticks;
     if (settle_ > 0U) {
+        suspect_ = false;
+        high_settle_ = p.decel_high_settle_ticks;
         return;
     }
     const Real expected = force_N / max_of(finite_or(in.mass_kg, 0.0f), kMassMin_kg);
@@ -67,6 +84,40 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
     if (low_ticks_ >= p.decel_low_ticks) {
         decel_low_ = true;
     }
+    const Real n_ticks = ((in.wheels > 0U) ? static_cast<Real>(in.wheels) : 1.0f) * p.tick_s;
+    update_high(expected, (wheel_drop_rad_s * r) / n_ticks, in, p);
+}
+
+void DecelMonitor::update_high(const Real expected_mps2, const Real wheel_decel_mps2, const DecelInputs& in,
+                               const BcuParams& p) {
+    // Its own window (decel_window_s), frozen while any wheel is not under the PI law and for decel_settle_ticks
+    // after: a skid handed to the NDI, and a friction step with it, moves the wheels' speeds by their slip, not
+    // by the aircraft's deceleration. The first window after brake onset (the wheels spinning down to their slip)
+    // is not judged either.
+    high_settle_ = in.all_pi ? ((high_settle_ > 0U) ? (high_settle_ - 1U) : 0U) : p.decel_high_settle_ticks;
+    if (high_settle_ > 0U) {
+        suspect_ = false;
+        return;
+    }
+    const Real k = clamp(p.tick_s / p.decel_window_s, 0.0f, 1.0f);
+    high_exp_f_mps2_ += k * (clamp(expected_mps2, -100.0f, 100.0f) - high_exp_f_mps2_);
+    wheel_f_mps2_ += k * (clamp(wheel_decel_mps2, -100.0f, 100.0f) - wheel_f_mps2_);
+    high_window_ = (high_window_ < kCountMax) ? (high_window_ + 1U) : kCountMax;
+    const Real braked_mps2 = wheel_f_mps2_ - clamp(finite_or(in.drag_mps2, 0.0f), 0.0f, 10.0f);
+    // Beyond what the model (its multiple, once found) explains by decel_high_ratio for decel_high_ticks: the
+    // speed estimate is asked for an anchor (suspect_, one tick), whose probe measures the multiple. The window
+    // alone is no finding: slip changes of the wheels (onset, friction steps, the PI/NDI cycles of snow and ice)
+    // move it past the ratio in healthy runs.
+    const bool judged = (high_exp_f_mps2_ >= p.decel_high_expected_min_mps2) && (in.v_ref_mps >= p.decel_high_min_mps) &&
+                        ((static_cast<Real>(high_window_) * p.tick_s) >= p.decel_window_s);
+    const bool high = judged && (braked_mps2 > (p.decel_high_ratio * max_of(high_gain_, 1.0f) * high_exp_f_mps2_));
+    high_ticks_ = high ? ((high_ticks_ < kCountMax) ? (high_ticks_ + 1U) : kCountMax) : 0U;
+    suspect_ = high_ticks_ >= p.decel_high_ticks;
+    high_ticks_ = suspect_ ? 0U : high_ticks_;
+}
+
+void DecelMonitor::raise_high(const Real multiple, const BcuParams& p) {
+    high_gain_ = max_of(high_gain_, clamp(finite_or(multiple, 1.0f), 1.0f, p.decel_high_gain_max));
 }
 
 void DecelMonitor::update_silent(const DecelInputs& in, const bool fresh, const BcuParams& p) {

@@ -9,6 +9,18 @@
 //    wheel skids, is released or is probed, and for a settling time after (a locked brake transmits less than its
 //    torque, and the reference re-anchors then); a rise of the reference counts as no deceleration. Both can only
 //    over-state what the brakes achieve.
+//  - brakes too strong (more torque per pascal than the nominal gain: grabby carbon, a gain fault of every
+//    brake): every torque-based estimate of the unit (grip moments, eq. 43's speed estimate, the PI's loop gain)
+//    is then off by that multiple, and the speed estimate, driven by the nominal torques, falls slower than the
+//    aircraft. Its evidence is the speed estimate's anchors: its learnt grip scale (the core reports it with
+//    raise_high() past decel_high_scale) is the unit's brake gain over the model's. The monitor latches it
+//    (high_gain(), alert BRAKES GRABBING) and the core's torque model takes it (core/brake_gain_adapt.cpp).
+//    Anchors come with probes, so the monitor asks for one (high_suspect()) when the wheels, in a window of
+//    their own (frozen unless every wheel is under the PI law, judged above decel_high_min_mps after one full
+//    window), decelerate (less the drag of eq. 43) more than decel_high_ratio times the expected deceleration for
+//    decel_high_ticks. That window alone is no finding: the wheels' slip changes (onset, friction steps, PI/NDI
+//    cycles) carry it past the ratio in healthy runs (11 % of the envelope campaign when it latched). The core
+//    takes the anchors' finding only while every wheel is trusted and after such a request.
 //  - silent wheel: a wheel that reads stopped, far below the reference, while its brake has held no torque for
 //    silent_time_s cannot be a locked wheel (with no brake torque the tyre's grip spins it up on every runway,
 //    ice included): its speed sensor has gone open. At low speed the tooth estimate only decays towards zero,
@@ -38,6 +50,8 @@ struct DecelInputs {
     bool judge;           // the unit brakes with antiskid or open loop on the ground (kGround, kLowSpeed)
     Real v_ref_mps;       // reference speed of this tick: never below the fastest valid wheel (ReferenceGuard)
     Real mass_kg;         // bus gross weight (or the default)
+    Real drag_mps2;       // the drag deceleration the speed estimate assumes at this speed (k_d/m v^2, eq. 43)
+    bool all_pi;          // every braked wheel is under the PI law (none in the NDI, probed or released)
     uint8_t wheels;
     DecelWheel wheel[kMaxWheels];
 };
@@ -57,9 +71,19 @@ public:
     Real achieved_mps2() const { return achieved_f_mps2_; }
     Real expected_mps2() const { return expected_f_mps2_; }
     bool frozen() const { return settle_ > 0U; }
+    // Brakes too strong (latched), and the ratio of the wheels' deceleration to the expected one at the latch.
+    bool decel_high() const { return high_gain_ > 0.0f; }
+    Real high_gain() const { return high_gain_; }
+    // The wheels have decelerated decel_high_ratio times faster than the model explains for decel_high_ticks:
+    // one tick, each time the count fills (the speed estimate is asked for an anchor; no finding by itself).
+    bool high_suspect() const { return suspect_; }
+    Real wheel_achieved_mps2() const { return wheel_f_mps2_; }
+    // The same finding from the speed estimate's anchors (its learnt grip scale, the core): latched with multiple.
+    void raise_high(Real multiple, const BcuParams& p);
 
 private:
     void update_decel(const DecelInputs& in, bool fresh, const BcuParams& p);
+    void update_high(Real expected_mps2, Real wheel_decel_mps2, const DecelInputs& in, const BcuParams& p);
     void update_silent(const DecelInputs& in, bool fresh, const BcuParams& p);
 
     bool have_prev_{false};
@@ -68,6 +92,13 @@ private:
     Real achieved_f_mps2_{0.0f};
     Real expected_f_mps2_{0.0f};
     uint32_t low_ticks_{0U};
+    Real wheel_f_mps2_{0.0f};     // filtered deceleration of the wheels' mean r omega (brakes too strong) ...
+    Real high_exp_f_mps2_{0.0f};  // ... and the expected deceleration over the same ticks
+    uint32_t high_window_{0U};    // ticks that window has run since brake onset
+    uint32_t high_settle_{0U};
+    uint32_t high_ticks_{0U};
+    Real high_gain_{0.0f};        // 0 until the brakes-too-strong rule latches
+    bool suspect_{false};
     uint32_t settle_{0U};
     bool decel_low_{false};
     Real silent_s_[kMaxWheels]{};

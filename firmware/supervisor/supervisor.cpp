@@ -194,7 +194,6 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     }
     const bool collective = (unit_mode == BrakeMode::kGround) && (valid > 0U) && (deep == valid);
     const Real v_ref = guard_.update(v_est_mps, fastest_valid_mps_, collective, braking_);
-    update_decel_monitor(v_ref, p);
 
     Real cmd_Nm[kMaxWheels]{};
     Real deficit_mps[kMaxWheels]{};
@@ -212,6 +211,8 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
         at_cap = (cmd_Nm[i] >= (p.brake_gain_cap_share * cap_Nm_[i])) ? static_cast<uint8_t>(at_cap | (1U << i))
                                                                        : at_cap;
     }
+    // Every wheel under the PI law with a healthy chain: the brakes-too-strong window may run.
+    update_decel_monitor(v_ref, steady == static_cast<uint8_t>((1U << wheels_) - 1U), p);
     gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, controlled, yaw_held_mask_, at_cap}, wheels_, p);
     release_active_ = false;
     bool limited = false;
@@ -230,10 +231,11 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     return v_ref;
 }
 
-void Supervisor::update_decel_monitor(const Real v_ref_mps, const BcuParams& p) {
+void Supervisor::update_decel_monitor(const Real v_ref_mps, const bool all_pi, const BcuParams& p) {
     const BrakeMode m = modes_.mode();
-    DecelInputs d{braking_ && ((m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed)), v_ref_mps, mass_kg_, wheels_,
-                  {}};
+    const Real drag_mps2 = drag_over_mass_1_m_ * v_ref_mps * v_ref_mps;
+    DecelInputs d{braking_ && ((m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed)), v_ref_mps, mass_kg_,
+                  drag_mps2, all_pi, wheels_, {}};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const bool known = (monitor_[i].faults() & (fault::kTransducer | fault::kBrakeChain)) == 0U;
         d.wheel[i] = DecelWheel{omega_valid_[i], pressure_Pa_[i] * p.brake_gain_Nm_per_Pa, monitor_[i].speed_valid(),
@@ -349,6 +351,7 @@ void Supervisor::report(BcuOutput& out) const {
     alerts |= ((unit_faults_ & fault::kOverrun) != 0U) ? alert::kOverrun : 0U;
     faults |= decel_.decel_low() ? fault::kDecelLow : 0U;
     alerts |= decel_.decel_low() ? alert::kDecelLow : 0U;
+    alerts |= decel_.decel_high() ? alert::kBrakeGainHigh : 0U;
     alerts |= (autobrake_.state() == AutobrakeState::kDisarmed) ? alert::kAutobrakeOff : 0U;
     alerts |= ((faults & (fault::kNonFinite | fault::kWeightInvalid | fault::kInputInvalid)) != 0U) ? alert::kAdvisory
                                                                                                   : 0U;

@@ -28,7 +28,7 @@ DecelMonitor configured() {
 }
 
 DecelInputs rolling(float v_mps, float torque_Nm) {
-    DecelInputs in{true, v_mps, kMass_kg, 4U, {}};
+    DecelInputs in{true, v_mps, kMass_kg, 0.0f, true, 4U, {}};
     for (auto& w : in.wheel) w = DecelWheel{v_mps / kRadius_m, torque_Nm, true, true};
     return in;
 }
@@ -163,3 +163,86 @@ TEST(DecelMonitor, UncheckedPressureAddsNothingToTheExpectedDeceleration) {
 }
 
 }  // namespace
+
+// --- Brakes too strong: the wheels' deceleration (less the drag) against the same expected deceleration ---
+
+struct HighRun {
+    int suspect_tick = -1;   // first tick with high_suspect() (the anchor request), or -1
+    int suspects = 0;        // ticks with it (a one-tick request each time the confirmation count fills)
+};
+
+// Four wheels rolling with the aircraft, all under the PI law unless all_pi is false, decelerating at
+// ratio x the expected deceleration of brakes at torque_Nm, with drag_mps2 of drag given to the monitor.
+HighRun run_high(DecelMonitor& m, float torque_Nm, float ratio, int ticks, float v0 = 70.0f, float drag_mps2 = 0.0f,
+                 bool all_pi = true) {
+    HighRun r;
+    float v = v0;
+    for (int k = 0; k < ticks; ++k) {
+        DecelInputs in = rolling(v, torque_Nm);
+        in.drag_mps2 = drag_mps2;
+        in.all_pi = all_pi;
+        m.update(in, bcu::kDefaultParams);
+        if (m.high_suspect()) {
+            ++r.suspects;
+            if (r.suspect_tick < 0) r.suspect_tick = k;
+        }
+        v -= (ratio * expected_mps2(torque_Nm) + drag_mps2) * kTick_s;
+    }
+    return r;
+}
+
+TEST(DecelMonitorHigh, WheelsFallingThreeTimesTooFastAskForAnAnchorAfterAWindow) {
+    DecelMonitor m = configured();
+    const HighRun r = run_high(m, 15000.0f, 3.0f, 600);
+    ASSERT_GE(r.suspect_tick, 0);
+    // Settle (0.3 s) + a full window before judging (1 s) + the confirmation (0.3 s): 1.6 s, within 2.2 s.
+    EXPECT_GE(r.suspect_tick * kTick_s, 1.55f);
+    EXPECT_LE(r.suspect_tick * kTick_s, 2.2f);
+    // One tick per confirmation period (decel_high_ticks) while it lasts, never every tick.
+    EXPECT_LE(r.suspects, 600 / static_cast<int>(bcu::kDefaultParams.decel_high_ticks));
+    EXPECT_GE(r.suspects, 2);
+    // The window alone is no finding: the speed estimate's anchors make it (raise_high).
+    EXPECT_FALSE(m.decel_high());
+    EXPECT_FALSE(m.decel_low());
+}
+
+TEST(DecelMonitorHigh, BelowTheRatioNothing) {
+    DecelMonitor m = configured();
+    EXPECT_EQ(run_high(m, 15000.0f, 1.9f, 600).suspect_tick, -1);   // decel_high_ratio 2.0
+}
+
+TEST(DecelMonitorHigh, TheDragIsNotTheBrakes) {
+    // The wheels fall at 3 x expected, but 2 x expected of it is drag: the brakes give what they should.
+    DecelMonitor m = configured();
+    const float t = 15000.0f;
+    EXPECT_EQ(run_high(m, t, 1.0f, 600, 70.0f, 2.0f * expected_mps2(t)).suspect_tick, -1);
+}
+
+TEST(DecelMonitorHigh, JudgedOnlyUnderThePiLawAndAboveItsSpeed) {
+    DecelMonitor a = configured();
+    EXPECT_EQ(run_high(a, 15000.0f, 3.0f, 600, 70.0f, 0.0f, false).suspect_tick, -1);   // a wheel in the NDI throughout
+    DecelMonitor b = configured();
+    EXPECT_EQ(run_high(b, 15000.0f, 3.0f, 600, 29.0f).suspect_tick, -1);   // below decel_high_min_mps (30 m/s)
+}
+
+TEST(DecelMonitorHigh, TheFindingLatchesOnlyRisesAndMovesTheWindowsReference) {
+    DecelMonitor m = configured();
+    EXPECT_FALSE(m.decel_high());
+    EXPECT_NEAR(m.high_gain(), 0.0f, 0.0f);
+    m.raise_high(2.2f, bcu::kDefaultParams);
+    EXPECT_TRUE(m.decel_high());
+    EXPECT_NEAR(m.high_gain(), 2.2f, 1e-6f);
+    m.raise_high(1.5f, bcu::kDefaultParams);   // never lowered
+    EXPECT_NEAR(m.high_gain(), 2.2f, 1e-6f);
+    m.raise_high(100.0f, bcu::kDefaultParams);  // capped at decel_high_gain_max
+    EXPECT_NEAR(m.high_gain(), bcu::kDefaultParams.decel_high_gain_max, 1e-6f);
+    m.reset(bcu::kDefaultParams);
+    EXPECT_FALSE(m.decel_high());
+    // Found at 2.2: the window now asks for an anchor only past 2.0 x 2.2 = 4.4 x the nominal expectation.
+    DecelMonitor s = configured();
+    s.raise_high(2.2f, bcu::kDefaultParams);
+    EXPECT_EQ(run_high(s, 15000.0f, 4.0f, 600).suspect_tick, -1);
+    DecelMonitor u = configured();
+    u.raise_high(2.2f, bcu::kDefaultParams);
+    EXPECT_GE(run_high(u, 15000.0f, 5.0f, 600).suspect_tick, 0);
+}
