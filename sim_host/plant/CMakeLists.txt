@@ -8,6 +8,7 @@ add_library(sim_plant STATIC
   braked_wheel_x4.cpp
   exp_fma.cpp
   friction.cpp
+  hydraulic_system.cpp
   landing_gear.cpp
   pilot_model.cpp
   plant_factory.cpp

@@ -47,6 +47,10 @@ void AircraftModel::set_valve_command(int wheel, double pressure_cmd_Pa) {
     }
 }
 
+void AircraftModel::set_alternate_valve_command(int wheel, double pressure_cmd_Pa) {
+    hydraulics_.set_alt_command(wheel, pressure_cmd_Pa);
+}
+
 void AircraftModel::set_peak_hold(bool on, double share_of_peak) {
     for (BrakedWheel& w : wheels_) {
         w.set_peak_hold(on, share_of_peak);
@@ -56,6 +60,7 @@ void AircraftModel::set_peak_hold(bool on, double share_of_peak) {
 void AircraftModel::set_faults(int wheel, const WheelFaults& faults) {
     if (valid(wheel)) {
         wheels_[static_cast<size_t>(wheel)].set_faults(faults, static_cast<double>(time_ns_));
+        hydraulics_.set_alt_valve_fault(wheel, faults.alt_valve, faults.alt_valve_slow_factor);
     }
 }
 
@@ -64,6 +69,11 @@ void AircraftModel::advance(double dt_s) {
     const double inv_h = 1.0 / plan.outer_s;
     const Airframe::State& now = airframe_.state();
     const double pedal = pilot_.update(dt_s, now[Airframe::kY], now[Airframe::kPsi], now[Airframe::kR]);
+    hydraulics_.begin_tick(dt_s);
+    std::array<double, kMaxBrakedWheels> alt_Pa{};
+    for (BrakedWheel& w : wheels_) {
+        w.set_supply_Pa(hydraulics_.normal_valve_supply_Pa());
+    }
     for (int j = 0; j < plan.outer; ++j) {
         const double along_m = distance_since_onset_m();
         if (airframe_.landing()) {
@@ -87,6 +97,10 @@ void AircraftModel::advance(double dt_s) {
             wheels_[u].begin_step(in, runway_, plan.inner, plan.inner_s, static_cast<double>(time_ns_));
             last_contact_[u] = c;
         }
+        hydraulics_.step_alternate(plan.inner, plan.inner_s, alt_Pa);
+        for (int i = 0; i < kMaxBrakedWheels; ++i) {
+            wheels_[static_cast<size_t>(i)].set_alternate_Pa(alt_Pa[static_cast<size_t>(i)]);
+        }
         BrakedWheel::substeps(wheels_.data(), kMaxBrakedWheels, plan.inner);
         for (int i = 0; i < kMaxBrakedWheels; ++i) {
             const size_t u = static_cast<size_t>(i);
@@ -107,6 +121,7 @@ void AircraftModel::advance(double dt_s) {
     for (BrakedWheel& w : wheels_) {
         w.sample_transducer();
     }
+    hydraulics_.sample_transducers();
 }
 
 bool AircraftModel::weight_on_wheels() const {

@@ -1,5 +1,6 @@
 // A320-class aircraft plant: the airframe on its gears (airframe.hpp) and four braked main wheels (0, 1 left,
-// 2, 3 right; braked_wheel.hpp), each with its own valve, brake, transducer, speedometer and faults.
+// 2, 3 right; braked_wheel.hpp), each with its own valve, brake, transducer, speedometer and faults, and the
+// hydraulic system that supplies them (hydraulic_system.hpp: normal and alternate paths).
 // Multirate (step_plan.hpp): per tick params::kAirframeSubsteps airframe RK4 steps, within each
 // params::kWheelSubsteps / params::kAirframeSubsteps wheel sub-steps, with the
 // airframe's axle speed, load and radius extrapolated linearly (rates from the previous airframe step), and the
@@ -12,6 +13,7 @@
 
 #include "plant/airframe.hpp"
 #include "plant/braked_wheel.hpp"
+#include "plant/hydraulic_system.hpp"
 #include "plant/plant.hpp"
 #include "plant/pilot_model.hpp"
 #include "plant/runway.hpp"
@@ -40,6 +42,11 @@ public:
     double pitch_rad() const override { return airframe_.state()[Airframe::kTheta]; }  // nose-up positive
     bool weight_on_wheels() const override;
     LandingTruth landing_truth() const override;
+    void set_alternate_valve_command(int wheel, double pressure_cmd_Pa) override;
+    void set_normal_shutoff(bool shut) override { hydraulics_.set_shutoff(shut); }
+    void set_hydraulic_faults(const HydraulicFaults& faults) override { hydraulics_.set_faults(faults); }
+    HydraulicReadings hydraulic_readings() const override { return hydraulics_.readings(); }
+    HydraulicTruth hydraulic_truth() const override { return hydraulics_.truth(); }
     const TouchdownModel& touchdown() const { return touchdown_; }
 
     const Airframe& airframe() const { return airframe_; }
@@ -53,6 +60,7 @@ private:
     TouchdownModel touchdown_;
     PilotModel pilot_;
     std::array<BrakedWheel, kMaxBrakedWheels> wheels_;
+    HydraulicSystem hydraulics_;
     std::array<WheelContact, kMaxBrakedWheels> last_contact_{};  // at the previous airframe step start
     GroundForces forces_{};
     int64_t time_ns_ = 0;

@@ -42,6 +42,27 @@ constexpr double kPressureMax_Pa = 20.0e6;          // [ds 2] ~2900 psi normal c
 constexpr double kTransducerFullScale_Pa = 25.0e6;  // 12-bit transducer range 0..25 MPa (headroom over 20 MPa)
 constexpr int kTransducerBits = 12;                 // 4096 codes, LSB = 25 MPa / 4095 = 6.1 kPa
 
+// ---------------------------------------------------------------- hydraulic brake system (hydraulic_system.hpp)
+// [bs N]: brake_system_anchors.md section N. The two supplies are taken at the servo valves' own 20 MPa limit
+// (so a full normal supply behaves exactly as the one-path valve above).
+constexpr double kNormalSupply_Pa = kPressureMax_Pa;     // [bs 2] green ~3000 psi; [ds 2] 20 MPa at the valves
+constexpr double kAlternateSupply_Pa = kPressureMax_Pa;  // [bs 2] yellow, same nominal pressure as green
+constexpr double kSupplyLossTau_s = 0.10;          // [est] a lost pump / burst line: supply pressure e^(-t/0.1 s)
+constexpr double kSelectorTravel_s = 0.05;         // [bs 4] selector valves switch in 30-80 ms: full travel 50 ms
+constexpr double kAutoSelectorOpen_Pa = 7.0e6;     // [est] automatic selector opens the alternate supply when the
+constexpr double kAutoSelectorClose_Pa = 10.0e6;   // normal brake supply falls below 7 MPa, closes above 10 MPa
+constexpr double kAccuPolytropic = 1.2;            // [bs 4] p V^n = const, n = 1..1.4: n 1.2 (applications take
+                                                   // seconds, the gas exchanges some heat with the shell)
+constexpr double kAccuPrecharge_Pa = 6.9e6;        // [est] 1000 psi gas precharge: the last fluid leaves at the
+                                                   // accumulator-only brake limit
+constexpr double kAccuOnlyLimit_Pa = 6.9e6;        // [bs 2] accumulator only: brake pressure limited to 1000 psi
+constexpr double kBrakeCompliance_m3_per_Pa = 2.5e-12;  // [est] 2.5 cm^3 per MPa into one brake's piston set
+                                                        // (17 cm^3 for a 6.9 MPa application of one brake)
+constexpr double kAccuFullApplications = 7.0;      // [bs 2] about 7 full applications (4 brakes at 6.9 MPa each)
+// [bs 4] sized for 7 applications: the fluid stored between precharge and the full supply,
+// V0 (1 - (p0 / p_s)^(1/n)), equals 7 x 4 brakes x C x 6.9 MPa (483 cm^3) -> gas volume V0 = 0.821 l.
+constexpr double kAccuApplication_m3 = 4.0 * kBrakeCompliance_m3_per_Pa * kAccuOnlyLimit_Pa;
+
 // ---------------------------------------------------------------- single wheel (quarter-aircraft) model
 constexpr double kSingleWheelDrag_Ns2pm2 = 1.75;  // k_d: a quarter of the aircraft's ~7 N s^2/m^2 [ds 2]
 constexpr double kSingleWheelMass_kg = 16310.0;   // default m of eq. 1 when PlantConfig::mass_kg is 0: F_z = 160 kN,

@@ -158,9 +158,9 @@ inline void BrakedWheel::substep_impl(int k) {
     if (x_ >= next_change_m_) {
         update_surface(x_);  // a mu step happens where this wheel's contact point crosses it
     }
-    const double torque0 = brake_.torque_Nm(valve_.pressure_Pa());
+    const double torque0 = brake_.torque_Nm(valve_.pressure_Pa() + p_alt_Pa_);
     valve_.step();
-    const double torque1 = brake_.torque_Nm(valve_.pressure_Pa());
+    const double torque1 = brake_.torque_Nm(valve_.pressure_Pa() + p_alt_Pa_);
 
     const Eval e0 = eval<kFma>(t, omega_, v_, torque0);
     if (k == 0) {
@@ -232,7 +232,7 @@ void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
 }
 
 double BrakedWheel::end_step() {
-    const double torque = brake_.torque_Nm(valve_.pressure_Pa());
+    const double torque = brake_.torque_Nm(valve_.pressure_Pa() + p_alt_Pa_);
     EndEval e = end_;
     if (!e.ready) {
         const Eval s = eval<false>(step_s_, omega_, v_, torque);
@@ -249,7 +249,7 @@ double BrakedWheel::end_step() {
     truth_.normal_load_N = std::max(in_.fz0_N + in_.dfz_Nps * step_s_, 0.0);
     truth_.rolling_radius_m = r;
     truth_.grip_moment_Nm = r * e.fx_N;  // eq. 6
-    truth_.pressure_Pa = valve_.pressure_Pa();
+    truth_.pressure_Pa = valve_.pressure_Pa() + p_alt_Pa_;  // both piston sets, in torque terms
     truth_.torque_Nm = torque;
     return mean_fx;
 }

@@ -53,6 +53,11 @@ public:
     // Which half of the runway this wheel rolls on (split friction); the left half by default.
     void set_side(RunwaySide side) { side_ = side; }
     void set_command(double p_cmd_Pa) { valve_.set_command(p_cmd_Pa); }
+    // The normal servo valve's supply port (hydraulic_system.hpp: after the normal selector valve).
+    void set_supply_Pa(double supply_Pa) { valve_.set_supply_Pa(supply_Pa); }
+    // The alternate piston set's pressure over the next outer step (its servo valve is stepped by the hydraulic
+    // system); both piston sets press the same stack: T_b = K_b (p_normal + p_alternate).
+    void set_alternate_Pa(double p_Pa) { p_alt_Pa_ = p_Pa; }
     void set_faults(const WheelFaults& faults, double now_ns);
     void set_peak_hold(bool on, double share_of_peak) {
         peak_hold_ = on;
@@ -119,6 +124,7 @@ private:
     bool peak_hold_ = false;
     double peak_share_ = 1.0;  // grip held in peak hold, as a share of mu_max
     RunwaySide side_ = RunwaySide::kLeft;
+    double p_alt_Pa_ = 0.0;  // alternate piston set (0 while braking on the normal path)
 
     double omega_ = 0.0;
     double v_ = 0.0;

@@ -93,6 +93,8 @@ struct Lanes {
     V4 gain;                           // brake gain [Nm/Pa]
     V4 phi00, phi01, phi10, phi11;     // valve transition matrix
     V4 cmd;                            // valve command
+    V4 supply;                         // valve supply port pressure (its upper limit)
+    V4 p_alt;                          // alternate piston set's pressure over the outer step
     M4 moving;                         // valve not stuck
 };
 
@@ -248,6 +250,8 @@ struct WheelLanes {
         c.phi10[i] = b.valve_.phi_[1][0];
         c.phi11[i] = b.valve_.phi_[1][1];
         c.cmd[i] = b.valve_.cmd_Pa_;
+        c.supply[i] = b.valve_.supply_Pa_;
+        c.p_alt[i] = b.p_alt_Pa_;
         c.moving[i] = b.valve_.mode_ == ServoValve::Mode::kStuck ? 0 : -1;
         st.omega[i] = b.omega_;
         st.v[i] = b.v_;
@@ -271,7 +275,7 @@ void WheelLanes::load_surface(const BrakedWheel& b, Lanes& c, int i) {
 
 [[gnu::target("avx2,fma")]] void WheelLanes::store(BrakedWheel* w, const Lanes& c, const LaneState& st) {
     // end_step's evaluation at the step's end, here in the lanes (BrakedWheel::end_step takes it).
-    const Eval4 end = eval4(c, w[0].step_s_, st.omega, st.v, c.gain * st.p);
+    const Eval4 end = eval4(c, w[0].step_s_, st.omega, st.v, c.gain * (st.p + c.p_alt));
     for (int i = 0; i < kLanes; ++i) {
         BrakedWheel& b = w[i];
         b.end_ = BrakedWheel::EndEval{true, end.fx_N[i], end.slip[i], end.mu[i]};
@@ -313,20 +317,20 @@ void WheelLanes::load_surface(const BrakedWheel& b, Lanes& c, int i) {
                 }
             }
         }
-        const V4 torque0 = c.gain * p;
+        const V4 torque0 = c.gain * (p + c.p_alt);
         // ServoValve::step: x+ = Phi (x - x_eq) + x_eq, clamped to the hydraulic limits; a stuck spool holds.
         {
             const V4 dev = p - c.cmd;
             V4 pn = c.phi00 * dev + c.phi01 * dp + c.cmd;
             V4 vn = c.phi10 * dev + c.phi11 * dp;
-            const M4 hi = pn >= params::kPressureMax_Pa;
+            const M4 hi = pn >= c.supply;
             const M4 lo = ~hi & (pn <= params::kPressureMin_Pa);
             vn = hi ? vmin(vn, splat(0.0)) : (lo ? vmax(vn, splat(0.0)) : vn);
-            pn = hi ? splat(params::kPressureMax_Pa) : (lo ? splat(params::kPressureMin_Pa) : pn);
-            p = c.moving ? pn : p;
+            pn = hi ? c.supply : (lo ? splat(params::kPressureMin_Pa) : pn);
+            p = c.moving ? pn : vmin(p, c.supply);
             dp = c.moving ? vn : dp;
         }
-        const V4 torque1 = c.gain * p;
+        const V4 torque1 = c.gain * (p + c.p_alt);
 
         const Eval4 e0 = eval4(c, t, omega, v, torque0);
         if (k == 0) {

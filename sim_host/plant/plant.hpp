@@ -33,6 +33,34 @@ struct WheelFaults {
     double valve_slow_factor = 1.0;  // natural frequency divided by this when kSlow
     enum class Transducer { kOk, kFailedLow, kFailedHigh, kStuck } transducer = Transducer::kOk;
     double brake_gain_factor = 1.0;  // multiplies the brake's nominal gain from the moment it is set
+    Valve alt_valve = Valve::kOk;    // the wheel's alternate servo valve (aircraft model)
+    double alt_valve_slow_factor = 1.0;
+};
+
+// Injected faults of the hydraulic brake system (aircraft model, hydraulic_system.hpp).
+struct HydraulicFaults {
+    bool normal_supply_loss = false;     // green pressure lost (pump or line)
+    bool alternate_supply_loss = false;  // yellow pressure lost: the accumulator is the last source
+    double precharge_factor = 1.0;       // accumulator gas precharge / nominal (a leaking precharge: < 1)
+    enum class Selector { kOk, kStuckNormal, kStuckAlternate } selector = Selector::kOk;  // normal selector valve
+};
+
+// What the BSCU reads of the hydraulics: transducers and the installation pin (sensor outputs, not truth).
+struct HydraulicReadings {
+    bool alternate_installed;      // program pin: an alternate path is fitted (false: one-path plant)
+    double normal_supply_Pa;       // normal brake supply, downstream of the normal selector valve
+    double alternate_supply_Pa;    // alternate (yellow) system pressure, upstream of the accumulator's check valve
+    double accumulator_Pa;         // brake accumulator (fluid side)
+    double alt_brake_Pa[kMaxBrakedWheels];  // each brake's alternate piston set
+};
+
+// Hydraulic truth for traces and tests (never crosses the HAL).
+struct HydraulicTruth {
+    double selector_open;          // normal selector valve position, 1 open .. 0 shut
+    double auto_selector_open;     // automatic selector: 1 alternate supply connected
+    double normal_source_Pa, alternate_source_Pa, accumulator_Pa;
+    double accumulator_fluid_m3;   // fluid left in the accumulator
+    double applications_left;      // full accumulator-only applications (4 brakes at the 1000 psi limit) left
 };
 
 // Aircraft only: how the run starts, and the landing systems (touchdown_model.hpp documents each).
@@ -120,6 +148,13 @@ public:
     // struts compressed beyond the sensor's stroke. The single-wheel model is always on the ground.
     virtual bool weight_on_wheels() const { return true; }
     virtual LandingTruth landing_truth() const { return LandingTruth{}; }
+    // Hydraulic brake system (aircraft model). The single-wheel model has one path: a full normal supply, no
+    // selector, no alternate valves; these then read the installation pin false and do nothing.
+    virtual void set_alternate_valve_command(int /*wheel*/, double /*pressure_cmd_Pa*/) {}
+    virtual void set_normal_shutoff(bool /*shut*/) {}
+    virtual void set_hydraulic_faults(const HydraulicFaults& /*faults*/) {}
+    virtual HydraulicReadings hydraulic_readings() const;
+    virtual HydraulicTruth hydraulic_truth() const;
 };
 
 std::unique_ptr<Plant> make_plant(const PlantConfig& config);

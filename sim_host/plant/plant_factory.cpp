@@ -31,6 +31,18 @@ std::unique_ptr<Plant> make_plant(const PlantConfig& config) {
     return std::make_unique<SingleWheelModel>(c, params::kSingleWheelDrag_Ns2pm2);
 }
 
+HydraulicReadings Plant::hydraulic_readings() const {
+    // One path: the normal supply full, no alternate path installed (the program pin reads false).
+    HydraulicReadings r{};
+    r.alternate_installed = false;
+    r.normal_supply_Pa = params::kNormalSupply_Pa;
+    return r;
+}
+
+HydraulicTruth Plant::hydraulic_truth() const {
+    return HydraulicTruth{1.0, 0.0, params::kNormalSupply_Pa, 0.0, 0.0, 0.0, 0.0};
+}
+
 bool parse_runway_condition(const std::string& name, RunwayCondition& out) {
     for (const ConditionName& n : kNames) {
         if (name == n.name) {

@@ -46,14 +46,15 @@ void ServoValve::update_matrix() {
 
 void ServoValve::step() {
     if (mode_ == Mode::kStuck) {
+        p_Pa_ = std::min(p_Pa_, supply_Pa_);  // a frozen spool still vents when its supply is shut off
         return;
     }
     // Deviation from the equilibrium (p = u, p' = 0) decays with e^(A h): x+ = Phi (x - x_eq) + x_eq.
     const double dp = p_Pa_ - cmd_Pa_;
     double p = phi_[0][0] * dp + phi_[0][1] * dp_Pa_s_ + cmd_Pa_;
     double v = phi_[1][0] * dp + phi_[1][1] * dp_Pa_s_;
-    if (p >= params::kPressureMax_Pa) {  // supply pressure limit
-        p = params::kPressureMax_Pa;
+    if (p >= supply_Pa_) {  // supply pressure limit
+        p = supply_Pa_;
         v = std::min(v, 0.0);
     } else if (p <= params::kPressureMin_Pa) {  // return pressure limit
         p = params::kPressureMin_Pa;

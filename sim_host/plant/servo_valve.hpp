@@ -1,8 +1,12 @@
 // Brake servo-valve: eq. 11 second-order lag from pressure command to brake pressure, exact zero-order-hold
-// discretisation per sub-step, pressure clamped to the hydraulic limits, with the stuck and slow faults.
+// discretisation per sub-step, pressure clamped to the return pressure and the supply port's pressure, with the
+// stuck and slow faults.
 #ifndef SIM_PLANT_SERVO_VALVE_HPP
 #define SIM_PLANT_SERVO_VALVE_HPP
 
+#include <algorithm>
+
+#include "plant/aircraft_params.hpp"
 #include "plant/plant.hpp"
 
 namespace sim {
@@ -18,6 +22,10 @@ public:
     void set_step(double h_s);
     void set_fault(Mode mode, double slow_factor);
     void set_command(double p_cmd_Pa) { cmd_Pa_ = p_cmd_Pa; }
+    // Pressure at the valve's supply port (hydraulic_system.hpp), its upper limit: the 20 MPa circuit limit when
+    // the supply is full, lower when the supply is lost or its selector shut; a stuck spool vents down to it.
+    void set_supply_Pa(double supply_Pa) { supply_Pa_ = std::min(std::max(supply_Pa, 0.0), params::kPressureMax_Pa); }
+    double supply_Pa() const { return supply_Pa_; }
     // One sub-step of length h (exact for a command held over the sub-step).
     void step();
 
@@ -38,6 +46,7 @@ private:
     double cmd_Pa_ = 0.0;
     double p_Pa_ = 0.0;
     double dp_Pa_s_ = 0.0;
+    double supply_Pa_ = params::kPressureMax_Pa;
 };
 
 }  // namespace sim

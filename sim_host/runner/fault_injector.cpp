@@ -21,8 +21,23 @@ void modify(WheelFaults& w, const FaultEvent& f) {
         case K::kTransducerHigh: w.transducer = WheelFaults::Transducer::kFailedHigh; break;
         case K::kTransducerStuck: w.transducer = WheelFaults::Transducer::kStuck; break;
         case K::kBrakeGain: w.brake_gain_factor = f.level; break;
-        case K::kTickOverrun: break;
+        case K::kAltValveStuck: w.alt_valve = WheelFaults::Valve::kStuck; break;
+        case K::kAltValveSlow: w.alt_valve = WheelFaults::Valve::kSlow; w.alt_valve_slow_factor = f.level; break;
         case K::kClear: w = WheelFaults{}; break;
+        default: break;  // unit-wide classes (tick overrun, hydraulic supplies and selector)
+    }
+}
+
+// A unit-wide hydraulic fault; false when the class is not one.
+bool modify_hydraulics(HydraulicFaults& h, const FaultEvent& f) {
+    using K = FaultEvent::Kind;
+    switch (f.kind) {
+        case K::kNormalSupplyLoss: h.normal_supply_loss = true; return true;
+        case K::kAlternateSupplyLoss: h.alternate_supply_loss = true; return true;
+        case K::kAccumulatorPrechargeLow: h.precharge_factor = f.level; return true;
+        case K::kSelectorStuckNormal: h.selector = HydraulicFaults::Selector::kStuckNormal; return true;
+        case K::kSelectorStuckAlternate: h.selector = HydraulicFaults::Selector::kStuckAlternate; return true;
+        default: return false;
     }
 }
 
@@ -45,12 +60,20 @@ int FaultInjector::apply(Plant& plant, bool braking) {
             tick_cycles_ = static_cast<uint32_t>(f.level);
             continue;
         }
+        if (modify_hydraulics(hydraulics_, f)) {
+            plant.set_hydraulic_faults(hydraulics_);
+            continue;
+        }
         for (int i = 0; i < wheels_; ++i) {
             if (f.wheel >= 0 && f.wheel != i) continue;
             modify(state_[i], f);
             plant.set_faults(i, state_[i]);
         }
-        if (f.kind == FaultEvent::Kind::kClear && f.wheel < 0) tick_cycles_ = kNominalTickCycles;
+        if (f.kind == FaultEvent::Kind::kClear && f.wheel < 0) {
+            tick_cycles_ = kNominalTickCycles;
+            hydraulics_ = HydraulicFaults{};
+            plant.set_hydraulic_faults(hydraulics_);
+        }
     }
     return applied;
 }

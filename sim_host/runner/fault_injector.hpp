@@ -1,5 +1,6 @@
 // Applies a scenario's [faults] events to the plant as their trigger is reached (each once, in file order): wheel
-// faults go to the plant's sensing and brake chain, a tick overrun to the cycle count the firmware is told.
+// faults go to the plant's sensing and brake chain, hydraulic-system faults to the plant's hydraulics, a tick
+// overrun to the cycle count the firmware is told.
 #ifndef SIM_RUNNER_FAULT_INJECTOR_HPP
 #define SIM_RUNNER_FAULT_INJECTOR_HPP
 
@@ -26,6 +27,7 @@ private:
     int wheels_;
     std::vector<WheelFaults> state_;
     std::vector<bool> done_;
+    HydraulicFaults hydraulics_{};
     uint32_t tick_cycles_ = kNominalTickCycles;
 };
 

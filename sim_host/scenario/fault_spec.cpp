@@ -14,18 +14,31 @@ struct FaultClassInfo {
     bool needs_level;
     double lo, hi;    // level range
     bool unit_wide;   // a property of the unit, not of a wheel: takes 'all' only
+    bool hydraulic;   // the hydraulic brake system: aircraft model only
 };
 
 bool fault_class(const std::string& name, FaultClassInfo& out) {
     static const FaultClassInfo table[] = {
-        {FaultEvent::Kind::kSensorOpen, false, 0, 0, false},      {FaultEvent::Kind::kSensorStuck, false, 0, 0, false},
-        {FaultEvent::Kind::kSensorNoise, true, 1e-7, 1e-2, false}, {FaultEvent::Kind::kSensorSpikes, true, 0.01, 1000, false},
-        {FaultEvent::Kind::kMissingTeeth, true, 0.01, 0.9, false}, {FaultEvent::Kind::kValveStuck, false, 0, 0, false},
-        {FaultEvent::Kind::kValveSlow, true, 1.0, 100, false},     {FaultEvent::Kind::kTransducerLow, false, 0, 0, false},
-        {FaultEvent::Kind::kTransducerHigh, false, 0, 0, false},   {FaultEvent::Kind::kTransducerStuck, false, 0, 0, false},
-        {FaultEvent::Kind::kBrakeGain, true, 0.1, 3.0, false},
-        {FaultEvent::Kind::kTickOverrun, true, 1, 4294967295.0, true},
-        {FaultEvent::Kind::kClear, false, 0, 0, false},
+        {FaultEvent::Kind::kSensorOpen, false, 0, 0, false, false},
+        {FaultEvent::Kind::kSensorStuck, false, 0, 0, false, false},
+        {FaultEvent::Kind::kSensorNoise, true, 1e-7, 1e-2, false, false},
+        {FaultEvent::Kind::kSensorSpikes, true, 0.01, 1000, false, false},
+        {FaultEvent::Kind::kMissingTeeth, true, 0.01, 0.9, false, false},
+        {FaultEvent::Kind::kValveStuck, false, 0, 0, false, false},
+        {FaultEvent::Kind::kValveSlow, true, 1.0, 100, false, false},
+        {FaultEvent::Kind::kTransducerLow, false, 0, 0, false, false},
+        {FaultEvent::Kind::kTransducerHigh, false, 0, 0, false, false},
+        {FaultEvent::Kind::kTransducerStuck, false, 0, 0, false, false},
+        {FaultEvent::Kind::kBrakeGain, true, 0.1, 3.0, false, false},
+        {FaultEvent::Kind::kTickOverrun, true, 1, 4294967295.0, true, false},
+        {FaultEvent::Kind::kClear, false, 0, 0, false, false},
+        {FaultEvent::Kind::kNormalSupplyLoss, false, 0, 0, true, true},
+        {FaultEvent::Kind::kAlternateSupplyLoss, false, 0, 0, true, true},
+        {FaultEvent::Kind::kAccumulatorPrechargeLow, true, 0.05, 1.0, true, true},
+        {FaultEvent::Kind::kSelectorStuckNormal, false, 0, 0, true, true},
+        {FaultEvent::Kind::kSelectorStuckAlternate, false, 0, 0, true, true},
+        {FaultEvent::Kind::kAltValveStuck, false, 0, 0, false, true},
+        {FaultEvent::Kind::kAltValveSlow, true, 1.0, 100, false, true},
     };
     for (const FaultClassInfo& f : table) {
         if (name == fault_kind_name(f.kind)) {
@@ -39,6 +52,16 @@ bool fault_class(const std::string& name, FaultClassInfo& out) {
 constexpr double kWhenMax = 1.0e5;
 
 }  // namespace
+
+bool fault_class_unit_wide(const std::string& name) {
+    FaultClassInfo info{};
+    return fault_class(name, info) && info.unit_wide;
+}
+
+bool fault_class_hydraulic(const FaultEvent::Kind kind) {
+    FaultClassInfo info{};
+    return fault_class(fault_kind_name(kind), info) && info.hydraulic;
+}
 
 int model_wheels(const PlantConfig::Model m) { return (m == PlantConfig::Model::kAircraft) ? kMaxBrakedWheels : 1; }
 
@@ -97,6 +120,11 @@ bool check_faults(const Scenario& sc, int& line, std::string& what) {
     const int wheels = model_wheels(sc.plant.model);
     for (const FaultEvent& f : sc.faults) {
         line = f.line;
+        if (fault_class_hydraulic(f.kind) && sc.plant.model != PlantConfig::Model::kAircraft) {
+            what = std::string("expected plant.model = aircraft for the hydraulic fault class ") +
+                   fault_kind_name(f.kind) + ": the single-wheel model has one hydraulic path";
+            return false;
+        }
         if (f.wheel >= wheels) {
             what = "expected a wheel 0.." + std::to_string(wheels - 1) + " or all: the " +
                    ((sc.plant.model == PlantConfig::Model::kAircraft) ? "aircraft" : "single_wheel") + " model has " +

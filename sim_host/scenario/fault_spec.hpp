@@ -14,6 +14,9 @@ namespace sim {
 bool parse_fault_spec(const std::string& value, FaultEvent& out, std::string& what);
 // Cross-key checks of sc.faults; false with line and what of the first offending fault.
 bool check_faults(const Scenario& sc, int& line, std::string& what);
+// A fault class that names no wheel (takes 'all' only); a hydraulic-system class (aircraft model only).
+bool fault_class_unit_wide(const std::string& name);
+bool fault_class_hydraulic(FaultEvent::Kind kind);
 // Braked wheels of a plant model (single wheel: 1, aircraft: 4).
 int model_wheels(PlantConfig::Model m);
 

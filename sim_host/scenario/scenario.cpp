@@ -31,6 +31,13 @@ const char* fault_kind_name(FaultEvent::Kind k) {
         case FaultEvent::Kind::kBrakeGain: return "brake_gain";
         case FaultEvent::Kind::kTickOverrun: return "tick_overrun";
         case FaultEvent::Kind::kClear: return "clear";
+        case FaultEvent::Kind::kNormalSupplyLoss: return "normal_supply_loss";
+        case FaultEvent::Kind::kAlternateSupplyLoss: return "alternate_supply_loss";
+        case FaultEvent::Kind::kAccumulatorPrechargeLow: return "accumulator_precharge_low";
+        case FaultEvent::Kind::kSelectorStuckNormal: return "selector_stuck_normal";
+        case FaultEvent::Kind::kSelectorStuckAlternate: return "selector_stuck_alternate";
+        case FaultEvent::Kind::kAltValveStuck: return "alt_valve_stuck";
+        case FaultEvent::Kind::kAltValveSlow: return "alt_valve_slow";
     }
     return "clear";
 }

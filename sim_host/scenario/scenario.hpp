@@ -16,7 +16,10 @@ namespace sim {
 struct FaultEvent {
     enum class Kind {
         kSensorOpen, kSensorStuck, kSensorNoise, kSensorSpikes, kMissingTeeth, kValveStuck, kValveSlow,
-        kTransducerLow, kTransducerHigh, kTransducerStuck, kBrakeGain, kTickOverrun, kClear
+        kTransducerLow, kTransducerHigh, kTransducerStuck, kBrakeGain, kTickOverrun, kClear,
+        // hydraulic brake system (aircraft model): unit-wide, except the alternate servo valves
+        kNormalSupplyLoss, kAlternateSupplyLoss, kAccumulatorPrechargeLow, kSelectorStuckNormal,
+        kSelectorStuckAlternate, kAltValveStuck, kAltValveSlow
     };
     Kind kind = Kind::kClear;
     double at_s = -1.0;        // trigger time [s] since the start of the run (< 0: not time-triggered)

@@ -190,7 +190,10 @@ void faults_section(std::vector<ScenarioKey>& t) {
         "(distance since brake onset); wheel 0 on the single wheel, 0..3 on the aircraft; class sensor_open | "
         "sensor_stuck | sensor_noise <edge jitter std s> | sensor_spikes <rate 1/s> | missing_teeth <fraction> | "
         "valve_stuck | valve_slow <omega0 divisor> | transducer_low | transducer_high | transducer_stuck | "
-        "brake_gain <factor> | tick_overrun <cycles> (unit-wide: all only) | clear",
+        "brake_gain <factor> | tick_overrun <cycles> (unit-wide: all only) | clear; hydraulic brake system "
+        "(aircraft only): normal_supply_loss | alternate_supply_loss | accumulator_precharge_low <precharge "
+        "share 0.05..1> | selector_stuck_normal | selector_stuck_alternate (unit-wide: all only) | "
+        "alt_valve_stuck | alt_valve_slow <omega0 divisor> (a wheel's alternate servo valve)",
         parse_fault_key)));
 }
 

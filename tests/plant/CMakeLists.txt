@@ -14,6 +14,7 @@ add_executable(plant_tests
   test_touchdown.cpp
   test_exp_fma.cpp
   test_wheel_x4.cpp
+  test_hydraulic_system.cpp
 )
 target_link_libraries(plant_tests PRIVATE sim_plant GTest::gtest_main)
 target_compile_options(plant_tests PRIVATE -Wall -Wextra)

@@ -7,6 +7,7 @@
 
 #include "campaign_format.hpp"
 #include "campaign_rng.hpp"
+#include "scenario/fault_spec.hpp"
 #include "scenario/scenario.hpp"
 
 namespace campaign {
@@ -240,7 +241,8 @@ Built build(const Spec& spec, int64_t index, const Picker& pick) {
         const SampledKey* w = find_sampled(spec, "fault.wheel");
         const SampledKey* t = find_sampled(spec, "fault.after_onset_s");
         const SampledKey* lv = find_sampled(spec, kFaultLevelPrefix + cls);
-        const std::string wheel = w != nullptr ? pick(*w) : "0";
+        const std::string wheel_drawn = w != nullptr ? pick(*w) : "0";
+        const std::string wheel = sim::fault_class_unit_wide(cls) ? "all" : wheel_drawn;  // the draw kept for its stream
         const std::string after = t != nullptr ? pick(*t) : "0";
         const std::string level = lv != nullptr ? pick(*lv) : "";
         double onset = 0.0;
