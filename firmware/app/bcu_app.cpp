@@ -60,6 +60,14 @@ void app_step() {
     in.brake_enable = d.brake_enable;
     in.gross_weight_kg = d.gross_weight_kg;
     in.program_pins_wheels = d.program_pins_wheels;
+    const hal::HydraulicSensors hs = hal::hydraulic_sensors();
+    in.hydraulics.alternate_installed = hs.alternate_installed;
+    in.hydraulics.normal_supply_Pa = hs.normal_supply_Pa;
+    in.hydraulics.alternate_supply_Pa = hs.alternate_supply_Pa;
+    in.hydraulics.accumulator_Pa = hs.accumulator_Pa;
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        in.hydraulics.alt_pressure_Pa[i] = hs.alt_pressure_Pa[i];
+    }
     in.last_tick_cycles = cycles_now - g_prev_cycles;
     g_prev_cycles = cycles_now;
 
@@ -69,6 +77,12 @@ void app_step() {
         hal::set_valve_command(i, g_output.valve_cmd_Pa[i]);
     }
     hal::set_crew_alert(g_output.alerts);
+    hal::HydraulicCommands hc{};
+    hc.normal_shutoff = g_output.hydraulics.normal_shutoff;
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        hc.alt_valve_cmd_Pa[i] = g_output.hydraulics.alt_valve_cmd_Pa[i];
+    }
+    hal::set_hydraulic_commands(hc);
 }
 
 const BcuOutput& app_last_output() { return g_output; }

@@ -17,6 +17,22 @@ struct WheelInput {
     Real pressure_Pa;             // brake pressure transducer
 };
 
+// ---- Hydraulic brake system (supervisor/hydraulic_selector.hpp): the transducers and the program pin of the
+// normal / alternate paths, and what the BCU drives there. Kept apart from the wheel and aircraft inputs.
+struct HydraulicInput {
+    bool alternate_installed;       // program pin: an alternate path is fitted
+    Real normal_supply_Pa;          // normal brake supply, after the normal selector valve
+    Real alternate_supply_Pa;       // alternate (yellow) system pressure
+    Real accumulator_Pa;            // brake accumulator
+    Real alt_pressure_Pa[kMaxWheels];  // each brake's alternate piston set
+};
+
+struct HydraulicOutput {
+    bool normal_shutoff;            // normal selector valve commanded shut: braking on the alternate path
+    Real alt_valve_cmd_Pa[kMaxWheels];  // alternate servo-valve commands, finite, within [0, p_max]
+    uint8_t faults;                 // latched hydraulic fault bits (hyd_fault::*, supervisor_types.hpp)
+};
+
 struct BcuInput {
     uint32_t time_us;             // capture-timer value sampled at the start of the tick
     uint32_t tick;                // tick counter
@@ -28,6 +44,7 @@ struct BcuInput {
     Real gross_weight_kg;         // aircraft gross weight from the flight-management bus (0 = invalid)
     uint8_t program_pins_wheels;  // installation program pins: braked wheels wired (latched at power-up)
     uint32_t last_tick_cycles;    // cycle counter measured over the previous tick (overrun monitor)
+    HydraulicInput hydraulics;
 };
 
 struct WheelDiag {
@@ -53,6 +70,7 @@ struct BcuOutput {
     uint8_t autobrake_state;        // AutobrakeState
     Real v_ref_mps;                 // guarded reference speed used for the slip (supervisor)
     uint32_t overruns;              // tick overruns counted since power-up
+    HydraulicOutput hydraulics;
 };
 
 }  // namespace bcu

@@ -224,6 +224,13 @@ struct BcuParams {
     Real silent_slip;
     Real silent_time_s;
     Real silent_spin_up_rad_s;
+    // --- Hydraulic selector: normal / alternate paths (supervisor/hydraulic_selector.hpp) ---
+    Real hyd_supply_low_Pa;
+    uint32_t hyd_supply_low_ticks;
+    Real hyd_accu_low_Pa;
+    Real hyd_accu_only_pressure_max_Pa;
+    uint32_t hyd_disagree_ticks;
+    uint32_t hyd_changeover_blank_ticks;
     // --- Power-up test and computing monitor ---
     uint32_t bit_test_ticks;
     uint32_t bit_bad_samples;

@@ -243,6 +243,13 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("silent_slip", &BcuParams::silent_slip, 0.8f, 0.1f, 1.0f, "1", "silent wheel: reads below (1 - this) of the reference with its brake released ..."),
     real_param("silent_time_s", &BcuParams::silent_time_s, 0.12f, 0.007f, 10.0f, "s", "... for this long: speed sensor open (grip spins an unbraked wheel up by > 5 rad/s in that time)"),
     real_param("silent_spin_up_rad_s", &BcuParams::silent_spin_up_rad_s, 2.0f, 0.1f, 100.0f, "rad/s", "a watched wheel that gained this much is spinning up: the silent window restarts"),
+    // --- Hydraulic selector: normal / alternate paths (supervisor/hydraulic_selector.hpp, FAULTS.md) ---
+    real_param("hyd_supply_low_Pa", &BcuParams::hyd_supply_low_Pa, 10.0e6f, 1.0e6f, 2.0e7f, "Pa", "a supply reading below this (half the 20 MPa supply) is low ..."),
+    count_param("hyd_supply_low_ticks", &BcuParams::hyd_supply_low_ticks, 2.0f, 1.0f, 200.0f, "... for this many ticks: normal low -> changeover to alternate; alternate low -> accumulator only"),
+    real_param("hyd_accu_low_Pa", &BcuParams::hyd_accu_low_Pa, 10.0e6f, 1.0e6f, 2.0e7f, "Pa", "accumulator below this (about 3 of 7 applications left, pV^1.2): ACCU LO"),
+    real_param("hyd_accu_only_pressure_max_Pa", &BcuParams::hyd_accu_only_pressure_max_Pa, 6.9e6f, 1.0e6f, 2.0e7f, "Pa", "accumulator-only brake pressure limit: 1000 psi (A320)"),
+    count_param("hyd_disagree_ticks", &BcuParams::hyd_disagree_ticks, 29.0f, 1.0f, 1000.0f, "normal supply still above the low threshold this long (0.2 s) after the shut-off command: selector disagrees"),
+    count_param("hyd_changeover_blank_ticks", &BcuParams::hyd_changeover_blank_ticks, 20.0f, 0.0f, 200.0f, "pressure checks blanked after the changeover (0.14 s: selector 50 ms + automatic selector 50 ms + margin)"),
     // --- Power-up test and computing monitor ---
     count_param("bit_test_ticks", &BcuParams::bit_test_ticks, 10.0f, 1.0f, 200.0f, "ticks of the power-up test (valves held at zero)"),
     count_param("bit_bad_samples", &BcuParams::bit_bad_samples, 5.0f, 1.0f, 200.0f, "implausible rest pressures in the test that fail a transducer"),

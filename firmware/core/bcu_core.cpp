@@ -60,6 +60,7 @@ bool BcuCore::configure(const BcuParams& p) {
     speed_.configure(p_.tick_s, p_.rolling_radius_m, p_.kd_window_s, p_.speed_est_min_mps, speed_anchor_config(p_));
     // An invalid table fails the power-up test (the defaults then run in the degraded mode).
     supervisor_.configure(p_, ok, torque_max_Nm_, wheel_[0].observer.phi());
+    hydraulics_.reset();
     return ok;
 }
 
@@ -238,9 +239,10 @@ void BcuCore::sense_wheels(const BcuInput& in) {
         WheelChannel& w = wheel_[i];
         const WheelInput& wi = in.wheel[i];
         const Real omega_raw = w.speedometer.update(wi.tooth_count, wi.last_edge_time_us, in.time_us);
+        // The pressure of the active path's piston set (hydraulic_selector.hpp).
+        const Real p_raw = hydraulics_.alternate() ? in.hydraulics.alt_pressure_Pa[i] : wi.pressure_Pa;
         const WheelCheck c = supervisor_.check_wheel(
-            i, WheelSample{omega_raw, wi.tooth_count, wi.last_edge_time_us, w.speedometer.has_reference(), wi.pressure_Pa},
-            p_);
+            i, WheelSample{omega_raw, wi.tooth_count, wi.last_edge_time_us, w.speedometer.has_reference(), p_raw}, p_);
         w.omega_rad_s = c.omega_rad_s;
         const Real torque_Nm = c.pressure_Pa * p_.brake_gain_Nm_per_Pa;
         w.torque_applied_Nm = torque_Nm;
@@ -352,7 +354,11 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         const uint8_t pins = in.program_pins_wheels;
         n_wheels_ = ((pins >= 1U) && (pins <= kMaxWheels)) ? pins : static_cast<uint8_t>(p_.braked_wheels);
     }
-    // One pass: sense and monitor -> modes and demand -> estimate -> plan -> control -> command.
+    // One pass: hydraulic path -> sense and monitor -> modes and demand -> estimate -> plan -> control -> command.
+    if (hydraulics_.update(in.hydraulics, supervisor_.valve_suspect_mask(), p_)) {
+        supervisor_.change_path(p_);
+    }
+    supervisor_.set_source_limit_Nm(hydraulics_.pressure_limit_Pa(p_) * p_.brake_gain_Nm_per_Pa);
     sense_wheels(in);
     const bool brake_request = supervisor_.update_modes(in, n_wheels_, p_);
     estimate(brake_request);
@@ -363,14 +369,17 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
 }
 
 void BcuCore::command(BcuOutput& out) {
+    const bool alternate = hydraulics_.alternate();
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const WheelChannel& w = wheel_[i];
         const bool used = i < n_wheels_;
         WheelDiag& d = out.wheel[i];
         const Real torque = used ? clamp(w.torque_cmd_Nm, 0.0f, torque_max_Nm_) : 0.0f;
         // The one place a command leaves the core: finite and within [0, p_max] whatever happened upstream.
-        out.valve_cmd_Pa[i] = supervisor_.valve_command(i, torque / p_.brake_gain_Nm_per_Pa,
-                                                        w.mode == WheelMode::kAntiskid, p_);
+        const Real cmd_Pa = supervisor_.valve_command(i, torque / p_.brake_gain_Nm_per_Pa, w.mode == WheelMode::kAntiskid, p_);
+        // The command goes to the servo valve of the active path; the other is held at zero.
+        out.valve_cmd_Pa[i] = alternate ? 0.0f : cmd_Pa;
+        out.hydraulics.alt_valve_cmd_Pa[i] = alternate ? cmd_Pa : 0.0f;
         d.omega_meas_rad_s = used ? w.omega_rad_s : 0.0f;
         d.omega_hat_rad_s = used ? w.observer.omega_hat_rad_s() : 0.0f;
         d.psi_hat_Nm = used ? w.observer.psi_hat_Nm() : 0.0f;
@@ -384,6 +393,9 @@ void BcuCore::command(BcuOutput& out) {
     out.drag_over_mass_1_m = speed_.drag_over_mass_1_m();
     // Alerts, faults, unit mode, autobrake state, reference speed and the wheels' fault bits.
     supervisor_.report(out);
+    out.hydraulics.normal_shutoff = alternate;
+    out.hydraulics.faults = hydraulics_.faults();
+    out.alerts |= hydraulics_.alerts();
 }
 
 }  // namespace bcu

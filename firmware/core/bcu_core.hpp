@@ -18,6 +18,7 @@
 #include "estimation/grip_observer.hpp"
 #include "estimation/reference_probe.hpp"
 #include "sensing/wheel_speed_estimator.hpp"
+#include "supervisor/hydraulic_selector.hpp"
 #include "supervisor/slip_setpoint.hpp"
 #include "supervisor/supervisor.hpp"
 
@@ -82,6 +83,7 @@ private:
     AircraftSpeedEstimator speed_{};
     ReferenceProbe probe_{};
     Supervisor supervisor_{};
+    HydraulicSelector hydraulics_{};
     uint8_t n_wheels_{0U};
     bool braking_{false};
     Real torque_max_Nm_{0.0f};

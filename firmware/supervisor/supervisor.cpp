@@ -24,6 +24,7 @@ void Supervisor::configure(const BcuParams& p, const bool params_ok, const Real 
                            const Mat2& observer_phi) {
     torque_max_Nm_ = torque_max_Nm;
     torque_alt_Nm_ = clamp(p.alternate_pressure_max_Pa, 0.0f, p.pressure_max_Pa) * p.brake_gain_Nm_per_Pa;
+    source_limit_Nm_ = torque_max_Nm;
     wheels_ = 0U;
     modes_.configure(ModeConfig{p.tick_s, p.spinup_detect_mps, p.touchdown_spinup_mps, p.touchdown_delay_s,
                                 p.touchdown_ground_s, p.liftoff_delay_s, p.antiskid_cutout_mps, p.cutout_hyst_mps});
@@ -79,6 +80,22 @@ uint32_t Supervisor::wheel_faults(const uint8_t wheel) const {
 bool Supervisor::wheel_antiskid_ok(const uint8_t wheel) const {
     // A wheel whose brake gain was found low keeps slip control, but its grip moment (nominal gain) is not trusted.
     return (wheel_faults(wheel) == 0U) && !bit_set(gain_.low_mask(), wheel);
+}
+
+uint8_t Supervisor::valve_suspect_mask() const {
+    uint8_t m = 0U;
+    for (uint8_t i = 0U; i < wheels_; ++i) {
+        // A frozen reading is a stuck spool or a stuck transducer, and a residual either: any brake-chain fault.
+        const bool chain = (monitor_[i].faults() & (fault::kBrakeChain | fault::kTransducer)) != 0U;
+        m = chain ? static_cast<uint8_t>(m | (1U << i)) : m;
+    }
+    return m;
+}
+
+void Supervisor::change_path(const BcuParams& p) {
+    for (WheelMonitor& m : monitor_) {
+        m.change_path(p.hyd_changeover_blank_ticks);
+    }
 }
 
 bool Supervisor::wheel_slip_ok(const uint8_t wheel) const {
@@ -168,7 +185,7 @@ bool Supervisor::update_modes(const BcuInput& in, const uint8_t wheels, const Bc
     braking_ = false;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const Real pilot_Nm = in.brake_enable ? torque_max_Nm_ : (pedal[i] * torque_max_Nm_);
-        const Real d = max_of(pilot_Nm, ab_Nm);
+        const Real d = min_of(max_of(pilot_Nm, ab_Nm), source_limit_Nm_);
         demand_Nm_[i] = (allowed && (i < wheels_)) ? d : 0.0f;
         braking_ = braking_ || (demand_Nm_[i] > p.demand_min_Nm);
     }
@@ -336,7 +353,7 @@ void Supervisor::report(BcuOutput& out) const {
     uint32_t faults = unit_faults_ | status_faults_;
     uint32_t alerts = 0U;
     for (uint8_t i = 0U; i < wheels_; ++i) {
-        const uint32_t wf = wheel_faults(i);
+        const uint32_t wf = wheel_faults(i) | monitor_[i].reported_faults();
         faults |= fault::wheel_bits(wf, i);
         alerts |= wheel_slip_ok(i) ? 0U : (alert::kAntiskidWheel0 << i);
         alerts |= ((wf & (WheelMonitor::kSpeedFaults | fault::kNoSpinUp)) != 0U) ? alert::kSensor : 0U;
@@ -362,7 +379,7 @@ void Supervisor::report(BcuOutput& out) const {
     out.v_ref_mps = guard_.speed_mps();
     out.overruns = overruns_total_;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        out.wheel[i].faults = (i < wheels_) ? static_cast<uint8_t>(wheel_faults(i)) : 0U;
+        out.wheel[i].faults = (i < wheels_) ? static_cast<uint8_t>(wheel_faults(i) | monitor_[i].reported_faults()) : 0U;
     }
 }
 

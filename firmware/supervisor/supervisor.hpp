@@ -70,6 +70,11 @@ public:
     // Its speed reading is valid and its valve answers: slip control can run on it.
     bool wheel_slip_ok(uint8_t wheel) const;
     const Autobrake& autobrake() const { return autobrake_; }
+    // Wheels whose brake chain (valve or transducer) is suspect (bit i); the brakes now answer through the
+    // alternate path: every wheel's pressure checks re-arm (hydraulic_selector.hpp); the brake-pressure limit of the active source.
+    uint8_t valve_suspect_mask() const;
+    void change_path(const BcuParams& p);
+    void set_source_limit_Nm(const Real torque_Nm) { source_limit_Nm_ = torque_Nm; }
     uint32_t overruns() const { return overruns_total_; }
 
 private:
@@ -84,6 +89,7 @@ private:
 
     Real torque_max_Nm_{0.0f};   // set by configure()
     Real torque_alt_Nm_{0.0f};
+    Real source_limit_Nm_{0.0f};    // the hydraulic source's pressure limit in torque (set every tick)
     uint8_t wheels_{0U};
     ModeMachine modes_{};
     BrakeGainMonitor gain_{};

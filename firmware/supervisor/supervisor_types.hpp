@@ -66,7 +66,24 @@ constexpr uint32_t kReleaseActive = 1U << 11U;  // a protection release is holdi
 constexpr uint32_t kAutobrakeLimited = 1U << 12U;  // the antiskid limits the autobrake: the runway cannot give the
                                                    // selected deceleration (status, not fault)
 constexpr uint32_t kDecelLow = 1U << 13U;       // loss of braking: deceleration below the pressures' (BRAKES EFFICIENCY)
+// Hydraulic brake system (hydraulic_selector.hpp).
+constexpr uint32_t kBrakesAltn = 1U << 14U;     // normal path shut off: braking on the alternate path (BRAKES ALTN)
+constexpr uint32_t kBrakeSource = 1U << 15U;    // alternate supply low: the accumulator is the last source, brake
+                                                // pressure limited on alternate (BRAKE SOURCE)
+constexpr uint32_t kAccuLow = 1U << 16U;        // brake accumulator pressure low (BRAKES ACCU LO)
+constexpr uint32_t kBrakeSystem = 1U << 17U;    // normal supply low, selector disagreement or a supply transducer
+                                                // out of range (BRAKES SYS)
 }  // namespace alert
+
+// Latched hydraulic fault bits, BcuOutput::hydraulics.faults.
+namespace hyd_fault {
+constexpr uint8_t kNormalSupplyLow = 1U << 0U;     // normal brake supply low while braking on normal
+constexpr uint8_t kAlternateSupplyLow = 1U << 1U;  // alternate (yellow) supply low
+constexpr uint8_t kAccumulatorLow = 1U << 2U;      // accumulator below hyd_accu_low_Pa
+constexpr uint8_t kChangeover = 1U << 3U;          // normal path shut off (a valve fault or a low normal supply)
+constexpr uint8_t kSelectorDisagree = 1U << 4U;    // normal supply still present after the shut-off command
+constexpr uint8_t kSupplySensor = 1U << 5U;        // a supply / accumulator reading out of range or not finite
+}  // namespace hyd_fault
 
 }  // namespace bcu
 

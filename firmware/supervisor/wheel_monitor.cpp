@@ -15,8 +15,29 @@ void WheelMonitor::configure(const BcuParams& p) {
     reset();
 }
 
+void WheelMonitor::change_path(const uint32_t blank_ticks) {
+    blank_ticks_ = blank_ticks;
+    constexpr uint32_t kChainFaults = fault::kTransducer | fault::kBrakeChain;
+    normal_path_faults_ |= faults_ & kChainFaults;
+    faults_ &= ~kChainFaults;
+    range_ticks_ = 0U;
+    p_model_Pa_ = 0.0f;   // the alternate piston set starts vented
+    dp_model_Pa_s_ = 0.0f;
+    residual_f_Pa_ = 0.0f;
+    chain_ticks_ = 0U;
+    p_last_good_Pa_ = 0.0f;
+    frozen_ticks_ = 0U;
+    p_model_at_freeze_Pa_ = 0.0f;
+    prev_model_Pa_ = 0.0f;
+    track_move_Pa_ = 0.0f;
+    track_err_Pa_ = 0.0f;
+    track_ticks_ = 0U;
+}
+
 void WheelMonitor::reset() {
     faults_ = 0U;
+    normal_path_faults_ = 0U;
+    blank_ticks_ = 0U;
     prev_count_ = 0U;
     prev_edge_us_ = 0U;
     warmup_ = 0U;
@@ -196,6 +217,17 @@ void WheelMonitor::check_residual(const Real p_Pa, const BcuParams& p) {
 
 Real WheelMonitor::check_pressure(const Real p_raw_Pa, const BcuParams& p) {
     step_servo_model(p);
+    if (blank_ticks_ > 0U) {
+        // Changeover: the automatic selector is still connecting the alternate supply, so the pressure cannot
+        // follow the command yet; the model starts from what the piston set reads once the blank ends.
+        --blank_ticks_;
+        const Real p_Pa = clamp(finite_or(p_raw_Pa, 0.0f), 0.0f, p.pressure_max_Pa);
+        p_model_Pa_ = p_Pa;
+        dp_model_Pa_s_ = 0.0f;
+        prev_model_Pa_ = p_Pa;
+        p_last_good_Pa_ = p_Pa;
+        return p_Pa;
+    }
     const bool in_range = is_finite(p_raw_Pa) && (p_raw_Pa >= p.monitor_range_low_Pa) &&
                           (p_raw_Pa <= (p.monitor_range_high_ratio * p.pressure_max_Pa));
     const Real p_Pa = check_transducer(p_raw_Pa, in_range, p);

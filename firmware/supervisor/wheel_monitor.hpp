@@ -38,6 +38,11 @@ public:
     // The valve command written this tick drives the servo model used by next tick's brake-chain check.
     void command_written(Real valve_cmd_Pa, const BcuParams& p);
     uint32_t faults() const { return faults_; }
+    // The brake now answers through the alternate path (hydraulic_selector.hpp): the pressure checks re-arm on its
+    // valve and transducer; the normal chain's faults stay latched for the report, no longer for this wheel's mode.
+    // The pressure checks are blanked for blank_ticks while the alternate supply connects.
+    void change_path(uint32_t blank_ticks);
+    uint32_t reported_faults() const { return faults_ | normal_path_faults_; }
     bool speed_valid() const { return (faults_ & kSpeedFaults) == 0U; }
     void latch(uint32_t fault_bits) { faults_ |= fault_bits; }
 
@@ -58,6 +63,8 @@ private:
     Mat2 servo_phi_{1.0f, 0.0f, 0.0f, 1.0f};
     Mat2 servo_gamma_{0.0f, 0.0f, 0.0f, 0.0f};
     uint32_t faults_{0U};
+    uint32_t normal_path_faults_{0U};
+    uint32_t blank_ticks_{0U};
     // speed
     uint32_t prev_count_{0U};
     uint32_t prev_edge_us_{0U};

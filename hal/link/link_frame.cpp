@@ -150,6 +150,13 @@ void encode_sensor(const uint32_t seq, const SensorFrame& in, uint8_t* out) {
     w.u8(in.discretes.brake_enable ? 1U : 0U);
     w.u8(in.discretes.program_pins_wheels);
     w.f32(in.discretes.gross_weight_kg);
+    w.u8(in.hydraulics.alternate_installed ? 1U : 0U);
+    w.f32(in.hydraulics.normal_supply_Pa);
+    w.f32(in.hydraulics.alternate_supply_Pa);
+    w.f32(in.hydraulics.accumulator_Pa);
+    for (const float p : in.hydraulics.alt_pressure_Pa) {
+        w.f32(p);
+    }
     put_crc(out, w.size());
 }
 
@@ -181,6 +188,13 @@ DecodeStatus decode_sensor(const uint8_t* frame, uint32_t& seq, SensorFrame& in)
     f.discretes.program_pins_wheels = r.u8();
     ok = ok && (f.discretes.program_pins_wheels <= kWheelChannels);
     f.discretes.gross_weight_kg = r.f32();
+    f.hydraulics.alternate_installed = r.flag(ok);
+    f.hydraulics.normal_supply_Pa = r.f32();
+    f.hydraulics.alternate_supply_Pa = r.f32();
+    f.hydraulics.accumulator_Pa = r.f32();
+    for (float& p : f.hydraulics.alt_pressure_Pa) {
+        p = r.f32();
+    }
     if (!ok) {
         return DecodeStatus::kBadField;
     }
@@ -214,6 +228,11 @@ void encode_output(const uint32_t seq, const bcu::BcuOutput& out_rec, const Link
     w.u8(out_rec.autobrake_state);
     w.f32(out_rec.v_ref_mps);
     w.u32(out_rec.overruns);
+    w.u8(out_rec.hydraulics.normal_shutoff ? 1U : 0U);
+    for (const float v : out_rec.hydraulics.alt_valve_cmd_Pa) {
+        w.f32(v);
+    }
+    w.u8(out_rec.hydraulics.faults);
     w.u32(counters.frames_good);
     w.u32(counters.crc_errors);
     w.u32(counters.seq_errors);
@@ -255,6 +274,11 @@ DecodeStatus decode_output(const uint8_t* frame, uint32_t& seq, bcu::BcuOutput& 
     o.autobrake_state = r.u8();
     o.v_ref_mps = r.f32();
     o.overruns = r.u32();
+    o.hydraulics.normal_shutoff = r.flag(ok);
+    for (float& v : o.hydraulics.alt_valve_cmd_Pa) {
+        v = r.f32();
+    }
+    o.hydraulics.faults = r.u8();
     LinkCounters c{};
     c.frames_good = r.u32();
     c.crc_errors = r.u32();

@@ -76,6 +76,14 @@ hal::SensorFrame sample_sensors(const Plant& plant, const Scenario& sc, uint32_t
     f.discretes.brake_enable = brake_on && sc.crew.brake_enable;
     f.discretes.gross_weight_kg = static_cast<float>(sc.gross_weight_bus_kg);
     f.discretes.program_pins_wheels = static_cast<uint8_t>(plant.braked_wheels());
+    const HydraulicReadings h = plant.hydraulic_readings();
+    f.hydraulics.alternate_installed = h.alternate_installed;
+    f.hydraulics.normal_supply_Pa = static_cast<float>(h.normal_supply_Pa);
+    f.hydraulics.alternate_supply_Pa = static_cast<float>(h.alternate_supply_Pa);
+    f.hydraulics.accumulator_Pa = static_cast<float>(h.accumulator_Pa);
+    for (int i = 0; i < kMaxBrakedWheels; ++i) {
+        f.hydraulics.alt_pressure_Pa[i] = static_cast<float>(h.alt_brake_Pa[i]);
+    }
     return f;
 }
 
@@ -186,7 +194,9 @@ private:
         response_.add(out_, plant_->time_s(), r_);
         for (int i = 0; i < n_; ++i) {
             plant_->set_valve_command(i, static_cast<double>(out_.valve_cmd_Pa[i]));
+            plant_->set_alternate_valve_command(i, static_cast<double>(out_.hydraulics.alt_valve_cmd_Pa[i]));
         }
+        plant_->set_normal_shutoff(out_.hydraulics.normal_shutoff);
         return true;
     }
 

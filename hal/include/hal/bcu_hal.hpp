@@ -30,6 +30,23 @@ struct Discretes {
     uint8_t program_pins_wheels;  // installation program pins: number of braked wheels wired (1..4)
 };
 
+// ---- Hydraulic brake system (normal / alternate paths): what the BSCU reads and drives besides the wheels.
+// Transducers: normal brake supply (downstream of the normal selector valve), alternate (yellow) supply, brake
+// accumulator, and each brake's alternate piston-set pressure; the program pin says an alternate path is fitted.
+struct HydraulicSensors {
+    bool alternate_installed;             // program pin (false: one-path installation)
+    float normal_supply_Pa;
+    float alternate_supply_Pa;
+    float accumulator_Pa;
+    float alt_pressure_Pa[kWheelChannels];
+};
+// Commands: the normal selector valve (shut = normal path vented, the automatic selector then connects the
+// alternate supply) and each wheel's alternate servo valve.
+struct HydraulicCommands {
+    bool normal_shutoff;
+    float alt_valve_cmd_Pa[kWheelChannels];
+};
+
 void init();
 // Blocks until the start of the next 7 ms tick (target); returns at once on the host lockstep build.
 void wait_for_tick();
@@ -42,6 +59,8 @@ PilotDemand pilot_demand();
 Discretes discretes();
 void set_valve_command(uint8_t wheel, float pressure_cmd_Pa);
 void set_crew_alert(uint32_t alerts);
+HydraulicSensors hydraulic_sensors();
+void set_hydraulic_commands(const HydraulicCommands& cmd);
 
 }  // namespace hal
 

@@ -17,12 +17,14 @@ struct SensorFrame {
     float pressure_Pa[kWheelChannels];
     PilotDemand pilot;
     Discretes discretes;
+    HydraulicSensors hydraulics;
 };
 
 struct CommandFrame {
     uint32_t tick;
     float valve_cmd_Pa[kWheelChannels];
     uint32_t alerts;
+    HydraulicCommands hydraulics;
 };
 
 }  // namespace hal
