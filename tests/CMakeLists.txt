@@ -15,6 +15,7 @@ add_executable(firmware_tests
   supervisor/test_landing_supervisor.cpp
   supervisor/test_decel_monitor.cpp
   supervisor/test_brake_gain_monitor.cpp
+  supervisor/test_hydraulic_selector.cpp
 )
 target_link_libraries(firmware_tests PRIVATE bcu_firmware GTest::gtest_main)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS firmware)
@@ -24,6 +25,7 @@ add_executable(sim_tests
   sim/test_metrics.cpp
   sim/test_closed_loop.cpp
   faults/test_fault_scenarios.cpp
+  faults/test_hydraulic_faults.cpp
   faults/test_fault_matrix.cpp
   sim/test_aircraft_rto.cpp
   sim/test_speed_estimate_recovery.cpp

@@ -136,6 +136,7 @@ struct BcuParams {
     Real demand_min_Nm;
     Real alternate_pressure_max_Pa;
     Real paired_share;
+    uint32_t paired_control;
     Real brake_gain_min_cmd_Nm;
     Real brake_gain_low_ratio;
     Real brake_gain_min_deficit_mps;

@@ -234,12 +234,11 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
 void BcuCore::sense_wheels(const BcuInput& in) {
     // Sensing, input monitors and grip-moment observation (eq. 41). The observer is driven by the measured
     // brake pressure times the nominal brake gain (the applied torque, prototype finding 3), or by the
-    // monitor's valve model once the transducer is distrusted.
+    // monitor's valve model once the transducer is distrusted; on the active path's piston set (hydraulic_selector).
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         const WheelInput& wi = in.wheel[i];
         const Real omega_raw = w.speedometer.update(wi.tooth_count, wi.last_edge_time_us, in.time_us);
-        // The pressure of the active path's piston set (hydraulic_selector.hpp).
         const Real p_raw = hydraulics_.alternate() ? in.hydraulics.alt_pressure_Pa[i] : wi.pressure_Pa;
         const WheelCheck c = supervisor_.check_wheel(
             i, WheelSample{omega_raw, wi.tooth_count, wi.last_edge_time_us, w.speedometer.has_reference(), p_raw}, p_);
@@ -375,9 +374,9 @@ void BcuCore::command(BcuOutput& out) {
         const bool used = i < n_wheels_;
         WheelDiag& d = out.wheel[i];
         const Real torque = used ? clamp(w.torque_cmd_Nm, 0.0f, torque_max_Nm_) : 0.0f;
-        // The one place a command leaves the core: finite and within [0, p_max] whatever happened upstream.
+        // The one place a command leaves the core: finite and within [0, p_max] whatever happened upstream, to the
+        // servo valve of the active path (the other held at zero).
         const Real cmd_Pa = supervisor_.valve_command(i, torque / p_.brake_gain_Nm_per_Pa, w.mode == WheelMode::kAntiskid, p_);
-        // The command goes to the servo valve of the active path; the other is held at zero.
         out.valve_cmd_Pa[i] = alternate ? 0.0f : cmd_Pa;
         out.hydraulics.alt_valve_cmd_Pa[i] = alternate ? cmd_Pa : 0.0f;
         d.omega_meas_rad_s = used ? w.omega_rad_s : 0.0f;

@@ -98,6 +98,15 @@ void Supervisor::change_path(const BcuParams& p) {
     }
 }
 
+bool Supervisor::partner_controlled(const uint8_t wheel, const BrakeMode unit_mode, const BcuParams& p) const {
+    // paired_control 1: a wheel with only a speed fault takes its partner's share without the alternate limit.
+    const uint32_t f = wheel_faults(wheel);
+    const bool speed_only = ((f & (WheelMonitor::kSpeedFaults | fault::kNoSpinUp)) != 0U) &&
+                            ((f & (fault::kTransducer | fault::kBrakeChain)) == 0U);
+    return (p.paired_control != 0U) && speed_only && (wheels_ == kMaxWheels) && (unit_mode == BrakeMode::kGround) &&
+           wheel_slip_ok(static_cast<uint8_t>(wheel ^ 1U));
+}
+
 bool Supervisor::wheel_slip_ok(const uint8_t wheel) const {
     // A brake-chain disagreement with the transducer itself found faulty is explained by the transducer: the valve
     // answers and the monitor's valve model stands in for the pressure. Without it the valve is suspect.
@@ -318,17 +327,22 @@ void Supervisor::plan_wheel(const uint8_t i, const BrakeMode unit_mode, const Wh
     const bool mirror_metered = (mirror != i) && !wheel_slip_ok(mirror);
     if (!slip_ok || (unit_mode == BrakeMode::kDegraded)) {
         out.mode = WheelMode::kMetered;
-        out.demand_Nm = min_of(demand_Nm_[i], torque_alt_Nm_);
+        out.demand_Nm = partner_controlled(i, unit_mode, p) ? demand_Nm_[i] : min_of(demand_Nm_[i], torque_alt_Nm_);
         // Paired-wheel control: a wheel without a speed reading takes paired_share of the command of its
         // same-side partner (same runway strip, same load), which antiskid keeps off the lock. Metered alone on a
         // wet runway it would lock and, its lateral grip gone, yaw the aircraft; at the partner's full torque, at
         // the friction peak, it would sit on the unstable side and creep into a lock.
-        if ((wheels_ == kMaxWheels) && (unit_mode == BrakeMode::kGround) && wheel_slip_ok(partner)) {
+        // Not when the partner is itself held to a metered mirror (two diagonal wheels metered): each would then
+        // wait on the other's command around the four wheels, all at zero.
+        const uint8_t partner_mirror = static_cast<uint8_t>((wheels_ - 1U) - partner);
+        if ((wheels_ == kMaxWheels) && (unit_mode == BrakeMode::kGround) && wheel_slip_ok(partner) &&
+            wheel_slip_ok(partner_mirror)) {
             out.demand_Nm = min_of(out.demand_Nm, p.paired_share * wheel[partner].torque_cmd_Nm);
         }
     } else if (mirror_metered && (unit_mode == BrakeMode::kGround)) {
         out.mode = release ? WheelMode::kReleased : WheelMode::kAntiskid;
-        out.demand_Nm = min_of(min_of(demand_Nm_[i], torque_alt_Nm_), wheel[mirror].torque_cmd_Nm);
+        const Real limit_Nm = partner_controlled(mirror, unit_mode, p) ? demand_Nm_[i] : torque_alt_Nm_;
+        out.demand_Nm = min_of(min_of(demand_Nm_[i], limit_Nm), wheel[mirror].torque_cmd_Nm);
         release_active_ = release_active_ || release;
     } else if (unit_mode == BrakeMode::kLowSpeed) {
         out.mode = release ? WheelMode::kReleased : WheelMode::kOpenLoop;

@@ -79,6 +79,7 @@ public:
 
 private:
     uint32_t wheel_faults(uint8_t wheel) const;
+    bool partner_controlled(uint8_t wheel, BrakeMode unit_mode, const BcuParams& p) const;
     void plan_wheel(uint8_t i, BrakeMode unit_mode, const WheelState wheel[kMaxWheels], Real v_ref, const BcuParams& p,
                     WheelPlan& out);
     void update_overrun(uint32_t last_tick_cycles, const BcuParams& p);

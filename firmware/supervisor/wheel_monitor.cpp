@@ -12,6 +12,7 @@ void WheelMonitor::configure(const BcuParams& p) {
     const Mat2 f{0.0f, 1.0f, -(w0 * w0), -(2.0f * z * w0)};
     const Mat2 g{0.0f, 0.0f, w0 * w0, 0.0f};
     zoh_discretise(f, g, p.tick_s, servo_phi_, servo_gamma_);
+    inv_tick_1_s_ = 1.0f / p.tick_s;
     reset();
 }
 
@@ -223,7 +224,7 @@ Real WheelMonitor::check_pressure(const Real p_raw_Pa, const BcuParams& p) {
         --blank_ticks_;
         const Real p_Pa = clamp(finite_or(p_raw_Pa, 0.0f), 0.0f, p.pressure_max_Pa);
         p_model_Pa_ = p_Pa;
-        dp_model_Pa_s_ = 0.0f;
+        dp_model_Pa_s_ = (p_Pa - p_last_good_Pa_) * inv_tick_1_s_;   // the valve's rate, as its readings move
         prev_model_Pa_ = p_Pa;
         p_last_good_Pa_ = p_Pa;
         return p_Pa;

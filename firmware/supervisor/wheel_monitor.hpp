@@ -65,6 +65,7 @@ private:
     uint32_t faults_{0U};
     uint32_t normal_path_faults_{0U};
     uint32_t blank_ticks_{0U};
+    Real inv_tick_1_s_{0.0f};   // 1 / tick_s, set by configure()
     // speed
     uint32_t prev_count_{0U};
     uint32_t prev_edge_us_{0U};

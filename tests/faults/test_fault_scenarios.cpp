@@ -158,9 +158,9 @@ TEST_P(AircraftFault, R11_R13_R14_OnlyTheFaultyWheelRevertsNoLockDistanceBound) 
         }
         EXPECT_EQ(row.faults & kUnitFaultBits, 0U) << row.time_s;   // the unit itself does not revert
         if (row.mode != kModeGround) continue;                      // below the cut-out: open loop, by design
-        // a wheel whose transducer is found faulty keeps slip control on its valve model; a speed fault or a
-        // suspect valve reverts it to paired metering.
-        if ((row.wheel[0].faults & bcu::fault::kTransducer) != 0U) {
+        // a brake-chain fault (valve or transducer) shuts the normal path off and the wheel keeps slip
+        // control on its alternate valve (hydraulic_selector.hpp); a speed fault reverts it to paired metering.
+        if ((row.wheel[0].faults & (bcu::fault::kTransducer | bcu::fault::kBrakeChain)) != 0U) {
             EXPECT_TRUE(row.wheel[0].mode == kWheelAntiskid || row.wheel[0].mode == kWheelReleased) << row.time_s;
         } else {
             ASSERT_EQ(row.wheel[0].mode, kWheelMetered) << row.time_s;

@@ -124,6 +124,34 @@ std::string split_json(const Table& t, int col, const std::string& indent) {
     return s + "\n" + indent + "}";
 }
 
+// Per fault class (the sample.fault.class column): the group's figures and the crew-alert delay after the fault
+// (fault_alert_delay_s; -1 = never alerted), median and max, R-13.
+std::string fault_class_json(const Table& t, int cls_col, const std::string& indent) {
+    const int delay_col = t.column("fault_alert_delay_s");
+    std::map<std::string, std::vector<const std::string*>> groups;
+    for (const auto& kv : t.rows) {
+        groups[split_row(kv.second)[static_cast<size_t>(cls_col)]].push_back(&kv.second);
+    }
+    std::string s = "{";
+    bool first = true;
+    for (const auto& g : groups) {
+        std::vector<double> delay;
+        int64_t never = 0;
+        for (const std::string* line : g.second) {
+            bool ok = false;
+            const double d = num(split_row(*line), delay_col, ok);
+            never += (ok && d < 0.0) ? 1 : 0;
+            if (ok && d >= 0.0) delay.push_back(d);
+        }
+        const std::string in = indent + "  ";
+        s += std::string(first ? "\n" : ",\n") + in + "\"" + g.first + "\": {\n" + group_body(t, g.second, in) + ",\n" +
+             in + "  \"alert_delay_s\": " + block(delay, {{"median", 50}, {"max", 100}}, false, false) + ",\n" + in +
+             "  \"never_alerted\": " + fmt(never) + "\n" + in + "}";
+        first = false;
+    }
+    return s + "\n" + indent + "}";
+}
+
 }  // namespace
 
 double percentile(std::vector<double> v, double p) {
@@ -184,8 +212,12 @@ std::string campaign_json(const Spec& spec, const Table& t, const std::string& s
     s += "  \"worst_runs\": [" + w + "],\n";
     s += group_body(t, all, "") + ",\n";
     s += "  \"by_runway_class\": " + split_json(t, c.cls, "  ") + ",\n";
-    s += "  \"by_gain_band\": " + split_json(t, c.band, "  ") + "\n";
-    return s + "}\n";
+    s += "  \"by_gain_band\": " + split_json(t, c.band, "  ");
+    const int fault_col = t.column("sample.fault.class");
+    if (fault_col >= 0) {
+        s += ",\n  \"by_fault_class\": " + fault_class_json(t, fault_col, "  ");
+    }
+    return s + "\n}\n";
 }
 
 }  // namespace campaign
