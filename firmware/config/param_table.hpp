@@ -154,7 +154,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("pedal_tolerance_01", &BcuParams::pedal_tolerance_01, 0.05f, 0.0f, 0.5f, "1", "a pedal reading further outside [0, 1] is invalid"),
     real_param("demand_min_Nm", &BcuParams::demand_min_Nm, 1.0f, 0.0f, 1000.0f, "Nm", "a smaller torque demand is no braking"),
     real_param("alternate_pressure_max_Pa", &BcuParams::alternate_pressure_max_Pa, 7.0e6f, 1.0e5f, 50.0e6f, "Pa", "~1000 psi limit of pilot-metered reversion (A320 alternate)"),
-    real_param("paired_share", &BcuParams::paired_share, 0.85f, 0.0f, 1.0f, "1", "a wheel without speed takes this share of its same-side partner's command (below the peak torque: stable side)"),
+    real_param("paired_share", &BcuParams::paired_share, 0.90f, 0.0f, 1.0f, "1", "a wheel without speed takes this share of its same-side partner's command (below the peak torque: stable side)"),
     count_param("paired_control", &BcuParams::paired_control, 1.0f, 0.0f, 1.0f, "1: a wheel without speed is controlled from its partner without the alternate limit (FAULTS.md: faults.ini side by side); 0: metered at the alternate limit"),
     real_param("brake_gain_min_cmd_Nm", &BcuParams::brake_gain_min_cmd_Nm, 2000.0f, 0.0f, 1.0e5f, "Nm", "brake-gain monitor: the partner's command must be at least this (ratios of small torques say nothing)"),
     real_param("brake_gain_low_ratio", &BcuParams::brake_gain_low_ratio, 1.5f, 1.05f, 10.0f, "1", "a wheel needing this multiple of its same-side partner's command per unit of speed deficit has a low brake gain (0.5 gives ~2; 1.5: no false alert in the 2000-run envelope campaign)"),

@@ -85,7 +85,6 @@ bool Supervisor::wheel_antiskid_ok(const uint8_t wheel) const {
 uint8_t Supervisor::valve_suspect_mask() const {
     uint8_t m = 0U;
     for (uint8_t i = 0U; i < wheels_; ++i) {
-        // A frozen reading is a stuck spool or a stuck transducer, and a residual either: any brake-chain fault.
         const bool chain = (monitor_[i].faults() & (fault::kBrakeChain | fault::kTransducer)) != 0U;
         m = chain ? static_cast<uint8_t>(m | (1U << i)) : m;
     }
@@ -109,9 +108,11 @@ bool Supervisor::partner_controlled(const uint8_t wheel, const BrakeMode unit_mo
 
 bool Supervisor::wheel_slip_ok(const uint8_t wheel) const {
     // A brake-chain disagreement with the transducer itself found faulty is explained by the transducer: the valve
-    // answers and the monitor's valve model stands in for the pressure. Without it the valve is suspect.
+    // answers and the monitor's valve model stands in for the pressure. Without it the valve is suspect, and on
+    // the alternate path (nothing left to change over to) any chain disagreement leaves the wheel metered.
     const uint32_t f = wheel_faults(wheel);
-    const bool valve_suspect = ((f & fault::kBrakeChain) != 0U) && ((f & fault::kTransducer) == 0U);
+    const bool explained = ((f & fault::kTransducer) != 0U) && !monitor_[wheel].on_alternate();
+    const bool valve_suspect = ((f & fault::kBrakeChain) != 0U) && !explained;
     return ((f & (WheelMonitor::kSpeedFaults | fault::kNoSpinUp)) == 0U) && !valve_suspect;
 }
 
@@ -332,8 +333,7 @@ void Supervisor::plan_wheel(const uint8_t i, const BrakeMode unit_mode, const Wh
         // same-side partner (same runway strip, same load), which antiskid keeps off the lock. Metered alone on a
         // wet runway it would lock and, its lateral grip gone, yaw the aircraft; at the partner's full torque, at
         // the friction peak, it would sit on the unstable side and creep into a lock.
-        // Not when the partner is itself held to a metered mirror (two diagonal wheels metered): each would then
-        // wait on the other's command around the four wheels, all at zero.
+        // Not via a partner held to a metered mirror (two diagonal wheels metered would wait on each other at 0).
         const uint8_t partner_mirror = static_cast<uint8_t>((wheels_ - 1U) - partner);
         if ((wheels_ == kMaxWheels) && (unit_mode == BrakeMode::kGround) && wheel_slip_ok(partner) &&
             wheel_slip_ok(partner_mirror)) {

@@ -18,6 +18,7 @@ void WheelMonitor::configure(const BcuParams& p) {
 
 void WheelMonitor::change_path(const uint32_t blank_ticks) {
     blank_ticks_ = blank_ticks;
+    on_alternate_ = true;
     constexpr uint32_t kChainFaults = fault::kTransducer | fault::kBrakeChain;
     normal_path_faults_ |= faults_ & kChainFaults;
     faults_ &= ~kChainFaults;
@@ -39,6 +40,7 @@ void WheelMonitor::reset() {
     faults_ = 0U;
     normal_path_faults_ = 0U;
     blank_ticks_ = 0U;
+    on_alternate_ = false;
     prev_count_ = 0U;
     prev_edge_us_ = 0U;
     warmup_ = 0U;

@@ -43,6 +43,7 @@ public:
     // The pressure checks are blanked for blank_ticks while the alternate supply connects.
     void change_path(uint32_t blank_ticks);
     uint32_t reported_faults() const { return faults_ | normal_path_faults_; }
+    bool on_alternate() const { return on_alternate_; }
     bool speed_valid() const { return (faults_ & kSpeedFaults) == 0U; }
     void latch(uint32_t fault_bits) { faults_ |= fault_bits; }
 
@@ -65,6 +66,7 @@ private:
     uint32_t faults_{0U};
     uint32_t normal_path_faults_{0U};
     uint32_t blank_ticks_{0U};
+    bool on_alternate_{false};
     Real inv_tick_1_s_{0.0f};   // 1 / tick_s, set by configure()
     // speed
     uint32_t prev_count_{0U};
