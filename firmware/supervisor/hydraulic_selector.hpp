@@ -21,9 +21,9 @@ namespace bcu {
 class HydraulicSelector {
 public:
     void reset();
-    // valve_suspect_mask: wheels whose normal brake chain the monitors found faulty (previous tick). Returns true
-    // on the changeover tick: the wheel monitors then re-arm on the alternate chains.
-    bool update(const HydraulicInput& in, uint8_t valve_suspect_mask, const BcuParams& p);
+    // brake_chain_fault: a wheel's brake chain (valve or transducer) found faulty (previous tick). Returns true on
+    // the changeover tick: the wheel monitors then re-arm on the alternate chains.
+    bool update(const HydraulicInput& in, bool brake_chain_fault, const BcuParams& p);
     bool alternate() const { return alternate_; }
     bool accumulator_only() const;
     // Brake-pressure limit of the active source: p_max, or the accumulator-only limit.

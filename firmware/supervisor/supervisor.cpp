@@ -82,15 +82,6 @@ bool Supervisor::wheel_antiskid_ok(const uint8_t wheel) const {
     return (wheel_faults(wheel) == 0U) && !bit_set(gain_.low_mask(), wheel);
 }
 
-uint8_t Supervisor::valve_suspect_mask() const {
-    uint8_t m = 0U;
-    for (uint8_t i = 0U; i < wheels_; ++i) {
-        const bool chain = (monitor_[i].faults() & (fault::kBrakeChain | fault::kTransducer)) != 0U;
-        m = chain ? static_cast<uint8_t>(m | (1U << i)) : m;
-    }
-    return m;
-}
-
 void Supervisor::change_path(const BcuParams& p) {
     for (WheelMonitor& m : monitor_) {
         m.change_path(p.hyd_changeover_blank_ticks);
@@ -111,8 +102,8 @@ bool Supervisor::wheel_slip_ok(const uint8_t wheel) const {
     // answers and the monitor's valve model stands in for the pressure. Without it the valve is suspect, and on
     // the alternate path (nothing left to change over to) any chain disagreement leaves the wheel metered.
     const uint32_t f = wheel_faults(wheel);
-    const bool explained = ((f & fault::kTransducer) != 0U) && !monitor_[wheel].on_alternate();
-    const bool valve_suspect = ((f & fault::kBrakeChain) != 0U) && !explained;
+    const bool valve_suspect = ((f & fault::kBrakeChain) != 0U) &&
+                               (((f & fault::kTransducer) == 0U) || monitor_[wheel].on_alternate());
     return ((f & (WheelMonitor::kSpeedFaults | fault::kNoSpinUp)) == 0U) && !valve_suspect;
 }
 

@@ -70,10 +70,8 @@ public:
     // Its speed reading is valid and its valve answers: slip control can run on it.
     bool wheel_slip_ok(uint8_t wheel) const;
     const Autobrake& autobrake() const { return autobrake_; }
-    // Wheels whose brake chain is suspect (bit i: a frozen reading is a stuck spool or transducer, a residual
-    // either); the brakes now answer through the alternate path: every wheel's pressure checks re-arm
+    // The brakes now answer through the alternate path: every wheel's pressure checks re-arm
     // (hydraulic_selector.hpp); the brake-pressure limit of the active source.
-    uint8_t valve_suspect_mask() const;
     void change_path(const BcuParams& p);
     void set_source_limit_Nm(const Real torque_Nm) { source_limit_Nm_ = torque_Nm; }
     uint32_t overruns() const { return overruns_total_; }

@@ -47,6 +47,12 @@ constexpr uint32_t kInputInvalid = 1U << 28U;   // a crew input (pedal) was non-
 constexpr uint32_t kNoReference = 1U << 29U;    // no valid wheel speed left: unit reverted
 constexpr uint32_t kDecelLow = 1U << 30U;       // achieved deceleration far below what the brake pressures give
 constexpr uint32_t kBrakeGainLow = 1U << 31U;   // a wheel's brake gives far less torque than its partner's
+// A brake-chain fault (valve or transducer: a frozen reading is a stuck spool or transducer, a residual either)
+// on any of the four wheels, in BcuOutput::faults.
+constexpr uint32_t kBrakeChainAnyWheel = 0x618618U;
+static_assert(kBrakeChainAnyWheel == (((kTransducer | kBrakeChain) << 0U) | ((kTransducer | kBrakeChain) << 6U) |
+                                      ((kTransducer | kBrakeChain) << 12U) | ((kTransducer | kBrakeChain) << 18U)),
+              "four wheels' transducer and brake-chain bits");
 inline uint32_t wheel_bits(const uint32_t wheel_faults, const uint8_t wheel) {
     return (wheel_faults & kWheelMask) << (kWheelFaultBits * wheel);
 }
