@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes sim_host/scenarios/faults/matrix/: the one-faulty-wheel matrix of issue 11.
 
-Wheel 0 gets each fault class 1.5 s after brake onset (2.0 s after the start) on dry, wet, very wet, snow, ice,
+Wheel 0 (or the whole hydraulic system) gets each fault class 1.5 s after brake onset (2.0 s after the start) on dry, wet, very wet, snow, ice,
 dry->ice and ice->dry, on the A320-class aircraft (64.5 t, 70 -> 10 m/s, pilot on the centreline as in an RTO),
 beside the fault-free run on the same runway. tests/faults/test_fault_matrix.cpp holds the criteria.
 Usage: tools/gen_fault_matrix.py [OUT_DIR]
@@ -13,10 +13,16 @@ RUNWAYS = {
     "dry": [(0, "dry")], "wet": [(0, "wet")], "very_wet": [(0, "very_wet")], "snow": [(0, "snow")],
     "ice": [(0, "ice")], "dry_to_ice": [(0, "dry"), (300, "ice")], "ice_to_dry": [(0, "ice"), (300, "dry")],
 }
+# Wheel 0, or 'all' for the hydraulic system's unit-wide classes (supplies, accumulator, selector).
 FAULTS = {
-    "none": None, "sensor_open": "sensor_open", "sensor_noise": "sensor_noise 2e-4",
-    "missing_teeth": "missing_teeth 0.05", "transducer_stuck": "transducer_stuck", "transducer_low": "transducer_low",
-    "valve_slow": "valve_slow 5", "brake_gain": "brake_gain 0.5",
+    "none": None, "sensor_open": "0 sensor_open", "sensor_noise": "0 sensor_noise 2e-4",
+    "missing_teeth": "0 missing_teeth 0.05", "transducer_stuck": "0 transducer_stuck",
+    "transducer_low": "0 transducer_low", "valve_slow": "0 valve_slow 5", "brake_gain": "0 brake_gain 0.5",
+    "valve_stuck": "0 valve_stuck", "normal_supply_loss": "all normal_supply_loss",
+    "alternate_supply_loss": "all alternate_supply_loss",
+    "accumulator_precharge_low": "all accumulator_precharge_low 0.5",
+    "selector_stuck_normal": "all selector_stuck_normal", "selector_stuck_alternate": "all selector_stuck_alternate",
+    "alt_valve_stuck": "0 alt_valve_stuck", "alt_valve_slow": "0 alt_valve_slow 5",
 }
 
 
@@ -30,7 +36,7 @@ def scenario(runway, fault):
     lines += [f"segment = {start} {cond}" for start, cond in RUNWAYS[runway]]
     lines += ["[crew]", "pilot = centreline"]
     if FAULTS[fault] is not None:
-        lines += ["[faults]", f"inject = 2.0s 0 {FAULTS[fault]}"]
+        lines += ["[faults]", f"inject = 2.0s {FAULTS[fault]}"]
     return name, "\n".join(lines) + "\n"
 
 

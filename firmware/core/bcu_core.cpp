@@ -354,7 +354,7 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         n_wheels_ = ((pins >= 1U) && (pins <= kMaxWheels)) ? pins : static_cast<uint8_t>(p_.braked_wheels);
     }
     // One pass: hydraulic path -> sense and monitor -> modes and demand -> estimate -> plan -> control -> command.
-    if (hydraulics_.update(in.hydraulics, (chain_faults_ & fault::kBrakeChainAnyWheel) != 0U, p_)) {
+    if (hydraulics_.update(in.hydraulics, p_)) {
         supervisor_.change_path(p_);
     }
     supervisor_.set_source_limit_Nm(hydraulics_.pressure_limit_Pa(p_) * p_.brake_gain_Nm_per_Pa);
@@ -391,7 +391,7 @@ void BcuCore::command(BcuOutput& out) {
     out.v_hat_mps = speed_.speed_mps();
     out.drag_over_mass_1_m = speed_.drag_over_mass_1_m();
     supervisor_.report(out);   // alerts, faults, unit mode, autobrake state, v_ref and the wheels' fault bits
-    chain_faults_ = out.faults;
+    hydraulics_.note_faults(out.faults);
     out.hydraulics.normal_shutoff = alternate;
     out.hydraulics.faults = hydraulics_.faults();
     out.alerts |= hydraulics_.alerts();

@@ -84,7 +84,6 @@ private:
     ReferenceProbe probe_{};
     Supervisor supervisor_{};
     HydraulicSelector hydraulics_{};
-    uint32_t chain_faults_{0U};    // last tick's fault word: its wheels' brake-chain bits start the changeover
     uint8_t n_wheels_{0U};
     bool braking_{false};
     Real torque_max_Nm_{0.0f};

@@ -28,12 +28,14 @@ bool all_high(const HydraulicInput& in, const Real high_Pa, const BcuParams& p) 
 void HydraulicSelector::reset() {
     faults_ = 0U;
     alternate_ = false;
+    chain_fault_ = false;
     normal_low_ticks_ = 0U;
     alternate_low_ticks_ = 0U;
     disagree_ticks_ = 0U;
 }
 
-bool HydraulicSelector::update(const HydraulicInput& in, const bool brake_chain_fault, const BcuParams& p) {
+bool HydraulicSelector::update(const HydraulicInput& in, const BcuParams& p) {
+    const bool brake_chain_fault = chain_fault_;
     if (!in.alternate_installed) {
         return false;  // one-path installation: the normal path whatever happens (a valve fault is metered)
     }

@@ -15,15 +15,17 @@
 #include "common/bcu_io.hpp"
 #include "common/real.hpp"
 #include "config/bcu_params.hpp"
+#include "supervisor/supervisor_types.hpp"
 
 namespace bcu {
 
 class HydraulicSelector {
 public:
     void reset();
-    // brake_chain_fault: a wheel's brake chain (valve or transducer) found faulty (previous tick). Returns true on
-    // the changeover tick: the wheel monitors then re-arm on the alternate chains.
-    bool update(const HydraulicInput& in, bool brake_chain_fault, const BcuParams& p);
+    // Returns true on the changeover tick: the wheel monitors then re-arm on the alternate chains.
+    bool update(const HydraulicInput& in, const BcuParams& p);
+    // The tick's latched fault word (BcuOutput::faults): a wheel's brake-chain bits start next tick's changeover.
+    void note_faults(uint32_t faults) { chain_fault_ = (faults & fault::kBrakeChainAnyWheel) != 0U; }
     bool alternate() const { return alternate_; }
     bool accumulator_only() const;
     // Brake-pressure limit of the active source: p_max, or the accumulator-only limit.
@@ -34,6 +36,7 @@ public:
 private:
     uint8_t faults_{0U};
     bool alternate_{false};
+    bool chain_fault_{false};
     uint16_t normal_low_ticks_{0U};
     uint16_t alternate_low_ticks_{0U};
     uint16_t disagree_ticks_{0U};

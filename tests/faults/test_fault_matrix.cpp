@@ -22,7 +22,9 @@ constexpr double kDistanceRatio = 1.3;
 struct MatrixCase {
     const char* runway;
     const char* fault;
-    bool sensor_works;   // the faulty wheel's own speed is still read: it must not lock either
+    bool sensor_works;   // the faulty wheel's own speed is still read: it must not lock beyond faulty_lock_s
+    bool alerts = true;  // false: a latent hydraulic fault (nothing to see while the normal path brakes)
+    double faulty_lock_s = kLockLimit_s;   // a normal valve fault: locks until the changeover, <= 0.4 s
 };
 
 sim::Scenario load(const std::string& name) {
@@ -53,22 +55,35 @@ TEST_P(FaultMatrix, HealthyWheelsNeverLockAlertRisesStopWithinBound) {
         EXPECT_LE(r.wheel[static_cast<size_t>(i)].max_lock_s, kLockLimit_s) << "healthy wheel " << i;
     }
     if (c.sensor_works) {
-        EXPECT_LE(r.wheel[0].max_lock_s, kLockLimit_s) << "faulty wheel with a working speed sensor";
+        EXPECT_LE(r.wheel[0].max_lock_s, c.faulty_lock_s) << "faulty wheel with a working speed sensor";
     }
-    EXPECT_GE(r.alert_time_s, r.fault_time_s) << "no crew alert after the fault";
+    if (c.alerts) {
+        EXPECT_GE(r.alert_time_s, r.fault_time_s) << "no crew alert after the fault";
+    }
     EXPECT_LE(ratio, kDistanceRatio);
 }
 
 std::vector<MatrixCase> all_cases() {
     const char* runways[] = {"dry", "wet", "very_wet", "snow", "ice", "dry_to_ice", "ice_to_dry"};
-    const MatrixCase faults[] = {{"", "sensor_open", false},      {"", "sensor_noise", false},
-                                 {"", "missing_teeth", false},    {"", "transducer_stuck", true},
-                                 {"", "transducer_low", true},    {"", "valve_slow", false},
-                                 {"", "brake_gain", true}};
+    const MatrixCase faults[] = {{"", "sensor_open", false},
+                                 {"", "sensor_noise", false},
+                                 {"", "missing_teeth", false},
+                                 {"", "transducer_stuck", true},
+                                 {"", "transducer_low", true},
+                                 {"", "valve_slow", true, true, 0.4},
+                                 {"", "brake_gain", true},
+                                 {"", "valve_stuck", true, true, 0.4},
+                                 {"", "normal_supply_loss", true},
+                                 {"", "alternate_supply_loss", true},
+                                 {"", "accumulator_precharge_low", true, false},
+                                 {"", "selector_stuck_normal", true, false},
+                                 {"", "selector_stuck_alternate", true},
+                                 {"", "alt_valve_stuck", true, false},
+                                 {"", "alt_valve_slow", true, false}};
     std::vector<MatrixCase> cases;
     for (const char* rw : runways) {
         for (const MatrixCase& f : faults) {
-            cases.push_back(MatrixCase{rw, f.fault, f.sensor_works});
+            cases.push_back(MatrixCase{rw, f.fault, f.sensor_works, f.alerts, f.faulty_lock_s});
         }
     }
     return cases;

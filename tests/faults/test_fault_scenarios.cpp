@@ -103,6 +103,7 @@ INSTANTIATE_TEST_SUITE_P(
 // braked wheel locks, and the distance stays within kAircraftDistanceBound of the fault-free aircraft dry RTO.
 constexpr double kAircraftDistanceBound = 1.25;   // one of four wheels degraded (measured worst 1.07)
 constexpr double kLockBound_s = 0.1;
+constexpr double kTick_s = 0.007;
 constexpr uint8_t kModeGround = 3U;
 constexpr uint8_t kModeDegraded = 5U;
 constexpr uint8_t kWheelAntiskid = 1U;
@@ -160,8 +161,13 @@ TEST_P(AircraftFault, R11_R13_R14_OnlyTheFaultyWheelRevertsNoLockDistanceBound) 
         if (row.mode != kModeGround) continue;                      // below the cut-out: open loop, by design
         // a brake-chain fault (valve or transducer) shuts the normal path off and the wheel keeps slip
         // control on its alternate valve (hydraulic_selector.hpp); a speed fault reverts it to paired metering.
-        if ((row.wheel[0].faults & (bcu::fault::kTransducer | bcu::fault::kBrakeChain)) != 0U) {
+        // On the detection tick itself the wheel is still metered: the changeover acts from the next tick.
+        const bool changed_over = row.time_s > r.detect_time_s + 0.5 * kTick_s;
+        if (((row.wheel[0].faults & (bcu::fault::kTransducer | bcu::fault::kBrakeChain)) != 0U) && changed_over) {
             EXPECT_TRUE(row.wheel[0].mode == kWheelAntiskid || row.wheel[0].mode == kWheelReleased) << row.time_s;
+        } else if ((row.wheel[0].faults & (bcu::fault::kTransducer | bcu::fault::kBrakeChain)) != 0U) {
+            EXPECT_TRUE(row.wheel[0].mode == kWheelMetered || row.wheel[0].mode == kWheelAntiskid ||
+                        row.wheel[0].mode == kWheelReleased) << row.time_s;
         } else {
             ASSERT_EQ(row.wheel[0].mode, kWheelMetered) << row.time_s;
         }
