@@ -99,11 +99,9 @@ bool Supervisor::partner_controlled(const uint8_t wheel, const BrakeMode unit_mo
 
 bool Supervisor::wheel_slip_ok(const uint8_t wheel) const {
     // A brake-chain disagreement with the transducer itself found faulty is explained by the transducer: the valve
-    // answers and the monitor's valve model stands in for the pressure. Without it the valve is suspect, and on
-    // the alternate path (nothing left to change over to) any chain disagreement leaves the wheel metered.
+    // answers and the monitor's valve model stands in for the pressure. Without it the valve is suspect.
     const uint32_t f = wheel_faults(wheel);
-    const bool valve_suspect = ((f & fault::kBrakeChain) != 0U) &&
-                               (((f & fault::kTransducer) == 0U) || monitor_[wheel].on_alternate());
+    const bool valve_suspect = ((f & fault::kBrakeChain) != 0U) && ((f & fault::kTransducer) == 0U);
     return ((f & (WheelMonitor::kSpeedFaults | fault::kNoSpinUp)) == 0U) && !valve_suspect;
 }
 
@@ -358,7 +356,7 @@ void Supervisor::report(BcuOutput& out) const {
     uint32_t faults = unit_faults_ | status_faults_;
     uint32_t alerts = 0U;
     for (uint8_t i = 0U; i < wheels_; ++i) {
-        const uint32_t wf = wheel_faults(i) | monitor_[i].reported_faults();
+        const uint32_t wf = wheel_faults(i) | monitor_[i].report_only_faults();
         faults |= fault::wheel_bits(wf, i);
         alerts |= wheel_slip_ok(i) ? 0U : (alert::kAntiskidWheel0 << i);
         alerts |= ((wf & (WheelMonitor::kSpeedFaults | fault::kNoSpinUp)) != 0U) ? alert::kSensor : 0U;
@@ -384,7 +382,7 @@ void Supervisor::report(BcuOutput& out) const {
     out.v_ref_mps = guard_.speed_mps();
     out.overruns = overruns_total_;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        out.wheel[i].faults = (i < wheels_) ? static_cast<uint8_t>(wheel_faults(i) | monitor_[i].reported_faults()) : 0U;
+        out.wheel[i].faults = (i < wheels_) ? static_cast<uint8_t>(wheel_faults(i) | monitor_[i].report_only_faults()) : 0U;
     }
 }
 

@@ -20,7 +20,7 @@ void WheelMonitor::change_path(const uint32_t blank_ticks) {
     blank_ticks_ = blank_ticks;
     on_alternate_ = true;
     constexpr uint32_t kChainFaults = fault::kTransducer | fault::kBrakeChain;
-    normal_path_faults_ |= faults_ & kChainFaults;
+    report_only_faults_ |= faults_ & kChainFaults;
     faults_ &= ~kChainFaults;
     range_ticks_ = 0U;
     p_model_Pa_ = 0.0f;   // the alternate piston set starts vented
@@ -36,9 +36,19 @@ void WheelMonitor::change_path(const uint32_t blank_ticks) {
     track_ticks_ = 0U;
 }
 
+void WheelMonitor::latch_chain(const uint32_t bits) {
+    faults_ |= bits;
+    // On the alternate path nothing is left to change over to: a chain disagreement there leaves the wheel
+    // metered even when its transducer is also suspect (the transducer bit is then reported only).
+    if (on_alternate_ && ((faults_ & fault::kBrakeChain) != 0U)) {
+        report_only_faults_ |= faults_ & fault::kTransducer;
+        faults_ &= ~fault::kTransducer;
+    }
+}
+
 void WheelMonitor::reset() {
     faults_ = 0U;
-    normal_path_faults_ = 0U;
+    report_only_faults_ = 0U;
     blank_ticks_ = 0U;
     on_alternate_ = false;
     prev_count_ = 0U;
@@ -159,7 +169,7 @@ void WheelMonitor::step_servo_model(const BcuParams& p) {
 Real WheelMonitor::check_transducer(const Real p_raw_Pa, const bool in_range, const BcuParams& p) {
     range_ticks_ = count_run(!in_range, range_ticks_, kTickRunMax);
     if (range_ticks_ >= p.monitor_range_ticks) {
-        faults_ |= fault::kTransducer;
+        latch_chain(fault::kTransducer);
     }
     const Real p_Pa = in_range ? clamp(p_raw_Pa, 0.0f, p.pressure_max_Pa) : p_last_good_Pa_;
     // Frozen transducer: a live 12-bit reading of a modulated pressure does not stay bit-identical.
@@ -172,7 +182,7 @@ Real WheelMonitor::check_transducer(const Real p_raw_Pa, const bool in_range, co
     const Real move_Pa = p.monitor_frozen_model_move_Pa;
     if ((frozen_ticks_ >= p.monitor_frozen_ticks) && (abs_of(p_model_Pa_ - p_model_at_freeze_Pa_) > move_Pa) &&
         (abs_of(p_model_Pa_ - p_Pa) > move_Pa)) {
-        faults_ |= fault::kTransducer;
+        latch_chain(fault::kTransducer);
     }
     return p_Pa;
 }
@@ -200,7 +210,7 @@ void WheelMonitor::check_tracking(const Real p_Pa, const bool in_range, const Bc
                            (track_err_Pa_ > (p.monitor_track_ratio * track_move_Pa_));
     track_ticks_ = count_run(untracked, track_ticks_, kTickRunMax);
     if (track_ticks_ >= p.monitor_track_ticks) {
-        faults_ |= fault::kBrakeChain;
+        latch_chain(fault::kBrakeChain);
     }
     prev_model_Pa_ = p_model_Pa_;
     p_last_good_Pa_ = p_Pa;
@@ -214,7 +224,7 @@ void WheelMonitor::check_residual(const Real p_Pa, const BcuParams& p) {
     const bool disagree = abs_of(residual_f_Pa_) > (p.monitor_chain_abs_Pa + (p.monitor_chain_rel * p_model_Pa_));
     chain_ticks_ = count_run(disagree, chain_ticks_, kTickRunMax);
     if (chain_ticks_ >= p.monitor_chain_ticks) {
-        faults_ |= fault::kBrakeChain;
+        latch_chain(fault::kBrakeChain);
     }
 }
 

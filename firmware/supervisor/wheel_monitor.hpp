@@ -42,8 +42,7 @@ public:
     // valve and transducer; the normal chain's faults stay latched for the report, no longer for this wheel's mode.
     // The pressure checks are blanked for blank_ticks while the alternate supply connects.
     void change_path(uint32_t blank_ticks);
-    uint32_t reported_faults() const { return faults_ | normal_path_faults_; }
-    bool on_alternate() const { return on_alternate_; }
+    uint32_t report_only_faults() const { return report_only_faults_; }
     bool speed_valid() const { return (faults_ & kSpeedFaults) == 0U; }
     void latch(uint32_t fault_bits) { faults_ |= fault_bits; }
 
@@ -60,11 +59,12 @@ private:
     Real check_transducer(Real p_raw_Pa, bool in_range, const BcuParams& p);
     void check_tracking(Real p_Pa, bool in_range, const BcuParams& p);
     void check_residual(Real p_Pa, const BcuParams& p);
+    void latch_chain(uint32_t bits);
 
     Mat2 servo_phi_{1.0f, 0.0f, 0.0f, 1.0f};
     Mat2 servo_gamma_{0.0f, 0.0f, 0.0f, 0.0f};
     uint32_t faults_{0U};
-    uint32_t normal_path_faults_{0U};
+    uint32_t report_only_faults_{0U};   // latched, reported, no longer gating this wheel's mode
     uint32_t blank_ticks_{0U};
     bool on_alternate_{false};
     Real inv_tick_1_s_{0.0f};   // 1 / tick_s, set by configure()

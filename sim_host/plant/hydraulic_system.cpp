@@ -29,13 +29,19 @@ HydraulicSystem::HydraulicSystem()
     : green_Pa_(params::kNormalSupply_Pa),
       yellow_Pa_(params::kAlternateSupply_Pa),
       precharge_Pa_(params::kAccuPrecharge_Pa),
-      fluid_m3_(0.0) {
+      fluid_m3_(0.0),
+      v0_m3_(gas_volume_m3()) {
     recharge();
     sample_transducers();
 }
 
+void HydraulicSystem::set_fluid(const double fluid_m3) {
+    fluid_m3_ = fluid_m3;
+    p_acc_Pa_ = accumulator_pressure_Pa(fluid_m3);  // the gas law once per change, not per read
+}
+
 double HydraulicSystem::accumulator_pressure_Pa(const double fluid_m3) const {
-    const double v0 = gas_volume_m3();
+    const double v0 = v0_m3_;
     if (!(fluid_m3 > 0.0)) {
         return 0.0;  // piston on its stop: nothing on the fluid side
     }
@@ -45,14 +51,15 @@ double HydraulicSystem::accumulator_pressure_Pa(const double fluid_m3) const {
 
 void HydraulicSystem::recharge() {
     // The yellow pump refills the accumulator to its own pressure (pump flow >> brake flow [est]).
-    if (yellow_Pa_ > accumulator_pressure_Pa(fluid_m3_) && yellow_Pa_ > precharge_Pa_) {
-        fluid_m3_ = gas_volume_m3() * (1.0 - std::pow(precharge_Pa_ / yellow_Pa_, 1.0 / params::kAccuPolytropic));
+    if (yellow_Pa_ > p_acc_Pa_ * (1.0 + 1e-12) && yellow_Pa_ > precharge_Pa_) {
+        set_fluid(v0_m3_ * (1.0 - std::pow(precharge_Pa_ / yellow_Pa_, 1.0 / params::kAccuPolytropic)));
     }
 }
 
 void HydraulicSystem::set_faults(const HydraulicFaults& f) {
     // A precharge that leaked: the same gas at a lower pressure; the fluid volume stays, its pressure falls.
     precharge_Pa_ = params::kAccuPrecharge_Pa * std::clamp(f.precharge_factor, 0.05, 1.0);
+    set_fluid(fluid_m3_);
     faults_ = f;
 }
 
@@ -69,7 +76,7 @@ void HydraulicSystem::set_alt_command(const int wheel, const double p_cmd_Pa) {
 }
 
 double HydraulicSystem::alternate_source_Pa() const {
-    return std::max(yellow_Pa_, accumulator_pressure_Pa(fluid_m3_));
+    return std::max(yellow_Pa_, p_acc_Pa_);
 }
 
 void HydraulicSystem::begin_tick(const double dt_s) {
@@ -95,6 +102,10 @@ void HydraulicSystem::step_alternate(const int n, const double h_s, std::array<d
     double drawn_m3 = 0.0;
     for (int i = 0; i < kMaxBrakedWheels; ++i) {
         ServoValve& v = alt_[static_cast<size_t>(i)];
+        if (v.command_Pa() == 0.0 && v.pressure_Pa() == 0.0 && v.rate_Pa_s() == 0.0) {
+            mean_Pa[static_cast<size_t>(i)] = 0.0;  // at rest on return pressure: its step would give exactly this
+            continue;
+        }
         v.set_step(h_s);
         v.set_supply_Pa(supply);
         const double p_start = v.pressure_Pa();
@@ -107,8 +118,8 @@ void HydraulicSystem::step_alternate(const int n, const double h_s, std::array<d
         drawn_m3 += std::max(v.pressure_Pa() - p_start, 0.0) * params::kBrakeCompliance_m3_per_Pa;
     }
     // Yellow supplies the flow while it can; below the accumulator's pressure the check valve opens.
-    if (yellow_Pa_ < accumulator_pressure_Pa(fluid_m3_)) {
-        fluid_m3_ = std::max(fluid_m3_ - drawn_m3, 0.0);
+    if (drawn_m3 > 0.0 && yellow_Pa_ < p_acc_Pa_) {
+        set_fluid(std::max(fluid_m3_ - drawn_m3, 0.0));
     }
 }
 
@@ -120,7 +131,7 @@ void HydraulicSystem::sample_transducers() {
     readings_.alternate_installed = true;
     readings_.normal_supply_Pa = PressureTransducer::quantise(normal_valve_supply_Pa());
     readings_.alternate_supply_Pa = PressureTransducer::quantise(yellow_Pa_);
-    readings_.accumulator_Pa = PressureTransducer::quantise(std::max(accumulator_pressure_Pa(fluid_m3_), yellow_Pa_));
+    readings_.accumulator_Pa = PressureTransducer::quantise(std::max(p_acc_Pa_, yellow_Pa_));
     for (int i = 0; i < kMaxBrakedWheels; ++i) {
         readings_.alt_brake_Pa[static_cast<size_t>(i)] = PressureTransducer::quantise(alt_pressure_Pa(i));
     }
@@ -128,8 +139,7 @@ void HydraulicSystem::sample_transducers() {
 
 HydraulicTruth HydraulicSystem::truth() const {
     // Accumulator-only applications left: the fluid above what the 1000 psi limit still needs.
-    const double p_acc = accumulator_pressure_Pa(fluid_m3_);
-    return HydraulicTruth{selector_,  auto_selector_, green_Pa_, alternate_source_Pa(), p_acc, fluid_m3_,
+    return HydraulicTruth{selector_,  auto_selector_, green_Pa_, alternate_source_Pa(), p_acc_Pa_, fluid_m3_,
                           fluid_m3_ / params::kAccuApplication_m3};
 }
 

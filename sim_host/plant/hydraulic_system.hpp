@@ -47,6 +47,7 @@ public:
 private:
     double alternate_source_Pa() const;  // yellow, or the accumulator through its check valve
     void recharge();
+    void set_fluid(double fluid_m3);
 
     HydraulicFaults faults_{};
     bool shut_cmd_ = false;
@@ -56,6 +57,8 @@ private:
     double yellow_Pa_;
     double precharge_Pa_;
     double fluid_m3_;
+    double v0_m3_;           // gas volume (gas_volume_m3(), once)
+    double p_acc_Pa_ = 0.0;  // accumulator pressure of fluid_m3_
     std::array<ServoValve, kMaxBrakedWheels> alt_{};
     HydraulicReadings readings_{};
 };
