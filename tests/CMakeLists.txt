@@ -29,6 +29,7 @@ add_executable(firmware_tests
   supervisor/test_supervisor.cpp
   supervisor/test_supervisor_faults.cpp
   core/test_bcu_core.cpp
+  supervisor/test_hydraulic_selector.cpp
 )
 target_link_libraries(firmware_tests PRIVATE bcu_firmware GTest::gtest_main)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS firmware)
@@ -43,6 +44,7 @@ add_executable(sim_tests
   sim/test_metrics.cpp
   sim/test_closed_loop.cpp
   faults/test_fault_scenarios.cpp
+  faults/test_hydraulic_faults.cpp
   faults/test_fault_matrix.cpp
   faults/test_brakes_too_strong.cpp
   sim/test_aircraft_rto.cpp

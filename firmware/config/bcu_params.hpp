@@ -144,6 +144,7 @@ struct BcuParams {
     Real demand_min_Nm;
     Real alternate_pressure_max_Pa;
     Real paired_share;
+    uint32_t paired_control;
     Real brake_gain_min_cmd_Nm;
     Real brake_gain_low_ratio;
     Real brake_gain_min_deficit_mps;
@@ -240,6 +241,13 @@ struct BcuParams {
     Real silent_slip;
     Real silent_time_s;
     Real silent_spin_up_rad_s;
+    // --- Hydraulic selector: normal / alternate paths (supervisor/hydraulic_selector.hpp) ---
+    Real hyd_supply_low_Pa;
+    uint32_t hyd_supply_low_ticks;
+    Real hyd_accu_low_Pa;
+    Real hyd_accu_only_pressure_max_Pa;
+    uint32_t hyd_disagree_ticks;
+    uint32_t hyd_changeover_blank_ticks;
     // --- Power-up test and computing monitor ---
     uint32_t bit_test_ticks;
     uint32_t bit_bad_samples;

@@ -18,6 +18,7 @@
 #include "estimation/grip_observer.hpp"
 #include "estimation/reference_probe.hpp"
 #include "sensing/wheel_speed_estimator.hpp"
+#include "supervisor/hydraulic_selector.hpp"
 #include "supervisor/slip_setpoint.hpp"
 #include "supervisor/supervisor.hpp"
 
@@ -46,6 +47,14 @@ struct WheelChannel {
     WheelMode mode;
 };
 
+// The tuning values used here are entries of the parameter table (config/param_table.hpp), read from p_:
+// - the momentum balance of a wheel is trusted below skid_slip, its trusted value filtered over grip_trust_tau_s;
+// - a wheel counts as free rolling when its grip moment and brake torque are both below free_grip_share of the
+//   largest grip it has recently transmitted (on every curve the slip is then well below the peak), and that
+//   largest grip decays with grip_peak_tau_s (the friction level changes along the runway);
+// - a probed wheel resumes at probe_resume_share of the torque it had (the servo-valve lag would otherwise carry
+//   the slip past the peak on re-application).
+//
 class BcuCore {
 public:
     BcuCore() = default;
@@ -85,6 +94,7 @@ private:
     AircraftSpeedEstimator speed_{};
     ReferenceProbe probe_{};
     Supervisor supervisor_{};
+    HydraulicSelector hydraulics_{};
     uint8_t n_wheels_{0U};
     bool braking_{false};
     Real torque_max_Nm_{0.0f};

@@ -24,6 +24,7 @@ void Supervisor::configure(const BcuParams& p, const bool params_ok, const Real 
                            const Mat2& observer_phi) {
     torque_max_Nm_ = torque_max_Nm;
     torque_alt_Nm_ = clamp(p.alternate_pressure_max_Pa, 0.0f, p.pressure_max_Pa) * p.brake_gain_Nm_per_Pa;
+    source_limit_Nm_ = torque_max_Nm;
     wheels_ = 0U;
     modes_.configure(ModeConfig{p.tick_s, p.spinup_detect_mps, p.touchdown_spinup_mps, p.touchdown_delay_s,
                                 p.touchdown_ground_s, p.liftoff_delay_s, p.antiskid_cutout_mps, p.cutout_hyst_mps,
@@ -80,6 +81,21 @@ uint32_t Supervisor::wheel_faults(const uint8_t wheel) const {
 bool Supervisor::wheel_antiskid_ok(const uint8_t wheel) const {
     // A wheel whose brake gain was found low keeps slip control, but its grip moment (nominal gain) is not trusted.
     return (wheel_faults(wheel) == 0U) && !bit_set(gain_.low_mask(), wheel);
+}
+
+void Supervisor::change_path(const BcuParams& p) {
+    for (WheelMonitor& m : monitor_) {
+        m.change_path(p.hyd_changeover_blank_ticks);
+    }
+}
+
+bool Supervisor::partner_controlled(const uint8_t wheel, const BrakeMode unit_mode, const BcuParams& p) const {
+    // paired_control 1: a wheel with only a speed fault takes its partner's share without the alternate limit.
+    const uint32_t f = wheel_faults(wheel);
+    const bool speed_only = ((f & (WheelMonitor::kSpeedFaults | fault::kNoSpinUp)) != 0U) &&
+                            ((f & (fault::kTransducer | fault::kBrakeChain)) == 0U);
+    return (p.paired_control != 0U) && speed_only && (wheels_ == kMaxWheels) && (unit_mode == BrakeMode::kGround) &&
+           wheel_slip_ok(static_cast<uint8_t>(wheel ^ 1U));
 }
 
 bool Supervisor::wheel_slip_ok(const uint8_t wheel) const {
@@ -169,7 +185,7 @@ bool Supervisor::update_modes(const BcuInput& in, const uint8_t wheels, const Bc
     braking_ = false;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const Real pilot_Nm = in.brake_enable ? torque_max_Nm_ : (pedal[i] * torque_max_Nm_);
-        const Real d = max_of(pilot_Nm, ab_Nm);
+        const Real d = min_of(max_of(pilot_Nm, ab_Nm), source_limit_Nm_);
         demand_Nm_[i] = (allowed && (i < wheels_)) ? d : 0.0f;
         braking_ = braking_ || (demand_Nm_[i] > p.demand_min_Nm);
     }
@@ -304,17 +320,21 @@ void Supervisor::plan_wheel(const uint8_t i, const BrakeMode unit_mode, const Wh
     const bool mirror_metered = (mirror != i) && !wheel_slip_ok(mirror);
     if (!slip_ok || (unit_mode == BrakeMode::kDegraded)) {
         out.mode = WheelMode::kMetered;
-        out.demand_Nm = min_of(demand_Nm_[i], torque_alt_Nm_);
+        out.demand_Nm = partner_controlled(i, unit_mode, p) ? demand_Nm_[i] : min_of(demand_Nm_[i], torque_alt_Nm_);
         // Paired-wheel control: a wheel without a speed reading takes paired_share of the command of its
         // same-side partner (same runway strip, same load), which antiskid keeps off the lock. Metered alone on a
         // wet runway it would lock and, its lateral grip gone, yaw the aircraft; at the partner's full torque, at
         // the friction peak, it would sit on the unstable side and creep into a lock.
-        if ((wheels_ == kMaxWheels) && (unit_mode == BrakeMode::kGround) && wheel_slip_ok(partner)) {
+        // Not via a partner held to a metered mirror (two diagonal wheels metered would wait on each other at 0).
+        const uint8_t partner_mirror = static_cast<uint8_t>((wheels_ - 1U) - partner);
+        if ((wheels_ == kMaxWheels) && (unit_mode == BrakeMode::kGround) && wheel_slip_ok(partner) &&
+            wheel_slip_ok(partner_mirror)) {
             out.demand_Nm = min_of(out.demand_Nm, p.paired_share * wheel[partner].torque_cmd_Nm);
         }
     } else if (mirror_metered && (unit_mode == BrakeMode::kGround)) {
         out.mode = release ? WheelMode::kReleased : WheelMode::kAntiskid;
-        out.demand_Nm = min_of(min_of(demand_Nm_[i], torque_alt_Nm_), wheel[mirror].torque_cmd_Nm);
+        const Real limit_Nm = partner_controlled(mirror, unit_mode, p) ? demand_Nm_[i] : torque_alt_Nm_;
+        out.demand_Nm = min_of(min_of(demand_Nm_[i], limit_Nm), wheel[mirror].torque_cmd_Nm);
         release_active_ = release_active_ || release;
     } else if (unit_mode == BrakeMode::kLowSpeed) {
         out.mode = release ? WheelMode::kReleased : WheelMode::kOpenLoop;
@@ -339,7 +359,7 @@ void Supervisor::report(BcuOutput& out) const {
     uint32_t faults = unit_faults_ | status_faults_;
     uint32_t alerts = 0U;
     for (uint8_t i = 0U; i < wheels_; ++i) {
-        const uint32_t wf = wheel_faults(i);
+        const uint32_t wf = wheel_faults(i) | monitor_[i].report_only_faults();
         faults |= fault::wheel_bits(wf, i);
         alerts |= wheel_slip_ok(i) ? 0U : (alert::kAntiskidWheel0 << i);
         alerts |= ((wf & (WheelMonitor::kSpeedFaults | fault::kNoSpinUp)) != 0U) ? alert::kSensor : 0U;
@@ -366,7 +386,7 @@ void Supervisor::report(BcuOutput& out) const {
     out.v_ref_mps = guard_.speed_mps();
     out.overruns = overruns_total_;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        out.wheel[i].faults = (i < wheels_) ? static_cast<uint8_t>(wheel_faults(i)) : 0U;
+        out.wheel[i].faults = (i < wheels_) ? static_cast<uint8_t>(wheel_faults(i) | monitor_[i].report_only_faults()) : 0U;
     }
 }
 

@@ -78,10 +78,15 @@ public:
     // Its speed reading is valid and its valve answers: slip control can run on it.
     bool wheel_slip_ok(uint8_t wheel) const;
     const Autobrake& autobrake() const { return autobrake_; }
+    // The brakes now answer through the alternate path: every wheel's pressure checks re-arm
+    // (hydraulic_selector.hpp); the brake-pressure limit of the active source.
+    void change_path(const BcuParams& p);
+    void set_source_limit_Nm(const Real torque_Nm) { source_limit_Nm_ = torque_Nm; }
     uint32_t overruns() const { return overruns_total_; }
 
 private:
     uint32_t wheel_faults(uint8_t wheel) const;
+    bool partner_controlled(uint8_t wheel, BrakeMode unit_mode, const BcuParams& p) const;
     void plan_wheel(uint8_t i, BrakeMode unit_mode, const WheelState wheel[kMaxWheels], Real v_ref, const BcuParams& p,
                     WheelPlan& out);
     void update_overrun(uint32_t last_tick_cycles, const BcuParams& p);
@@ -92,6 +97,7 @@ private:
 
     Real torque_max_Nm_{0.0f};   // set by configure()
     Real torque_alt_Nm_{0.0f};
+    Real source_limit_Nm_{0.0f};    // the hydraulic source's pressure limit in torque (set every tick)
     uint8_t wheels_{0U};
     ModeMachine modes_{};
     BrakeGainMonitor gain_{};

@@ -12,11 +12,45 @@ void WheelMonitor::configure(const BcuParams& p) {
     const Mat2 f{0.0f, 1.0f, -(w0 * w0), -(2.0f * z * w0)};
     const Mat2 g{0.0f, 0.0f, w0 * w0, 0.0f};
     zoh_discretise(f, g, p.tick_s, servo_phi_, servo_gamma_);
+    inv_tick_1_s_ = 1.0f / p.tick_s;
     reset();
+}
+
+void WheelMonitor::change_path(const uint32_t blank_ticks) {
+    blank_ticks_ = blank_ticks;
+    on_alternate_ = true;
+    constexpr uint32_t kChainFaults = fault::kTransducer | fault::kBrakeChain;
+    report_only_faults_ |= faults_ & kChainFaults;
+    faults_ &= ~kChainFaults;
+    range_ticks_ = 0U;
+    p_model_Pa_ = 0.0f;   // the alternate piston set starts vented
+    dp_model_Pa_s_ = 0.0f;
+    residual_f_Pa_ = 0.0f;
+    chain_ticks_ = 0U;
+    p_last_good_Pa_ = 0.0f;
+    frozen_ticks_ = 0U;
+    p_model_at_freeze_Pa_ = 0.0f;
+    prev_model_Pa_ = 0.0f;
+    track_move_Pa_ = 0.0f;
+    track_err_Pa_ = 0.0f;
+    track_ticks_ = 0U;
+}
+
+void WheelMonitor::latch_chain(const uint32_t bits) {
+    faults_ |= bits;
+    // On the alternate path nothing is left to change over to: a chain disagreement there leaves the wheel
+    // metered even when its transducer is also suspect (the transducer bit is then reported only).
+    if (on_alternate_ && ((faults_ & fault::kBrakeChain) != 0U)) {
+        report_only_faults_ |= faults_ & fault::kTransducer;
+        faults_ &= ~fault::kTransducer;
+    }
 }
 
 void WheelMonitor::reset() {
     faults_ = 0U;
+    report_only_faults_ = 0U;
+    blank_ticks_ = 0U;
+    on_alternate_ = false;
     prev_count_ = 0U;
     prev_edge_us_ = 0U;
     warmup_ = 0U;
@@ -135,7 +169,7 @@ void WheelMonitor::step_servo_model(const BcuParams& p) {
 Real WheelMonitor::check_transducer(const Real p_raw_Pa, const bool in_range, const BcuParams& p) {
     range_ticks_ = count_run(!in_range, range_ticks_, kTickRunMax);
     if (range_ticks_ >= p.monitor_range_ticks) {
-        faults_ |= fault::kTransducer;
+        latch_chain(fault::kTransducer);
     }
     const Real p_Pa = in_range ? clamp(p_raw_Pa, 0.0f, p.pressure_max_Pa) : p_last_good_Pa_;
     // Frozen transducer: a live 12-bit reading of a modulated pressure does not stay bit-identical.
@@ -148,7 +182,7 @@ Real WheelMonitor::check_transducer(const Real p_raw_Pa, const bool in_range, co
     const Real move_Pa = p.monitor_frozen_model_move_Pa;
     if ((frozen_ticks_ >= p.monitor_frozen_ticks) && (abs_of(p_model_Pa_ - p_model_at_freeze_Pa_) > move_Pa) &&
         (abs_of(p_model_Pa_ - p_Pa) > move_Pa)) {
-        faults_ |= fault::kTransducer;
+        latch_chain(fault::kTransducer);
     }
     return p_Pa;
 }
@@ -176,7 +210,7 @@ void WheelMonitor::check_tracking(const Real p_Pa, const bool in_range, const Bc
                            (track_err_Pa_ > (p.monitor_track_ratio * track_move_Pa_));
     track_ticks_ = count_run(untracked, track_ticks_, kTickRunMax);
     if (track_ticks_ >= p.monitor_track_ticks) {
-        faults_ |= fault::kBrakeChain;
+        latch_chain(fault::kBrakeChain);
     }
     prev_model_Pa_ = p_model_Pa_;
     p_last_good_Pa_ = p_Pa;
@@ -190,12 +224,23 @@ void WheelMonitor::check_residual(const Real p_Pa, const BcuParams& p) {
     const bool disagree = abs_of(residual_f_Pa_) > (p.monitor_chain_abs_Pa + (p.monitor_chain_rel * p_model_Pa_));
     chain_ticks_ = count_run(disagree, chain_ticks_, kTickRunMax);
     if (chain_ticks_ >= p.monitor_chain_ticks) {
-        faults_ |= fault::kBrakeChain;
+        latch_chain(fault::kBrakeChain);
     }
 }
 
 Real WheelMonitor::check_pressure(const Real p_raw_Pa, const BcuParams& p) {
     step_servo_model(p);
+    if (blank_ticks_ > 0U) {
+        // Changeover: the automatic selector is still connecting the alternate supply, so the pressure cannot
+        // follow the command yet; the model starts from what the piston set reads once the blank ends.
+        --blank_ticks_;
+        const Real p_Pa = clamp(finite_or(p_raw_Pa, 0.0f), 0.0f, p.pressure_max_Pa);
+        p_model_Pa_ = p_Pa;
+        dp_model_Pa_s_ = (p_Pa - p_last_good_Pa_) * inv_tick_1_s_;   // the valve's rate, as its readings move
+        prev_model_Pa_ = p_Pa;
+        p_last_good_Pa_ = p_Pa;
+        return p_Pa;
+    }
     const bool in_range = is_finite(p_raw_Pa) && (p_raw_Pa >= p.monitor_range_low_Pa) &&
                           (p_raw_Pa <= (p.monitor_range_high_ratio * p.pressure_max_Pa));
     const Real p_Pa = check_transducer(p_raw_Pa, in_range, p);

@@ -38,6 +38,11 @@ public:
     // The valve command written this tick drives the servo model used by next tick's brake-chain check.
     void command_written(Real valve_cmd_Pa, const BcuParams& p);
     uint32_t faults() const { return faults_; }
+    // The brake now answers through the alternate path (hydraulic_selector.hpp): the pressure checks re-arm on its
+    // valve and transducer; the normal chain's faults stay latched for the report, no longer for this wheel's mode.
+    // The pressure checks are blanked for blank_ticks while the alternate supply connects.
+    void change_path(uint32_t blank_ticks);
+    uint32_t report_only_faults() const { return report_only_faults_; }
     bool speed_valid() const { return (faults_ & kSpeedFaults) == 0U; }
     void latch(uint32_t fault_bits) { faults_ |= fault_bits; }
 
@@ -54,10 +59,15 @@ private:
     Real check_transducer(Real p_raw_Pa, bool in_range, const BcuParams& p);
     void check_tracking(Real p_Pa, bool in_range, const BcuParams& p);
     void check_residual(Real p_Pa, const BcuParams& p);
+    void latch_chain(uint32_t bits);
 
     Mat2 servo_phi_{1.0f, 0.0f, 0.0f, 1.0f};
     Mat2 servo_gamma_{0.0f, 0.0f, 0.0f, 0.0f};
     uint32_t faults_{0U};
+    uint32_t report_only_faults_{0U};   // latched, reported, no longer gating this wheel's mode
+    uint32_t blank_ticks_{0U};
+    bool on_alternate_{false};
+    Real inv_tick_1_s_{0.0f};   // 1 / tick_s, set by configure()
     // speed
     uint32_t prev_count_{0U};
     uint32_t prev_edge_us_{0U};

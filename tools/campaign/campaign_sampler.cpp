@@ -9,6 +9,7 @@
 #include "campaign_landing_draw.hpp"
 #include "campaign_rng.hpp"
 #include "scenario_composer.hpp"
+#include "scenario/fault_spec.hpp"
 #include "scenario/scenario.hpp"
 
 namespace campaign {
@@ -151,7 +152,9 @@ void draw_fault(const Spec& spec, const std::map<std::string, std::string>& draw
         const SampledKey* w = find_sampled(spec, "fault.wheel");
         const SampledKey* t = find_sampled(spec, "fault.after_onset_s");
         const SampledKey* lv = find_sampled(spec, kFaultLevelPrefix + cls);
-        const std::string wheel = w != nullptr ? pick(*w) : "0";
+        const std::string wheel_drawn = w != nullptr ? pick(*w) : "0";
+        // A unit-wide class (the hydraulic supplies) takes 'all'; the wheel is still drawn, for its stream.
+        const std::string wheel = sim::fault_class_unit_wide(cls) ? "all" : wheel_drawn;
         const std::string after = t != nullptr ? pick(*t) : "0";
         const std::string level = lv != nullptr ? pick(*lv) : "";
         double onset = 0.0;
