@@ -358,7 +358,7 @@ Real Supervisor::valve_command(const uint8_t wheel, const Real cmd_Pa, const boo
 void Supervisor::report(BcuOutput& out) const {
     uint32_t faults = unit_faults_ | status_faults_;
     uint32_t alerts = 0U;
-    for (uint8_t i = 0U; i < wheels_; ++i) {
+    for (uint8_t i = 0U; (i < wheels_) && (i < kMaxWheels); ++i) {   // bound stated for the optimiser's checks
         const uint32_t wf = wheel_faults(i) | monitor_[i].report_only_faults();
         faults |= fault::wheel_bits(wf, i);
         alerts |= wheel_slip_ok(i) ? 0U : (alert::kAntiskidWheel0 << i);
