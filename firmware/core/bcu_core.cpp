@@ -124,9 +124,9 @@ void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
 
 void BcuCore::start_braking() {
     braking_ = true;
-    // After a touchdown k_d / m has the data-sheet floor (one division per stop, not per tick).
-    const Real landing_window_s = supervisor_.landed() ? p_.touchdown_ground_s : 0.0f;
-    speed_.start_braking(landing_window_s, p_.landing_kd_prior_Ns2pm2 / max_of(supervisor_.mass_kg(), 1.0f));
+    // After a touchdown k_d / m has the data-sheet floor, the airframe's share per braked wheel (one division a stop).
+    const Real kd_Ns2pm2 = p_.landing_kd_prior_Ns2pm2 * (static_cast<Real>(n_wheels_) / static_cast<Real>(kMaxWheels));
+    speed_.start_braking(supervisor_.landed() ? p_.touchdown_ground_s : 0.0f, kd_Ns2pm2 / max_of(supervisor_.mass_kg(), 1.0f));
     probe_.start(n_wheels_);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         wheel_[i].control.engage(0.0f);
