@@ -215,6 +215,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("monitor_erratic_abs_rad_s", &BcuParams::monitor_erratic_abs_rad_s, 3.0f, 0.0f, 100.0f, "rad/s", "erratic threshold on that filtered value ..."),
     real_param("monitor_erratic_rel", &BcuParams::monitor_erratic_rel, 0.03f, 0.0f, 1.0f, "1", "... plus this share of the speed"),
     count_param("monitor_erratic_ticks", &BcuParams::monitor_erratic_ticks, 5.0f, 1.0f, 200.0f, "ticks above the threshold: erratic fault"),
+    real_param("monitor_dip_min_rad_s", &BcuParams::monitor_dip_min_rad_s, 3.0f, 1.0f, 8.0f, "rad/s", "one-tick dip (a sample below both neighbours by this) scores as a missing tooth; the score and its latch are the spike rule's. A missing tooth dips 2 pi / (N tick) = 9.0 rad/s at speed, a healthy wheel < 0.2. range: 5 x the healthy dip, under the single tooth's"),
     // --- Pressure-transducer and brake-chain monitor ---
     real_param("monitor_range_low_Pa", &BcuParams::monitor_range_low_Pa, -1.0e6f, -1.0e7f, 0.0f, "Pa", "transducer range window, low end"),
     real_param("monitor_range_high_ratio", &BcuParams::monitor_range_high_ratio, 1.2f, 1.0f, 3.0f, "1", "high end x p_max (a failed-high transducer reads full scale, 25 MPa)"),

@@ -30,6 +30,9 @@ void WheelMonitor::reset() {
     erratic_f_ = 0.0f;
     erratic_ticks_ = 0U;
     spike_score_ = 0.0f;
+    raw_1_ = 0.0f;
+    raw_2_ = 0.0f;
+    dip_score_ = 0.0f;
     range_ticks_ = 0U;
     p_model_Pa_ = 0.0f;
     dp_model_Pa_s_ = 0.0f;
@@ -57,6 +60,8 @@ void WheelMonitor::check_speed(const WheelSample& s, const Real v_ref_mps, const
         omega_valid_ = raw;
         omega_1_ = raw;
         omega_2_ = raw;
+        raw_1_ = raw;
+        raw_2_ = raw;
         out.omega_rad_s = raw;
         return;
     }
@@ -73,6 +78,7 @@ void WheelMonitor::check_speed(const WheelSample& s, const Real v_ref_mps, const
     const bool watch = settle_ticks_ >= p.monitor_settle_ticks;
     out.sample_rejected = check_speed_rate(raw, watch, v_ref_mps, p);
     check_speed_erratic(watch, p);
+    check_speed_dips(raw, watch, p);
     out.omega_rad_s = omega_valid_;
 }
 
@@ -118,6 +124,27 @@ void WheelMonitor::check_speed_erratic(const bool watch, const BcuParams& p) {
     const bool erratic = watch && (erratic_f_ > limit_rad_s);
     erratic_ticks_ = count_run(erratic, erratic_ticks_, kTickRunMax);
     if (erratic_ticks_ >= p.monitor_erratic_ticks) {
+        faults_ |= fault::kSpeedErratic;
+    }
+}
+
+void WheelMonitor::check_speed_dips(const Real raw, const bool watch, const BcuParams& p) {
+    // Missing tooth: the edge interval spanning the gap holds one tooth fewer than its angle, so the reading falls
+    // for exactly one tick and comes back the next (by 2 pi / (N tick) above one tooth per tick, to about half the
+    // speed below). A wheel cannot reverse its deceleration within a tick (the brake torque falls at the valve's
+    // eq. 11 rate): a healthy reading's one-tick dip stays under 0.2 rad/s over every shipped scenario. Sparse
+    // dips (one damaged tooth of N) average out of the erratic filter, so each dip scores here; the score decays
+    // and latches like the spike score (two within about a second). A reading already distrusted (another speed
+    // rule latched) is left to that rule: its reaction is the same.
+    const Real dip_min_rad_s = p.monitor_dip_min_rad_s;
+    const bool dip = watch && speed_valid() && ((raw_2_ - raw_1_) > dip_min_rad_s) && ((raw - raw_1_) > dip_min_rad_s);
+    raw_2_ = raw_1_;
+    raw_1_ = raw;
+    dip_score_ = max_of(dip_score_ - (p.monitor_spike_decay_1_s * p.tick_s), 0.0f);
+    if (dip) {
+        dip_score_ += 1.0f;
+    }
+    if (dip_score_ >= p.monitor_spike_score_latch) {
         faults_ |= fault::kSpeedErratic;
     }
 }

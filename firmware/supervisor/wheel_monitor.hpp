@@ -48,6 +48,8 @@ private:
     // Drop, rise, over-speed and spike checks; true when this sample is rejected.
     bool check_speed_rate(Real raw, bool watch, Real v_ref_mps, const BcuParams& p);
     void check_speed_erratic(bool watch, const BcuParams& p);
+    // One-tick dips of the raw reading (missing teeth), scored and latched like the spikes.
+    void check_speed_dips(Real raw, bool watch, const BcuParams& p);
     Real check_pressure(Real p_raw_Pa, const BcuParams& p);
     void step_servo_model(const BcuParams& p);
     // Range and frozen-reading checks; returns the pressure accepted this tick.
@@ -72,6 +74,9 @@ private:
     Real erratic_f_{0.0f};      // filtered |second difference|
     uint8_t erratic_ticks_{0U};
     Real spike_score_{0.0f};
+    Real raw_1_{0.0f};          // previous two raw samples (one-tick dip)
+    Real raw_2_{0.0f};
+    Real dip_score_{0.0f};
     // pressure
     uint8_t range_ticks_{0U};
     Real p_model_Pa_{0.0f};

@@ -37,12 +37,8 @@ const char* const kBases[] = {"rto_dry.ini", "rto_single_wheel_dry.ini"};
 // brake-gain monitor (supervisor/brake_gain_monitor.hpp), whose alert and slip-loop gain adaptation cover it.
 // The firmware's brake_gain_Nm_per_Pa off the installed brake's by the same factors is the same case seen from the
 // other side (a K_b set at half the brake's is a brake twice as strong as believed).
-// A single wheel with 1 % of its tone-ring teeth missing from 3 s: the BCU all but stops braking (e% 1.6, v_end
-// not reached in 180 s) and raises no alert; the aircraft with the same fault alerts it (0x40). The wheel-speed
-// sensor monitor and the loss-of-braking monitor (supervisor/) are to cover it.
 const std::set<std::string> kKnownPending = {
     "faults.inject=3s 0 brake_gain 3@rto_single_wheel_dry.ini",   // grabby brake on the single wheel
-    "faults.inject=3s 0 missing_teeth 0.01@rto_single_wheel_dry.ini",
     "brake.gain_factor=2@rto_dry.ini", "brake.gain_factor=2@rto_single_wheel_dry.ini",
     "brake_gain_Nm_per_Pa=0.0022499999@rto_dry.ini", "brake_gain_Nm_per_Pa=0.0022499999@rto_single_wheel_dry.ini",
     "brake_gain_Nm_per_Pa=0.0149999997@rto_dry.ini", "brake_gain_Nm_per_Pa=0.0149999997@rto_single_wheel_dry.ini"};

@@ -1,6 +1,7 @@
 // Per-wheel input monitors (supervisor/wheel_monitor.hpp, FAULTS.md): speed loss on a stuck counter or an
 // implausible drop, rejected spikes held at the last good value and latched when repeated, an erratic signal, an
-// out-of-range transducer, and the brake chain against eq. 11's valve model driven by the BCU's own command.
+// out-of-range transducer, one-tick dips of a missing tooth, and the brake chain against eq. 11's valve model
+// driven by the BCU's own command.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -120,6 +121,55 @@ TEST(WheelMonitor, AnErraticSignalIsFoundByItsFilteredSecondDifference) {
     quiet.settle(100.0f);
     for (int k = 0; k < 60; ++k) quiet.tick((k % 2 == 0) ? 100.5f : 99.5f);   // 4 rad/s: below the threshold
     EXPECT_EQ(quiet.m.faults(), 0U);
+}
+
+TEST(WheelMonitor, OneTickDipsOfAMissingToothLatchErraticByTheSpikeScore) {
+    // One tooth of N = 100 missing at 100 rad/s: the interval over the gap holds one tooth fewer, the reading
+    // dips by 2 pi / (N tick) = 9.0 rad/s for one tick, once a revolution (every 9 ticks). Too sparse for the
+    // erratic filter; each dip scores 1, decaying at monitor_spike_decay_1_s: the third latches, not the second.
+    const float tooth_dip = 2.0f * 3.14159265f / (100.0f * 0.007f);
+    Wheel w;
+    w.settle(100.0f);
+    for (int n = 0; n < 3; ++n) {
+        EXPECT_EQ(w.m.faults(), 0U) << n;
+        EXPECT_FALSE(w.tick(100.0f - tooth_dip).sample_rejected);   // within the rate limits: not rejected
+        for (int k = 0; k < 8; ++k) w.tick(100.0f);
+    }
+    EXPECT_EQ(w.m.faults(), bcu::fault::kSpeedErratic);
+    EXPECT_FALSE(w.m.speed_valid());
+    // The same dips 2.5 s apart: the score has decayed in between.
+    Wheel slow;
+    slow.settle(100.0f);
+    for (int n = 0; n < 3; ++n) {
+        slow.tick(100.0f - tooth_dip);
+        for (int k = 0; k < 360; ++k) slow.tick(100.0f);
+    }
+    EXPECT_EQ(slow.m.faults(), 0U);
+    // Dips just under monitor_dip_min_rad_s, once a revolution: nothing.
+    Wheel shallow;
+    shallow.settle(100.0f);
+    for (int n = 0; n < 20; ++n) {
+        shallow.tick(100.0f - 0.9f * shallow.p.monitor_dip_min_rad_s);
+        for (int k = 0; k < 8; ++k) shallow.tick(100.0f);
+    }
+    EXPECT_EQ(shallow.m.faults(), 0U);
+}
+
+TEST(WheelMonitor, AnAntiskidCycleAtTheRateLimitsIsNoDip) {
+    // A wheel decelerating at 1500 rad/s^2 whose brake is released: the deceleration turns into a spin-up of
+    // 1500 rad/s^2 over the valve's response (four ticks, not one), repeatedly: a rounded bottom, no one-tick dip.
+    const float step = 1500.0f * 0.007f;
+    Wheel w;
+    w.settle(100.0f);
+    float omega = 100.0f;
+    const float shape[] = {-1.0f, -1.0f, -1.0f, -1.0f, -1.0f, -0.5f, 0.0f, 0.5f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 0.0f};
+    for (int n = 0; n < 10; ++n) {
+        for (const float s : shape) {
+            omega += s * step;
+            EXPECT_FALSE(w.tick(omega).sample_rejected);
+        }
+    }
+    EXPECT_EQ(w.m.faults(), 0U);
 }
 
 TEST(WheelMonitor, AnOutOfRangeTransducerLatchesAndThePressureComesFromTheModel) {
