@@ -140,12 +140,15 @@ void WheelMonitor::check_speed_dips(const Real raw, const bool watch, const BcuP
     const bool dip = watch && speed_valid() && ((raw_2_ - raw_1_) > dip_min_rad_s) && ((raw - raw_1_) > dip_min_rad_s);
     raw_2_ = raw_1_;
     raw_1_ = raw;
-    dip_score_ = max_of(dip_score_ - (p.monitor_spike_decay_1_s * p.tick_s), 0.0f);
+    // The score is zero on a healthy wheel: decayed only while it holds a dip, judged only when it rises.
+    if (dip_score_ > 0.0f) {
+        dip_score_ = max_of(dip_score_ - (p.monitor_spike_decay_1_s * p.tick_s), 0.0f);
+    }
     if (dip) {
         dip_score_ += 1.0f;
-    }
-    if (dip_score_ >= p.monitor_spike_score_latch) {
-        faults_ |= fault::kSpeedErratic;
+        if (dip_score_ >= p.monitor_spike_score_latch) {
+            faults_ |= fault::kSpeedErratic;
+        }
     }
 }
 
