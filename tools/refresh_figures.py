@@ -35,6 +35,8 @@ import subprocess
 import sys
 import tempfile
 
+import figures_landing   # tools/figures_landing.py, beside this script
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CHEAP = ["table1", "image-sizes", "pil-tick"]
 DEFAULT_CAMPAIGNS = ["envelope", "faults", "paper", "landing", "system_faults"]
@@ -210,6 +212,10 @@ def fig_campaign(opt, tmp, ini):
     glance = [(f"Campaign {name} ({c['runs']} runs): e% p1 / median, ratio p99, locks > 0.1 s",
                f"{e['p1']:.2f} / {e['median']:.2f} %, {r['p99']:.4f}, {c['locks_over_0_1s']}",
                shown(cmd[:-3]))]
+    if "landing" in c:
+        landing_rows, landing_glance = figures_landing.landing_figures(c["landing"], name, shown(cmd[:-3]))
+        rows += landing_rows
+        glance += landing_glance
     return Figure(command, table([f"Campaign {name}", "Value"], rows), glance)
 
 
