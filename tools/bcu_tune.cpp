@@ -95,6 +95,44 @@ bool parse_overrides(int argc, char** argv, bcu::BcuParams& p, std::string& trac
     return true;
 }
 
+// The set within every range of the table and its cross-field rules; false after saying which is broken.
+bool set_within_rules(const bcu::BcuParams& p) {
+    if (const bcu::ParamEntry* bad = bcu::param_first_out_of_range(p)) {
+        std::cerr << "bcu_tune: " << bad->name << " = " << bcu::param_value(p, *bad) << " is outside ["
+                  << bad->min_value << ", " << bad->max_value << "] " << bad->unit << "\n";
+        return false;
+    }
+    if (const char* rule = bcu::params_cross_rule_broken(p)) {
+        std::cerr << "bcu_tune: the parameter set breaks a cross-field rule of params_cross_valid(): " << rule
+                  << " (firmware/config/bcu_params.cpp)\n";
+        return false;
+    }
+    return true;
+}
+
+// One scenario's line (and its fault and landing lines) of the study.
+void print_result(const sim::Scenario& sc, const sim::RunResult& r) {
+    double max_slip = 0.0;
+    for (const auto& w : r.wheel) {
+        max_slip = std::max(max_slip, w.max_slip);
+    }
+    std::printf("%-32s eff %6.2f %%  dist %7.1f m  min %7.1f  ratio %.4f  lock %.3f s  maxslip %.3f  ndi %4.1f %%  verr %.2f %%%s\n",
+                sc.name.c_str(), r.efficiency_pct, r.stopping_distance_m, r.min_distance_m,
+                r.min_distance_m > 0 ? r.stopping_distance_m / r.min_distance_m : 0.0, r.max_lock_s, max_slip,
+                100.0 * sim::mean_ndi_share(r), r.max_speed_error_pct, r.reached_v_end ? "" : "  NOT STOPPED");
+    if ((r.fault_time_s >= 0.0) && (r.alert_time_s >= 0.0)) {
+        std::printf("%-32s fault at %.3f s  alert %.3f s after it\n", "", r.fault_time_s,
+                    r.alert_time_s - r.fault_time_s);
+    } else if (r.fault_time_s >= 0.0) {
+        std::printf("%-32s fault at %.3f s  alert none\n", "", r.fault_time_s);
+    }
+    if (r.landing.landing) {
+        std::printf("%-32s lateral %.2f m  heading %.2f deg  off-runway %.2f s  decel %.3f (target %.2f)\n", "",
+                    r.landing.max_lateral_deviation_m, r.landing.max_heading_error_deg, r.landing.runway_exit_s,
+                    r.landing.decel_mean_mps2, r.landing.autobrake_target_mps2);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -123,14 +161,7 @@ int main(int argc, char** argv) {
         usage(stderr);
         return 2;
     }
-    if (const bcu::ParamEntry* bad = bcu::param_first_out_of_range(p)) {
-        std::cerr << "bcu_tune: " << bad->name << " = " << bcu::param_value(p, *bad) << " is outside ["
-                  << bad->min_value << ", " << bad->max_value << "] " << bad->unit << "\n";
-        return 2;
-    }
-    if (const char* rule = bcu::params_cross_rule_broken(p)) {
-        std::cerr << "bcu_tune: the parameter set breaks a cross-field rule of params_cross_valid(): " << rule
-                  << " (firmware/config/bcu_params.cpp)\n";
+    if (!set_within_rules(p)) {
         return 2;
     }
     for (int i = 1; i < argc; ++i) {
@@ -155,30 +186,13 @@ int main(int argc, char** argv) {
             return 2;
         }
         sim::RunResult r = sim::run_closed_loop(sc, sim::link_firmware_step(*link), !trace_dir.empty());
-        if (!trace_dir.empty()) {
-            std::string werr;
-            sim::write_file_atomic(trace_dir, "trace.csv", sim::trace_csv(r), werr);
+        std::string werr;
+        if (!trace_dir.empty() && !sim::write_file_atomic(trace_dir, "trace.csv", sim::trace_csv(r), werr)) {
+            std::cerr << "bcu_tune: " << werr << "\n";   // the study's trace is an output: a failed one fails
+            return 1;
         }
         r.min_distance_m = sim::run_min_distance(sc);
-        double max_slip = 0.0;
-        for (const auto& w : r.wheel) {
-            max_slip = std::max(max_slip, w.max_slip);
-        }
-        std::printf("%-32s eff %6.2f %%  dist %7.1f m  min %7.1f  ratio %.4f  lock %.3f s  maxslip %.3f  ndi %4.1f %%  verr %.2f %%%s\n",
-                    sc.name.c_str(), r.efficiency_pct, r.stopping_distance_m, r.min_distance_m,
-                    r.min_distance_m > 0 ? r.stopping_distance_m / r.min_distance_m : 0.0, r.max_lock_s, max_slip,
-                    100.0 * sim::mean_ndi_share(r), r.max_speed_error_pct, r.reached_v_end ? "" : "  NOT STOPPED");
-        if ((r.fault_time_s >= 0.0) && (r.alert_time_s >= 0.0)) {
-            std::printf("%-32s fault at %.3f s  alert %.3f s after it\n", "", r.fault_time_s,
-                        r.alert_time_s - r.fault_time_s);
-        } else if (r.fault_time_s >= 0.0) {
-            std::printf("%-32s fault at %.3f s  alert none\n", "", r.fault_time_s);
-        }
-        if (r.landing.landing) {
-            std::printf("%-32s lateral %.2f m  heading %.2f deg  off-runway %.2f s  decel %.3f (target %.2f)\n", "",
-                        r.landing.max_lateral_deviation_m, r.landing.max_heading_error_deg, r.landing.runway_exit_s,
-                        r.landing.decel_mean_mps2, r.landing.autobrake_target_mps2);
-        }
+        print_result(sc, r);
         ++scenarios;
     }
     return scenarios > 0 ? 0 : 2;
