@@ -212,10 +212,9 @@ def fig_campaign(opt, tmp, ini):
     glance = [(f"Campaign {name} ({c['runs']} runs): e% p1 / median, ratio p99, locks > 0.1 s",
                f"{e['p1']:.2f} / {e['median']:.2f} %, {r['p99']:.4f}, {c['locks_over_0_1s']}",
                shown(cmd[:-3]))]
-    if "landing" in c:
-        landing_rows, landing_glance = figures_landing.landing_figures(c["landing"], name, shown(cmd[:-3]))
+    if "landing" in c:   # e% and the ratio over LO, MED and MAX together say little: the landing rows instead
+        landing_rows, glance = figures_landing.landing_figures(c["landing"], name, shown(cmd[:-3]))
         rows += landing_rows
-        glance += landing_glance
     return Figure(command, table([f"Campaign {name}", "Value"], rows), glance)
 
 
