@@ -76,11 +76,16 @@ bool ModeMachine::touchdown_done(const bool wow, const Real fastest_mps, const b
     spinning_s_ = count_up(spinning, spinning_s_, c_.tick_s);
     const bool gained = fastest_mps > (spin_peak_mps_ + kSpinUpStep_mps);
     spin_peak_mps_ = gained ? fastest_mps : spin_peak_mps_;
-    settled_s_ = count_up(!gained, settled_s_, c_.tick_s);
     wow_seen_ = wow_seen_ || wow;   // cleared in kAir (update)
+    // Once the struts have said weight on wheels, the spin-up counts as over only while they still say so: in a
+    // bounce the wheels stop gaining because they are in the air, part spun up, not because they reached the
+    // aircraft's speed.
+    settled_s_ = count_up(!gained && (wow || !wow_seen_), settled_s_, c_.tick_s);
     const bool spun_up = (spun_up_s_ >= c_.spinup_delay_s) && (wow_seen_ || (spun_up_s_ >= c_.spinup_alone_s));
     const bool wheels_down = spun_up || (spinning_s_ >= c_.ground_delay_s);
-    return (wheels_down && (settled_s_ >= c_.spinup_settle_s)) || (wow_s_ >= c_.ground_delay_s);
+    // A light aircraft hopping on its extended struts: the wheels spinning this long are on the ground.
+    const bool rolling_long = spinning_s_ >= (c_.ground_delay_s + c_.spinup_alone_s);
+    return (wheels_down && (settled_s_ >= c_.spinup_settle_s)) || rolling_long || (wow_s_ >= c_.ground_delay_s);
 }
 
 uint32_t ModeMachine::evaluate_guards(const ModeInputs& in) {
