@@ -40,6 +40,10 @@ double LandingRecorder::add(const LandingSample& s) {
     if (m_.main_contact_s < 0.0 && s.truth.main_contact) m_.main_contact_s = s.time_s;
     if (m_.nose_contact_s < 0.0 && s.truth.nose_contact) m_.nose_contact_s = s.time_s;
     if (m_.wow_s < 0.0 && s.wow) m_.wow_s = s.time_s;
+    if (m_.wow_s >= 0.0 && s.wow && !wow_prev_ && m_.first_torque_s < 0.0 && s.time_s > m_.wow_s) {
+        m_.wow_back_s = s.time_s;
+    }
+    wow_prev_ = s.wow;
     bool spun = m_.main_contact_s >= 0.0;
     double fastest = 0.0;
     for (int i = 0; i < wheels_; ++i) {

@@ -25,6 +25,8 @@ struct LandingMetrics {
     double main_contact_s = -1.0;
     double nose_contact_s = -1.0;
     double wow_s = -1.0;                  // first tick the weight-on-wheels discrete was set
+    double wow_back_s = -1.0;             // last tick before the first brake torque that it was set again after
+                                          // it had dropped (a bounce's re-contact); -1: it did not drop
     double spinup_s = -1.0;
     double touchdown_to_spinup_s = -1.0;
     double first_torque_s = -1.0;
@@ -93,6 +95,7 @@ private:
     std::vector<bool> regulated_;
     std::vector<bool> jerk_held_;  // build-up or regulated tick
     double last_limited_s_ = -1.0;
+    bool wow_prev_ = false;
 };
 
 }  // namespace sim

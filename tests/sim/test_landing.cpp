@@ -85,9 +85,12 @@ TEST(Landing, TouchdownProtectionNoTorqueBeforeSpinUpAndTheDelay) {
     ASSERT_GE(l.first_torque_s, 0.0);
     EXPECT_GT(l.first_torque_s, l.spinup_s);
     // Pedals fully pressed from before contact: the brakes wait for spin-up to 70 kt + 0.7 s (one tick of slack
-    // for the sample order), or 3 s of weight on wheels, whichever is first.
-    const double protect_end =
-        std::min(l.spun_up_70kt_s + static_cast<double>(p.touchdown_delay_s), l.wow_s + static_cast<double>(p.touchdown_ground_s));
+    // for the sample order), or 3 s of weight on wheels, whichever is first; the aircraft bounces (weight off
+    // from 0.64 to 1.22 s), and after a bounce they also wait for weight back on the wheels for spinup_settle_s.
+    ASSERT_GT(l.wow_back_s, l.wow_s);
+    const double protect_end = std::max(
+        std::min(l.spun_up_70kt_s + static_cast<double>(p.touchdown_delay_s), l.wow_s + static_cast<double>(p.touchdown_ground_s)),
+        l.wow_back_s + static_cast<double>(p.spinup_settle_s));
     EXPECT_GE(l.first_torque_s, protect_end - 0.007);
     EXPECT_LE(l.first_torque_s, protect_end + 0.05);
     EXPECT_LE(r.max_lock_s, 0.1);

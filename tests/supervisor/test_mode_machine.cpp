@@ -92,13 +92,22 @@ float seconds_to_ground(bcu::ModeMachine& m, bcu::ModeInputs& in, bool wow_after
 
 TEST(ModeMachineVote, SpinUpWithWeightSeenEndsTheProtectionAfterTheDelayWithoutAfterLonger) {
     const bcu::BcuParams& p = bcu::kDefaultParams;
-    {   // weight on wheels seen at the impact, then the struts extend again (a light aircraft): 0.7 s
+    {   // weight on wheels held from the impact: 0.7 s
         bcu::ModeMachine m = voting_machine();
         bcu::ModeInputs in{true, false, false, 0.0f, 60.0f};
         m.update(in);
         in.fastest_wheel_mps = 60.0f;
         in.weight_on_wheels = true;
-        EXPECT_NEAR(seconds_to_ground(m, in, false), p.touchdown_delay_s, 2.0f * kDt);
+        EXPECT_NEAR(seconds_to_ground(m, in, true), p.touchdown_delay_s, 2.0f * kDt);
+    }
+    {   // weight on wheels seen at the impact, then the struts extend again: a bounce or a light aircraft, which
+        // the unit cannot tell apart; the wheels spinning for touchdown_ground_s + touchdown_spinup_alone_s end it
+        bcu::ModeMachine m = voting_machine();
+        bcu::ModeInputs in{true, false, false, 0.0f, 60.0f};
+        m.update(in);
+        in.fastest_wheel_mps = 60.0f;
+        in.weight_on_wheels = true;
+        EXPECT_NEAR(seconds_to_ground(m, in, false), p.touchdown_ground_s + p.touchdown_spinup_alone_s, 2.0f * kDt);
     }
     {   // spun up to 40 m/s in a bounce, never weight on wheels: the spin-up alone, later
         bcu::ModeMachine m = voting_machine();
@@ -154,3 +163,26 @@ TEST(ModeMachineVote, StoppedWheelsBelowFlyingSpeedAreALockNotALiftOff) {
 }
 
 }  // namespace
+
+// A bounce: the wheels spin up part-way in the first contact, the struts extend, and in the air the wheels stop
+// gaining at a speed below the aircraft's. The spin-up counts as settled only once weight is back on the wheels
+// for spinup_settle_s; the wheels then gain again from the re-contact, and only then does the protection end.
+TEST(ModeMachineVote, ABounceDoesNotEndTheProtectionInTheAir) {
+    const bcu::BcuParams& p = bcu::kDefaultParams;
+    bcu::ModeMachine m = voting_machine();
+    bcu::ModeInputs in{true, false, false, 0.0f, 60.0f};
+    m.update(in);                       // kAir
+    in.weight_on_wheels = true;         // impact: 0.1 s of weight, the wheels reach 50 m/s
+    in.fastest_wheel_mps = 50.0f;
+    for (int k = 0; k < 15; ++k) ASSERT_NE(m.update(in), bcu::BrakeMode::kGround) << k;
+    in.weight_on_wheels = false;        // airborne for 1.5 s, the wheels held at 50 m/s
+    for (int k = 0; k < 215; ++k) ASSERT_EQ(m.update(in), bcu::BrakeMode::kTouchdown) << k;
+    in.weight_on_wheels = true;         // re-contact: the wheels gain to 68 m/s over 0.2 s, then hold
+    for (int k = 0; k < 29; ++k) {
+        in.fastest_wheel_mps = 50.0f + 0.62f * static_cast<float>(k);
+        ASSERT_EQ(m.update(in), bcu::BrakeMode::kTouchdown) << k;
+    }
+    int ticks = 0;
+    while (m.update(in) != bcu::BrakeMode::kGround && ticks < 5000) ++ticks;
+    EXPECT_NEAR(static_cast<float>(ticks) * kDt, p.spinup_settle_s, 2.0f * kDt);
+}
