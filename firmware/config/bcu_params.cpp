@@ -69,6 +69,7 @@ const char* params_cross_rule_broken(const BcuParams& p) {
         {p.grip_scale_min < p.grip_scale_max, "grip_scale_min < grip_scale_max"},
         {p.locked_wheel_ratio < p.locked_reapply_ratio, "locked_wheel_ratio < locked_reapply_ratio"},
         {p.spinup_slip < p.spindown_slip, "spinup_slip < spindown_slip"},
+        {p.spinup_slip < p.lowspeed_spindown_slip, "spinup_slip < lowspeed_spindown_slip"},
         {p.chain_test_ticks < p.chain_test_period_ticks, "chain_test_ticks < chain_test_period_ticks"},
         {p.bit_bad_samples <= p.bit_test_ticks, "bit_bad_samples <= bit_test_ticks"},
         {p.bl_ref_margin_mps2 <= p.bl_ref_decel_mps2, "bl_ref_margin_mps2 <= bl_ref_decel_mps2"},

@@ -185,6 +185,7 @@ struct BcuParams {
     Real spindown_slip;
     Real spinup_slip;
     uint32_t spindown_ticks;
+    Real lowspeed_spindown_slip;
     Real spinup_progress_rad_s;
     Real spinup_recovery_s;
     Real starved_share;

@@ -204,6 +204,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("spindown_slip", &BcuParams::spindown_slip, 0.8f, 0.3f, 1.0f, "1", "spin-down release: a backstop far beyond the NDI region (slip > lambda_c + h)"),
     real_param("spinup_slip", &BcuParams::spinup_slip, 0.2f, 0.0f, 0.8f, "1", "a spin-down release ends below this slip"),
     count_param("spindown_ticks", &BcuParams::spindown_ticks, 3.0f, 1.0f, 200.0f, "ticks of deep slip before the spin-down release"),
+    real_param("lowspeed_spindown_slip", &BcuParams::lowspeed_spindown_slip, 0.4f, 0.25f, 1.0f, "1", "the spin-down release's slip below the antiskid cut-out, where the open loop has no slip law in front of it: at 10 m/s a wheel on ice goes from slip 0.4 to a lock in 0.15 s"),
     real_param("spinup_progress_rad_s", &BcuParams::spinup_progress_rad_s, 5.0f, 0.1f, 100.0f, "rad/s", "a released wheel that gained this much is spinning up"),
     real_param("spinup_recovery_s", &BcuParams::spinup_recovery_s, 0.5f, 0.05f, 10.0f, "s", "held off this long without spinning up: failed (R-05)"),
     real_param("starved_share", &BcuParams::starved_share, 0.05f, 0.0f, 1.0f, "1", "a command below this share of the demand holds the wheel off (R-05 monitor)"),

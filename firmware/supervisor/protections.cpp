@@ -76,7 +76,8 @@ bool WheelProtection::update(const ProtectionInputs& in, const BcuParams& p) {
             // hysteresis band: keep
         }
         // Spin-down: far below the reference for spindown_ticks; re-applied once spun back up.
-        spindown_ticks_ = count_run(slip > p.spindown_slip, spindown_ticks_, kTickRunMax);
+        const Real spindown_slip = in.open_loop ? p.lowspeed_spindown_slip : p.spindown_slip;
+        spindown_ticks_ = count_run(slip > spindown_slip, spindown_ticks_, kTickRunMax);
         if (spindown_ticks_ >= p.spindown_ticks) {
             spindown_ = true;
         } else if (slip < p.spinup_slip) {

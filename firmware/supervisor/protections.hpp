@@ -6,7 +6,7 @@
 // - Locked-wheel protection (737NG): on a pair (0-1, 2-3) the slower wheel is released when it turns at less
 //   than locked_wheel_ratio of its partner, above locked_wheel_min_mps.
 // - Spin-down / hydroplaning protection: a wheel far below the reference is released and re-applied only after
-//   it has spun back up.
+//   it has spun back up (below the antiskid cut-out, in the open loop, from a lower slip: lowspeed_spindown_slip).
 // - No-spin-up monitor: a wheel that stays released without spinning up is declared failed.
 #ifndef BCU_SUPERVISOR_PROTECTIONS_HPP
 #define BCU_SUPERVISOR_PROTECTIONS_HPP
@@ -53,6 +53,7 @@ struct ProtectionInputs {
     Real v_ref_mps;
     bool antiskid_active;       // the wheel is under antiskid this tick
     bool starved;               // demand present but the command is (near) zero
+    bool open_loop;             // below the antiskid cut-out: no slip law, the spin-down release is the only one
 };
 
 class WheelProtection {

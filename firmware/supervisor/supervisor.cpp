@@ -297,7 +297,7 @@ void Supervisor::plan_wheel(const uint8_t i, const BrakeMode unit_mode, const Wh
     if ((i >= wheels_) || (demand_Nm_[i] <= p.demand_min_Nm)) {
         out.mode = WheelMode::kOff;
         out.demand_Nm = 0.0f;
-        static_cast<void>(protect_[i].update(ProtectionInputs{0.0f, -1.0f, 0.0f, v_ref, false, false}, p));
+        static_cast<void>(protect_[i].update(ProtectionInputs{0.0f, -1.0f, 0.0f, v_ref, false, false, false}, p));
         return;
     }
     // Slip control needs only this wheel's speed and its valve: a transducer fault leaves it running (the observer
@@ -311,8 +311,9 @@ void Supervisor::plan_wheel(const uint8_t i, const BrakeMode unit_mode, const Wh
     const Real slip = clamp(1.0f - ((wheel[i].omega_rad_s * p.rolling_radius_m) / max_of(v_ref, p.speed_est_min_mps)),
                             0.0f, 1.0f);
     const bool starved = wheel[i].torque_cmd_Nm < (p.starved_share * demand_Nm_[i]);
-    const bool release = protect_[i].update(ProtectionInputs{
-        wheel[i].omega_rad_s, partner_ok ? wheel[partner].omega_rad_s : -1.0f, slip, v_ref, antiskid, starved}, p);
+    const bool open_loop = unit_mode == BrakeMode::kLowSpeed;
+    const bool release = protect_[i].update(ProtectionInputs{wheel[i].omega_rad_s,
+        partner_ok ? wheel[partner].omega_rad_s : -1.0f, slip, v_ref, antiskid, starved, open_loop}, p);
     // Lateral symmetry: wheels are numbered left outer .. right outer, so the mirror of wheel i is
     // wheels - 1 - i. When the mirror wheel is metered, this wheel keeps antiskid but its demand is held to the
     // alternate limit and to the mirror's own command, so one failed wheel cannot yaw the aircraft.

@@ -46,7 +46,7 @@ TEST(ReferenceGuard, ACollectiveSkidContinuesAtTheTrustedDecelerationWithinItsBo
 }
 
 bcu::ProtectionInputs at(float omega, float partner, float slip, float v_ref = 30.0f, bool starved = false) {
-    return bcu::ProtectionInputs{omega, partner, slip, v_ref, true, starved};
+    return bcu::ProtectionInputs{omega, partner, slip, v_ref, true, starved, false};
 }
 
 TEST(WheelProtection, TheLockedWheelOfAPairIsReleasedWithHysteresis) {
@@ -82,6 +82,30 @@ TEST(WheelProtection, ASpinDownIsReleasedAfterItsTicksAndReappliedOnceSpunUp) {
     bcu::ProtectionInputs metered = at(50.0f, 50.0f, deep);
     metered.antiskid_active = false;
     EXPECT_FALSE(w.update(metered, p));
+}
+
+// Below the antiskid cut-out the open loop has no slip law in front of the spin-down release: it releases from
+// lowspeed_spindown_slip there (a wheel on ice at 10 m/s goes from 0.4 to a lock in 0.15 s), and from
+// spindown_slip above.
+TEST(WheelProtection, InTheOpenLoopTheSpinDownReleasesFromTheLowSpeedSlip) {
+    const bcu::BcuParams p = bcu::default_params();
+    ASSERT_LT(p.lowspeed_spindown_slip, p.spindown_slip);
+    const float mid = 0.5f * (p.lowspeed_spindown_slip + p.spindown_slip);
+    bcu::WheelProtection ground;
+    ground.reset();
+    for (uint8_t k = 0U; k < 2U * p.spindown_ticks; ++k) EXPECT_FALSE(ground.update(at(30.0f, 30.0f, mid, 9.0f), p));
+    bcu::WheelProtection low;
+    low.reset();
+    bcu::ProtectionInputs in = at(30.0f, 30.0f, mid, 9.0f);
+    in.open_loop = true;
+    for (uint8_t k = 1U; k < p.spindown_ticks; ++k) EXPECT_FALSE(low.update(in, p));
+    EXPECT_TRUE(low.update(in, p));
+    in.slip = p.spinup_slip + 0.05f;     // spinning up: still released
+    EXPECT_TRUE(low.update(in, p));
+    in.slip = p.spinup_slip - 0.05f;
+    EXPECT_FALSE(low.update(in, p));
+    in.slip = p.lowspeed_spindown_slip - 0.05f;   // below the threshold: never released
+    for (uint8_t k = 0U; k < 2U * p.spindown_ticks; ++k) EXPECT_FALSE(low.update(in, p));
 }
 
 TEST(WheelProtection, AWheelHeldOffThatDoesNotSpinUpFailsAfterTheRecoveryTime) {
