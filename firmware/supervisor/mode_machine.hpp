@@ -8,7 +8,10 @@
 //   after touchdown_spinup_alone_s; a wheel spinning for touchdown_ground_s counts as the weight does;
 // - the ground modes leave for kAir only with weight off, no wheel spinning and the reference speed at or above
 //   liftoff_min_mps (no aircraft of the class flies slower);
-// - and neither ends the protection while the fastest wheel still gains speed (spinup_settle_s).
+// - and neither ends the protection while the fastest wheel still gains speed (spinup_settle_s); once the struts
+//   have said weight on wheels, the spin-up counts as over only while they still say so (in a bounce the wheels
+//   stop gaining in the air, part spun up); wheels spinning for touchdown_ground_s + touchdown_spinup_alone_s
+//   end the protection whatever the struts say.
 #ifndef BCU_SUPERVISOR_MODE_MACHINE_HPP
 #define BCU_SUPERVISOR_MODE_MACHINE_HPP
 

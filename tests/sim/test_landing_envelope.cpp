@@ -67,4 +67,134 @@ INSTANTIATE_TEST_SUITE_P(
                       EnvelopeLanding{80000, 72, 1.5, "dry", "autobrake = lo", 40000},
                       EnvelopeLanding{100000, 78, 2.5, "wet", "autobrake = max", 0}));
 
+// Landings of the landing campaign (sim_host/campaigns/landing.ini, seed 1; the run number in the name) that gave
+// brake torque before every braked wheel had spun up (a bounce ended the touchdown protection in the air) or
+// locked a wheel below the antiskid cut-out (the open loop's spin-down release came too late on ice).
+struct CampaignLanding {
+    const char* what;
+    const char* ini;
+};
+
+class LandingCampaignReplay : public ::testing::TestWithParam<CampaignLanding> {};
+
+TEST_P(LandingCampaignReplay, NoTorqueBeforeSpinUpAndNoLock) {
+    const CampaignLanding c = GetParam();
+    sim::Scenario sc;
+    std::string err;
+    ASSERT_TRUE(sim::parse_scenario_text(c.what, c.ini, sc, err)) << err;
+    const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), false);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_TRUE(r.reached_v_end) << c.what;
+    const sim::LandingMetrics& l = r.landing;
+    ASSERT_GE(l.spinup_s, 0.0) << c.what;
+    EXPECT_GT(l.first_torque_s, l.spinup_s) << c.what;
+    EXPECT_LE(r.max_lock_s, 0.1) << c.what;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BouncesAndIce, LandingCampaignReplay,
+    ::testing::Values(        CampaignLanding{"40.6 t, MAX on dry: bounces, the wheels held at 82 % of the aircraft speed in the air",
+                    "[scenario]\n"
+                    "name = landing_000332\n"
+                    "model = aircraft\n"
+                    "seed = 3326754478\n"
+                    "[maneuver]\n"
+                    "start = touchdown\n"
+                    "v_end_mps = 10\n"
+                    "brake_onset_s = 0.1\n"
+                    "max_time_s = 240\n"
+                    "v0_mps = 76.13\n"
+                    "sink_rate_mps = 1.299\n"
+                    "pitch_deg = 7.34\n"
+                    "[aircraft]\n"
+                    "mass_kg = 40626\n"
+                    "reverse_thrust_N = 0\n"
+                    "reverse_delay_s = 1.23\n"
+                    "ground_spoilers = true\n"
+                    "[runway]\n"
+                    "segment = 0 dry\n"
+                    "segment = 849 dry\n"
+                    "segment = 889 dry\n"
+                    "[crew]\n"
+                    "brake_enable = false\n"
+                    "autobrake = max\n"
+                    "[bcu]\n"
+                    "law = slip\n"},
+        CampaignLanding{"78.3 t, full pedals on very wet: bounces after the first contact",
+                    "[scenario]\n"
+                    "name = landing_000555\n"
+                    "model = aircraft\n"
+                    "seed = 2195522990\n"
+                    "[maneuver]\n"
+                    "start = touchdown\n"
+                    "v_end_mps = 10\n"
+                    "brake_onset_s = 0.1\n"
+                    "max_time_s = 240\n"
+                    "v0_mps = 64.35\n"
+                    "sink_rate_mps = 2.333\n"
+                    "pitch_deg = 5.07\n"
+                    "[aircraft]\n"
+                    "mass_kg = 78345\n"
+                    "reverse_thrust_N = 0\n"
+                    "reverse_delay_s = 2.59\n"
+                    "ground_spoilers = false\n"
+                    "[runway]\n"
+                    "segment = 0 very_wet\n"
+                    "[crew]\n"
+                    "brake_enable = false\n"
+                    "pedal_01 = 1\n"
+                    "[bcu]\n"
+                    "law = slip\n"},
+        CampaignLanding{"50.1 t, full pedals, dry then ice: braked at the re-contact on half-spun wheels",
+                    "[scenario]\n"
+                    "name = landing_000868\n"
+                    "model = aircraft\n"
+                    "seed = 3628371387\n"
+                    "[maneuver]\n"
+                    "start = touchdown\n"
+                    "v_end_mps = 10\n"
+                    "brake_onset_s = 0.1\n"
+                    "max_time_s = 240\n"
+                    "v0_mps = 76.06\n"
+                    "sink_rate_mps = 0.91\n"
+                    "pitch_deg = 5.94\n"
+                    "[aircraft]\n"
+                    "mass_kg = 50066\n"
+                    "reverse_thrust_N = 0\n"
+                    "reverse_delay_s = 2.67\n"
+                    "ground_spoilers = true\n"
+                    "[runway]\n"
+                    "segment = 0 dry\n"
+                    "segment = 68 ice\n"
+                    "[crew]\n"
+                    "brake_enable = false\n"
+                    "pedal_01 = 1\n"
+                    "[bcu]\n"
+                    "law = slip\n"},
+        CampaignLanding{"37.7 t, LO on ice: locked below the antiskid cut-out in the open loop",
+                    "[scenario]\n"
+                    "name = landing_000277\n"
+                    "model = aircraft\n"
+                    "seed = 1907766874\n"
+                    "[maneuver]\n"
+                    "start = touchdown\n"
+                    "v_end_mps = 10\n"
+                    "brake_onset_s = 0.1\n"
+                    "max_time_s = 240\n"
+                    "v0_mps = 63.84\n"
+                    "sink_rate_mps = 2.058\n"
+                    "pitch_deg = 5.8\n"
+                    "[aircraft]\n"
+                    "mass_kg = 37684\n"
+                    "reverse_thrust_N = 0\n"
+                    "reverse_delay_s = 2.23\n"
+                    "ground_spoilers = false\n"
+                    "[runway]\n"
+                    "segment = 0 ice\n"
+                    "[crew]\n"
+                    "brake_enable = false\n"
+                    "autobrake = lo\n"
+                    "[bcu]\n"
+                    "law = slip\n"}));
+
 }  // namespace
