@@ -12,17 +12,8 @@ void DecelMonitor::configure(const BcuParams& p) { reset(p); }
 void DecelMonitor::reset(const BcuParams& p) {
     have_prev_ = false;
     v_prev_mps_ = 0.0f;
-    achieved_f_mps2_ = 0.0f;
-    expected_f_mps2_ = 0.0f;
-    low_ticks_ = 0U;
-    wheel_f_mps2_ = 0.0f;
-    high_exp_f_mps2_ = 0.0f;
-    high_window_ = 0U;
-    high_settle_ = p.decel_high_settle_ticks;
-    suspect_ = false;
-    high_ticks_ = 0U;
+    restart_windows(p);
     high_gain_ = 0.0f;
-    settle_ = p.decel_settle_ticks;
     decel_low_ = false;
     silent_mask_ = 0U;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
@@ -32,20 +23,26 @@ void DecelMonitor::reset(const BcuParams& p) {
     }
 }
 
+// The windows of both rules start again (not judging: braking off, too slow, the inputs not fresh); what they
+// latched stays.
+void DecelMonitor::restart_windows(const BcuParams& p) {
+    achieved_f_mps2_ = 0.0f;
+    expected_f_mps2_ = 0.0f;
+    low_ticks_ = 0U;
+    wheel_f_mps2_ = 0.0f;
+    high_exp_f_mps2_ = 0.0f;
+    high_window_ = 0U;
+    high_settle_ = p.decel_high_settle_ticks;
+    suspect_ = false;
+    high_ticks_ = 0U;
+    settle_ = p.decel_settle_ticks;
+}
+
 void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const BcuParams& p) {
     const Real v = finite_or(in.v_ref_mps, 0.0f);
     const bool judge = fresh && in.judge && (v >= p.decel_judge_min_mps);
     if (!judge) {
-        achieved_f_mps2_ = 0.0f;
-        expected_f_mps2_ = 0.0f;
-        wheel_f_mps2_ = 0.0f;
-        high_exp_f_mps2_ = 0.0f;
-        high_window_ = 0U;
-        high_settle_ = p.decel_high_settle_ticks;
-        suspect_ = false;
-        low_ticks_ = 0U;
-        high_ticks_ = 0U;
-        settle_ = p.decel_settle_ticks;
+        restart_windows(p);
         return;
     }
     const Real r = p.rolling_radius_m;

@@ -22,8 +22,12 @@ void WheelMonitor::change_path(const uint32_t blank_ticks) {
     constexpr uint32_t kChainFaults = fault::kTransducer | fault::kBrakeChain;
     report_only_faults_ |= faults_ & kChainFaults;
     faults_ &= ~kChainFaults;
+    reset_chain();   // the alternate piston set starts vented
+}
+
+void WheelMonitor::reset_chain() {
     range_ticks_ = 0U;
-    p_model_Pa_ = 0.0f;   // the alternate piston set starts vented
+    p_model_Pa_ = 0.0f;
     dp_model_Pa_s_ = 0.0f;
     residual_f_Pa_ = 0.0f;
     chain_ticks_ = 0U;
@@ -67,19 +71,8 @@ void WheelMonitor::reset() {
     raw_1_ = 0.0f;
     raw_2_ = 0.0f;
     dip_score_ = 0.0f;
-    range_ticks_ = 0U;
-    p_model_Pa_ = 0.0f;
-    dp_model_Pa_s_ = 0.0f;
     cmd_Pa_ = 0.0f;
-    residual_f_Pa_ = 0.0f;
-    chain_ticks_ = 0U;
-    p_last_good_Pa_ = 0.0f;
-    frozen_ticks_ = 0U;
-    p_model_at_freeze_Pa_ = 0.0f;
-    prev_model_Pa_ = 0.0f;
-    track_move_Pa_ = 0.0f;
-    track_err_Pa_ = 0.0f;
-    track_ticks_ = 0U;
+    reset_chain();
 }
 
 void WheelMonitor::check_speed(const WheelSample& s, const Real v_ref_mps, const BcuParams& p, WheelCheck& out) {

@@ -62,6 +62,7 @@ private:
     void check_tracking(Real p_Pa, bool in_range, const BcuParams& p);
     void check_residual(Real p_Pa, const BcuParams& p);
     void latch_chain(uint32_t bits);
+    void reset_chain();   // the pressure-chain rules' state: at reset and on a change of piston set
 
     Mat2 servo_phi_{1.0f, 0.0f, 0.0f, 1.0f};
     Mat2 servo_gamma_{0.0f, 0.0f, 0.0f, 0.0f};
