@@ -175,6 +175,12 @@ add_test(NAME file_size_gate_selftest
          COMMAND sh -c "n=$(cd \"$0\" && find firmware hal sim_host tools tests -type f -name '*.cpp' -exec wc -l {} + | awk '$2 != \"total\" && $1 > m { m = $1 } END { print m }'); ! sh \"$0/tools/gates/file_size.sh\" \"$0\" $((n - 1)) >/dev/null"
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(file_size_gate_selftest PROPERTIES LABELS "gate")
+# hal/ includes no firmware header outside firmware/common/ (the HAL sits below the application layer), and the
+# gate fails on a planted core/, config/ or app/ include.
+add_test(NAME hal_includes_gate COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/hal_includes.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME hal_includes_gate_selftest COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/hal_includes_selftest.sh
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(hal_includes_gate hal_includes_gate_selftest PROPERTIES LABELS "gate")
 # Every firmware module has its unit test tests/<folder>/test_<module>.cpp.
 add_test(NAME tests_mirror_modules COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/test_mirror.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(tests_mirror_modules PROPERTIES LABELS "gate")

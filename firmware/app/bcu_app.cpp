@@ -25,17 +25,23 @@ AutobrakeSelect to_autobrake(const hal::AutobrakeSelector s) {
     }
     return a;
 }
-}  // namespace
 
-bool app_init(const BcuParams& p) {
+bool init_with(const BcuParams& p, const uint32_t tick_budget_cycles) {
     hal::init();
-    const bool ok = g_core.configure(p);
+    const bool ok = g_core.configure(p, tick_budget_cycles);
     g_output = BcuOutput{};
     g_prev_cycles = hal::cycle_counter();
     return ok;
 }
+}  // namespace
+
+bool app_init(const BcuParams& p) { return init_with(p, p.tick_budget_cycles); }
 
 void app_init() { static_cast<void>(app_init(kDefaultParams)); }
+
+// The flight set is constant data (flash): configure() copies it in place, with the board's budget, so no
+// parameter-set temporary lands on the stack.
+bool app_init_board(const uint32_t tick_budget_cycles) { return init_with(kDefaultParams, tick_budget_cycles); }
 
 void app_step() {
     const uint32_t cycles_now = hal::cycle_counter();

@@ -1,6 +1,6 @@
 // Plain input and output records of one BCU tick (BcuParams::tick_s). Only signals a real BCU has appear here.
-// They are the core's interface (core/bcu_io.hpp) and live in common/ because the supervisor reads and writes
-// them too.
+// They are the core's interface and live in common/, the layer below every firmware folder and the one the HAL may
+// include (link/link_frame.hpp carries them to and from a PIL target).
 #ifndef BCU_COMMON_BCU_IO_HPP
 #define BCU_COMMON_BCU_IO_HPP
 

@@ -86,6 +86,15 @@ bool params_cross_valid(const BcuParams& p) { return params_cross_rule_broken(p)
 
 bool params_valid(const BcuParams& p) { return (param_index_out_of_range(p) == kParamCount) && params_cross_valid(p); }
 
+bool param_count_valid(uint32_t BcuParams::*const field, const uint32_t value) {
+    for (const ParamLimit& l : kParamLimits.entry) {
+        if ((l.count != nullptr) && (l.count == field)) {
+            return in_range(static_cast<Real>(value), l.min_value, l.max_value);
+        }
+    }
+    return false;
+}
+
 const ParamEntry* param_find(const char* name) {
     if (name == nullptr) {
         return nullptr;

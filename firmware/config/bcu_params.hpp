@@ -294,6 +294,8 @@ inline bool baseline_selected(const BcuParams& p) { return p.law_select == stati
 BcuParams default_params();
 // Every field within its table range, and the cross-field rules (params_cross_valid) hold.
 bool params_valid(const BcuParams& p);
+// A value of the count field within that field's table range (false for a field the table does not name).
+bool param_count_valid(uint32_t BcuParams::*field, uint32_t value);
 // The rules that tie fields together (ordering of thresholds, filters not faster than the tick).
 bool params_cross_valid(const BcuParams& p);
 // The first cross-field rule of params_cross_valid that p breaks, as text ("spinup_slip < spindown_slip"), or

@@ -4,9 +4,10 @@
 
 namespace bcu {
 
-bool BcuCore::configure(const BcuParams& p) {
-    const bool ok = params_valid(p);
+bool BcuCore::configure(const BcuParams& p, const uint32_t tick_budget_cycles) {
+    const bool ok = params_valid(p) && param_count_valid(&BcuParams::tick_budget_cycles, tick_budget_cycles);
     p_ = ok ? p : kDefaultParams;   // both lvalues: copied in place, no temporary on the stack
+    p_.tick_budget_cycles = ok ? tick_budget_cycles : kDefaultParams.tick_budget_cycles;
     n_wheels_ = 0U;   // latched from the program pins on the first tick
     braking_ = false;
     torque_max_Nm_ = p_.brake_gain_Nm_per_Pa * p_.pressure_max_Pa;

@@ -12,7 +12,7 @@
 #include "control/baseline_antiskid.hpp"
 #include "control/baseline_reference.hpp"
 #include "control/law_switch.hpp"
-#include "core/bcu_io.hpp"
+#include "common/bcu_io.hpp"
 #include "estimation/aircraft_speed_estimator.hpp"
 #include "estimation/grip_momentum.hpp"
 #include "estimation/grip_observer.hpp"
@@ -78,7 +78,9 @@ class BcuCore {
 public:
     BcuCore() = default;
     // Returns false (and runs with default_params()) when p fails params_valid().
-    bool configure(const BcuParams& p);
+    bool configure(const BcuParams& p) { return configure(p, p.tick_budget_cycles); }
+    // The same with the tick-overrun budget of the board in place of p's (a board knows its own clock).
+    bool configure(const BcuParams& p, uint32_t tick_budget_cycles);
     void tick(const BcuInput& in, BcuOutput& out);
     const BcuParams& params() const { return p_; }
 

@@ -13,7 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/bcu_io.hpp"
+#include "common/bcu_io.hpp"
 #include "hal/hal_frames.hpp"
 
 namespace hal {

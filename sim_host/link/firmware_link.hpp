@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "config/bcu_params.hpp"
-#include "core/bcu_io.hpp"
+#include "common/bcu_io.hpp"
 #include "hal/hal_frames.hpp"
 
 namespace sim {

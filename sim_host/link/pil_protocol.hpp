@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/bcu_io.hpp"
+#include "common/bcu_io.hpp"
 #include "hal/hal_frames.hpp"
 #include "link/firmware_link.hpp"
 

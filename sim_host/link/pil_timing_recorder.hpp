@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bcu_io.hpp"
+#include "common/bcu_io.hpp"
 #include "link/firmware_link.hpp"
 
 namespace sim {

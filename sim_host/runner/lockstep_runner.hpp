@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "config/bcu_params.hpp"
-#include "core/bcu_io.hpp"
+#include "common/bcu_io.hpp"
 #include "hal/hal_frames.hpp"
 #include "runner/landing_metrics.hpp"
 #include "runner/metrics.hpp"

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "core/bcu_io.hpp"
+#include "common/bcu_io.hpp"
 #include "plant/plant.hpp"
 #include "runner/landing_metrics.hpp"
 #include "runner/lockstep_runner.hpp"

@@ -11,7 +11,7 @@
 #include <cstdint>
 
 #include "config/bcu_params.hpp"
-#include "core/bcu_io.hpp"
+#include "common/bcu_io.hpp"
 #include "fuzz_hal.hpp"
 
 namespace fuzz_inv {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "core/bcu_io.hpp"
+#include "common/bcu_io.hpp"
 #include "runner/lockstep_runner.hpp"
 #include "scenario/scenario.hpp"
 #include "sim/shipped_scenario.hpp"

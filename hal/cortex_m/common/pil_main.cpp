@@ -6,7 +6,7 @@
 // answer carries the expected sequence number. A good frame with an unexpected sequence number is counted; a
 // newer one is used (frames were missed), an older or repeated one is replaced as above. Counters travel in
 // every output frame (hal::link::LinkCounters).
-#include "app/bcu_app.hpp"
+#include "common/app_entry.hpp"
 #include "board_params.hpp"
 #include "cm_target.hpp"
 #include "link/link_frame.hpp"
@@ -85,7 +85,7 @@ extern "C" int bcu_target_main() {
     if (!cm::transport_open()) {
         return 1;
     }
-    static_cast<void>(bcu::app_init(cm::kBoardParams));
+    static_cast<void>(bcu::app_init_board(cm::kTickBudgetCycles));
     link::Framer framer(link::kSensorMagic, link::kSensorFrameBytes);
     for (;;) {
         const size_t n = cm::transport_read(cm::g_rx_chunk, sizeof(cm::g_rx_chunk));

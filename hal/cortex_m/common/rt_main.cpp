@@ -4,7 +4,7 @@
 // previous tick's execution time (not the 7 ms period), which the overrun monitor compares with this
 // board's budget (board_params.hpp). The loop also keeps its own overrun count and reports it on UART0 about
 // once per second.
-#include "app/bcu_app.hpp"
+#include "common/app_entry.hpp"
 #include "board.hpp"
 #include "board_params.hpp"
 #include "cm_mmio.hpp"
@@ -114,7 +114,7 @@ extern "C" int bcu_target_main() {
     uart::put_text(hal::board::kUart0Base, "BCU real-time mode on ");
     uart::put_text(hal::board::kUart0Base, hal::board::kName);
     uart::put_text(hal::board::kUart0Base, "\r\n");
-    static_cast<void>(bcu::app_init(hal::cm::kBoardParams));
+    static_cast<void>(bcu::app_init_board(hal::cm::kTickBudgetCycles));
     start_systick();
     for (;;) {
         begin_tick();
