@@ -136,14 +136,14 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BCU_SANITIZE AND NOT BCU_COVERAGE
   set_tests_properties(sim_speed_budget PROPERTIES LABELS "sim" SKIP_RETURN_CODE 77)
 endif()
 
-# At most 15 file-local floating constants in firmware .cpp files (tuning values live in the parameter table),
-# and the count fails with a limit one below the count.
+# At most 15 plain floating literals outside the allow-list {0, 1, 0.5, 2} in firmware .cpp files (tuning values
+# live in the parameter table, fixed bounds in config/limits.hpp), and the gate counts, names and fails as it must
+# on a planted tree and one below the tree's own count.
 add_test(NAME firmware_float_constants COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/count_float_constants.sh
          ${PROJECT_SOURCE_DIR} 15)
 set_tests_properties(firmware_float_constants PROPERTIES LABELS "gate")
 add_test(NAME firmware_float_constants_selftest
-         COMMAND sh -c "n=$(sh \"$0/tools/gates/count_float_constants.sh\" \"$0\" 1000 | sed -n 's/.*: \\([0-9]*\\) in.*/\\1/p'); ! sh \"$0/tools/gates/count_float_constants.sh\" \"$0\" $((n - 1)) >/dev/null"
-                 ${PROJECT_SOURCE_DIR})
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/float_constants_selftest.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(firmware_float_constants_selftest PROPERTIES LABELS "gate")
 
 # bcu_tune --list prints one row per parameter; bad overrides exit 2 naming the parameter.

@@ -1,5 +1,7 @@
 #include "config/bcu_params.hpp"
 
+#include "config/limits.hpp"
+
 #include <cstring>
 
 #include "config/param_table.hpp"
@@ -117,7 +119,7 @@ bool param_set_by_name(BcuParams& p, const char* name, const Real value) {
         return true;
     }
     // A count must be a whole number that a uint32_t holds exactly (below 2^24 for a float).
-    if (!in_range(value, 0.0f, 16777216.0f)) {
+    if (!in_range(value, 0.0f, limits::kExactCountMax)) {
         return false;
     }
     const uint32_t n = static_cast<uint32_t>(value);

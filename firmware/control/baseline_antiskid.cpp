@@ -1,10 +1,12 @@
 #include "control/baseline_antiskid.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 namespace {
 // The creep clock stops here (the level is at the full brake long before; no unbounded state).
-constexpr Real kCreepClock_s = 30.0f;
+constexpr Real kCreepClock_s = limits::kBaselineCreepClockMax_s;
 }  // namespace
 
 BaselineConfig baseline_config(const BcuParams& p, const Real torque_max_Nm) {

@@ -16,6 +16,7 @@
 
 #include "common/real.hpp"
 #include "config/bcu_params.hpp"
+#include "config/param_table.hpp"
 
 namespace bcu {
 
@@ -63,7 +64,7 @@ public:
 
 private:
     BaselineConfig c_{};
-    Real lowpass_{0.33f};
+    Real lowpass_{kDefaultParams.tick_s / (kDefaultParams.bl_decel_tau_s + kDefaultParams.tick_s)};   // as configure() sets it
     Real level_Nm_{0.0f};
     Real cmd_Nm_{0.0f};
     Real prev_speed_mps_{0.0f};

@@ -1,10 +1,12 @@
 #include "control/baseline_reference.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 namespace {
 // Lightest aircraft mass the slope division accepts (the BCU's weight range starts far above).
-constexpr Real kMassMin_kg = 1000.0f;
+constexpr Real kMassMin_kg = limits::kMassDivisorMin_kg;
 
 }  // namespace
 

@@ -1,20 +1,23 @@
 #include "control/ndi_release.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 namespace {
-constexpr Real kElapsedMax_s = 10.0f;   // the ramp term saturates the command long before this
+constexpr Real kElapsedMax_s = limits::kNdiElapsedMax_s;
 }
 
 void NdiRelease::configure(const Real gamma_Nm_per_m, const Real transition_tau_s, const Real dump_slip,
                            const Real dump_decel_mps2, const Real torque_max_Nm, const Real dt_s) {
-    dump_slip_ = clamp(dump_slip, 0.05f, 1.0f);
-    gamma_Nm_per_m_ = clamp(gamma_Nm_per_m, 0.0f, 1.0e6f);
-    dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
-    dump_decel_per_tick_mps_ = clamp(dump_decel_mps2, 0.0f, 1.0e4f) * dt_s_;
-    torque_max_Nm_ = clamp(torque_max_Nm, 0.0f, 1.0e6f);
+    dump_slip_ = clamp(dump_slip, limits::kNdiDumpSlipMin, 1.0f);
+    gamma_Nm_per_m_ = clamp(gamma_Nm_per_m, 0.0f, limits::kNdiGammaMax_Nm_per_m);
+    dt_s_ = clamp(dt_s, limits::kTickMin_s, limits::kTickMax_s);
+    dump_decel_per_tick_mps_ = clamp(dump_decel_mps2, 0.0f, limits::kNdiDumpDecelMax_mps2) * dt_s_;
+    torque_max_Nm_ = clamp(torque_max_Nm, 0.0f, limits::kTorqueMax_Nm);
     // exp(-x) by its [2/2] Pade approximant (no libm: same bits on host and target); x = dt / tau.
-    const Real x = clamp(dt_s_ / clamp(transition_tau_s, 1.0e-4f, 100.0f), 0.0f, 4.0f);
+    const Real x = clamp(dt_s_ / clamp(transition_tau_s, limits::kTimeConstantMin_s, limits::kNdiTransitionTauMax_s),
+                         0.0f, limits::kPadeStepMax);
     const Real num = 1.0f - (0.5f * x) + (x * x / 12.0f);
     const Real den = 1.0f + (0.5f * x) + (x * x / 12.0f);
     blend_decay_ = clamp(num / den, 0.0f, 1.0f);

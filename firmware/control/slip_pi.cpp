@@ -1,15 +1,18 @@
 #include "control/slip_pi.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 void SlipPi::configure(const Real alpha_1_s, const Real gamma0_Nm, const Real gamma1_Nm, const Real inertia_kgm2,
                        const Real radius_m, const Real torque_max_Nm, const Real dt_s) {
-    alpha_1_s_ = clamp(alpha_1_s, 0.1f, 1000.0f);
-    gamma0_Nm_ = clamp(gamma0_Nm, 0.0f, 1.0e9f);
-    gamma1_Nm_ = clamp(gamma1_Nm, 0.0f, 1.0e10f);
-    j_over_r_ = clamp(inertia_kgm2, 0.1f, 1.0e4f) / clamp(radius_m, 0.1f, 2.0f);
-    torque_max_Nm_ = clamp(torque_max_Nm, 0.0f, 1.0e6f);
-    dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
+    alpha_1_s_ = clamp(alpha_1_s, limits::kPiAlphaMin_1_s, limits::kPiAlphaMax_1_s);
+    gamma0_Nm_ = clamp(gamma0_Nm, 0.0f, limits::kSlipGainMax_Nm);
+    gamma1_Nm_ = clamp(gamma1_Nm, 0.0f, limits::kSlipGainSlopeMax_Nm);
+    j_over_r_ = clamp(inertia_kgm2, limits::kInertiaMin_kgm2, limits::kInertiaMax_kgm2) /
+                clamp(radius_m, limits::kRadiusMin_m, limits::kRadiusMax_m);
+    torque_max_Nm_ = clamp(torque_max_Nm, 0.0f, limits::kTorqueMax_Nm);
+    dt_s_ = clamp(dt_s, limits::kTickMin_s, limits::kTickMax_s);
     start(0.0f);
 }
 
@@ -17,7 +20,7 @@ SlipPiGains SlipPi::gains(const Real slip, const Real speed_mps, const Real grip
     const Real v = clamp(speed_mps, 0.0f, kSpeedPlausibleMax_mps);
     const Real lam = clamp(slip, 0.0f, 1.0f);
     const Real jv_over_r = j_over_r_ * v;
-    const Real gamma_Nm = clamp(grip_scale, 0.0f, 4.0f) * max_of(gamma0_Nm_ - (gamma1_Nm_ * lam), 0.0f);  // eq. 24
+    const Real gamma_Nm = clamp(grip_scale, 0.0f, limits::kGripScaleMax) * max_of(gamma0_Nm_ - (gamma1_Nm_ * lam), 0.0f);  // eq. 24
     const Real kp = jv_over_r * alpha_1_s_;                                              // eq. 23
     const Real ki = 0.5f * alpha_1_s_ * (gamma_Nm + (jv_over_r * alpha_1_s_));           // eq. 27
     return SlipPiGains{kp, ki};

@@ -1,23 +1,22 @@
 #include "estimation/aircraft_speed_estimator.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 namespace {
 constexpr Real kSpeedMax_mps = kSpeedPlausibleMax_mps;
-// Eq. 46 result bound: k_d/m of an A320 is ~1e-4 1/m; 2e-3 would be 10 m/s^2 of drag at 70 m/s.
-constexpr Real kKdOverMMax_1_m = 2.0e-3f;
-// Sum of grip moments bound: 4 wheels x 400 kNm.
-constexpr Real kSumPsiLimit_Nm = 1.6e6f;
-// Largest deceleration friction and drag can produce: mu = 1.2 on every wheel plus ~0.5 g of drag and margin.
-constexpr Real kDecelMax_mps2 = 1.7f * kGravity_mps2;
+constexpr Real kKdOverMMax_1_m = limits::kDragOverMassMax_1_m;
+constexpr Real kSumPsiLimit_Nm = limits::kGripSumMax_Nm;
+constexpr Real kDecelMax_mps2 = limits::kAircraftDecelMax_mps2;
 }  // namespace
 
 void AircraftSpeedEstimator::configure(const Real tick_s, const Real rolling_radius_m, const Real kd_window_s,
                                        const Real speed_min_mps, const SpeedAnchorConfig& anchors) {
     a_ = anchors;
-    tick_s_ = clamp(tick_s, 1.0e-4f, 0.1f);
-    radius_m_ = clamp(rolling_radius_m, 0.1f, 2.0f);
-    speed_min_mps_ = clamp(speed_min_mps, 0.1f, 10.0f);
+    tick_s_ = clamp(tick_s, limits::kTickMin_s, limits::kTickMax_s);
+    radius_m_ = clamp(rolling_radius_m, limits::kRadiusMin_m, limits::kRadiusMax_m);
+    speed_min_mps_ = clamp(speed_min_mps, limits::kSpeedFloorMin_mps, limits::kSpeedFloorMax_mps);
     const Real n = clamp(kd_window_s / tick_s_, 2.0f, static_cast<Real>(kWindowMax));
     window_len_ = static_cast<uint8_t>(n);
     reset();
@@ -130,7 +129,7 @@ void AircraftSpeedEstimator::start_braking(const Real landing_window_s, const Re
     landing_stop_ = after_touchdown && (a_.bias_sigma_mps2 > 0.0f);
     bias_mps2_ = 0.0f;
     bias_var_ = a_.bias_sigma_mps2 * a_.bias_sigma_mps2;
-    landing_ticks_ = static_cast<uint32_t>(clamp(landing_window_s, 0.0f, 60.0f) / tick_s_);
+    landing_ticks_ = static_cast<uint32_t>(clamp(landing_window_s, 0.0f, limits::kLandingWindowMax_s) / tick_s_);
     word_levelled_ = false;
     discard_window();
     anchor_requested_ = false;   // a change before braking: the stop's first probe anchors anyway
@@ -141,7 +140,7 @@ void AircraftSpeedEstimator::start_braking(const Real landing_window_s, const Re
 
 void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real mass_kg,
                                             const Real fastest_wheel_speed_mps, const Real free_wheel_speed_mps) {
-    const Real m = clamp(mass_kg, 100.0f, 1.0e6f);
+    const Real m = clamp(mass_kg, limits::kMassMin_kg, limits::kMassMax_kg);
     const Real psi = clamp(sum_psi_Nm, -kSumPsiLimit_Nm, kSumPsiLimit_Nm);
     const Real v = v_hat_mps_;
     // Eq. 43: v_dot = -(k_d/m) v^2 - c sum(Psi_i) / (r m), one explicit step per tick (eq. 44).
@@ -168,7 +167,7 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
         // The braking force m a moves load to the nose gear: the main tyres deflect less and roll on a larger
         // radius, so the probed wheel's r omega (nominal r) reads low by that share.
         const Real force_N = clamp(m * ((grip_drop_mps + drag_drop_mps) / tick_s_), 0.0f, m * kDecelMax_mps2);
-        const Real radius_share = clamp(a_.radius_share_per_N * force_N, 0.0f, 0.05f);
+        const Real radius_share = clamp(a_.radius_share_per_N * force_N, 0.0f, limits::kRadiusShareMax);
         const Real v_free = clamp(free_wheel_speed_mps, 0.0f, kSpeedMax_mps) * ((1.0f + a_.free_wheel_slip) + radius_share);
         // A free wheel never reads above the aircraft, but one still slipping reads below it, and passes for free
         // on ice, where its grip is below the free share of the grip it showed on dry. A low anchor far outside
@@ -203,7 +202,7 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
 }
 
 void AircraftSpeedEstimator::grow_bias_spread() {
-    window_time_s_ = min_of(window_time_s_ + tick_s_, 60.0f);
+    window_time_s_ = min_of(window_time_s_ + tick_s_, limits::kLandingWindowMax_s);
     if (!landing_stop_) {
         return;   // the window's time only: the word's drift grows with it (anchor_wanted)
     }
@@ -341,7 +340,7 @@ void AircraftSpeedEstimator::brake_gain_rescaled(const Real ratio) {
     // The grip moments now come ratio times larger from the same pressures: the scale learnt on the old ones
     // (which held part of that ratio) is divided by it. v_hat has drifted while the nominal gain drove it, and
     // nothing in the scale's spread says so: as after a change of the trusted wheels, an anchor is wanted.
-    grip_scale_ = clamp(grip_scale_ / clamp(ratio, 0.1f, 10.0f), a_.scale_min, a_.scale_max);
+    grip_scale_ = clamp(grip_scale_ / clamp(ratio, limits::kRatioStepMin, limits::kRatioStepMax), a_.scale_min, a_.scale_max);
     scale_var_ = a_.scale_prior_sigma * a_.scale_prior_sigma;
     trusted_wheels_changed();
 }

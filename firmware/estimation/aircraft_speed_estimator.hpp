@@ -121,8 +121,8 @@ private:
     Real window_decel_mps2() const;
 
     SpeedAnchorConfig a_{speed_anchor_config(kDefaultParams)};
-    Real tick_s_{0.007f};
-    Real radius_m_{0.55f};
+    Real tick_s_{kDefaultParams.tick_s};
+    Real radius_m_{kDefaultParams.rolling_radius_m};
     Real speed_min_mps_{1.0f};
     uint8_t window_len_{10U};
     uint8_t window_fill_{0U};

@@ -1,16 +1,18 @@
 #include "estimation/grip_observer.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 namespace {
 // Estimates and commands far outside anything physical are clipped so the state can never overflow.
-constexpr Real kOmegaLimit_rad_s = 1000.0f;
-constexpr Real kPsiOverJLimit = 1.0e4f;   // |Psi| / J bound: ~10x the peak grip moment for the table's J
+constexpr Real kOmegaLimit_rad_s = limits::kWheelSpeedMax_rad_s;
+constexpr Real kPsiOverJLimit = limits::kGripOverInertiaMax_1_s2;
 }  // namespace
 
 void GripObserver::configure(const Real l1_1_s, const Real l2_over_j_1_s2, const Real inertia_kgm2,
                              const Real dt_s) {
-    inertia_kgm2_ = clamp(inertia_kgm2, 0.1f, 1.0e4f);
+    inertia_kgm2_ = clamp(inertia_kgm2, limits::kInertiaMin_kgm2, limits::kInertiaMax_kgm2);
     // Scaled states z = [omega_hat, Psi_hat / J]:  z' = F z + G [T/J, omega_m]  (eq. 41 with A - L C).
     const Mat2 f{-l1_1_s, 1.0f, -l2_over_j_1_s2, 0.0f};
     const Mat2 g{-1.0f, l1_1_s, 0.0f, l2_over_j_1_s2};

@@ -1,10 +1,12 @@
 #include "estimation/reference_probe.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 namespace {
 constexpr uint8_t kFreeTicksToEnd = 2U;
-constexpr Real kTimerMax_s = 1.0e4f;
+constexpr Real kTimerMax_s = limits::kTimerMax_s;
 
 // Wheels probed together: a mirror pair on a four-wheel gear (0 left outer, 1 left inner, 2 right inner, 3 right
 // outer: pairs 0-3 and 1-2), else one wheel.
@@ -20,12 +22,12 @@ uint8_t group_mask(const uint8_t group, const uint8_t n_wheels) {
 }  // namespace
 
 void ReferenceProbe::configure(const ReferenceProbeConfig& c, const Real dt_s) {
-    c_.first_s = clamp(c.first_s, 0.0f, 100.0f);
-    c_.period_s = clamp(c.period_s, 0.1f, 100.0f);
-    c_.period_min_s = clamp(c.period_min_s, 0.1f, c_.period_s);
+    c_.first_s = clamp(c.first_s, 0.0f, limits::kProbeTimeMax_s);
+    c_.period_s = clamp(c.period_s, limits::kProbePeriodMin_s, limits::kProbeTimeMax_s);
+    c_.period_min_s = clamp(c.period_min_s, limits::kProbePeriodMin_s, c_.period_s);
     c_.max_s = clamp(c.max_s, 0.0f, 1.0f);
     c_.min_speed_mps = clamp(c.min_speed_mps, 0.0f, kSpeedPlausibleMax_mps);
-    dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
+    dt_s_ = clamp(dt_s, limits::kTickMin_s, limits::kTickMax_s);
     start(1U);
 }
 

@@ -17,6 +17,7 @@
 
 #include "common/real.hpp"
 #include "common/bcu_types.hpp"
+#include "config/param_table.hpp"
 
 namespace bcu {
 
@@ -42,8 +43,9 @@ public:
     uint8_t ended_mask() const { return ended_mask_; }
 
 private:
-    ReferenceProbeConfig c_{1.0f, 3.0f, 1.0f, 0.2f, 20.0f};
-    Real dt_s_{0.007f};
+    ReferenceProbeConfig c_{kDefaultParams.probe_first_s, kDefaultParams.probe_period_s, kDefaultParams.probe_period_min_s,
+                            kDefaultParams.probe_max_s, kDefaultParams.probe_min_speed_mps};
+    Real dt_s_{kDefaultParams.tick_s};
     Real timer_s_{0.0f};
     Real next_s_{1.0f};
     Real last_end_s_{0.0f};

@@ -1,12 +1,14 @@
 #include "sensing/wheel_speed_estimator.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 void WheelSpeedEstimator::configure(const uint32_t teeth_per_rev, const Real speed_max_rad_s,
                                     const uint32_t interval_max_us) {
     const uint32_t n = (teeth_per_rev < 1U) ? 1U : teeth_per_rev;
     rad_per_tooth_ = kTwoPi / static_cast<Real>(n);
-    speed_max_rad_s_ = clamp(speed_max_rad_s, 1.0f, 10000.0f);
+    speed_max_rad_s_ = clamp(speed_max_rad_s, 1.0f, limits::kWheelSpeedCeilingMax_rad_s);
     interval_max_us_ = (interval_max_us < 1U) ? 1U : interval_max_us;
     reset();
 }

@@ -1,5 +1,7 @@
 #include "supervisor/autobrake.hpp"
 
+#include "config/limits.hpp"
+
 #include "supervisor/transition_table.hpp"
 
 namespace bcu {
@@ -35,8 +37,8 @@ bool is_valid_level(const AutobrakeSelect s) { return is_landing_level(s) || (s 
 
 void Autobrake::configure(const AutobrakeConfig& c) {
     c_ = c;
-    c_.tick_s = clamp(c.tick_s, 1.0e-4f, 0.1f);
-    c_.decel_filter_s = clamp(c.decel_filter_s, c_.tick_s, 10.0f);
+    c_.tick_s = clamp(c.tick_s, limits::kTickMin_s, limits::kTickMax_s);
+    c_.decel_filter_s = clamp(c.decel_filter_s, c_.tick_s, limits::kTimeConstantMax_s);
     reset();
 }
 
@@ -101,7 +103,7 @@ Real Autobrake::control(const AutobrakeInputs& in) {
     const Real target = (level_ == AutobrakeSelect::kLo) ? c_.lo_decel_mps2 : c_.med_decel_mps2;
     // Torque per wheel that gives a deceleration a: a m r / n (drag and brake-gain errors left to the integral).
     const Real n = static_cast<Real>((in.wheels < 1U) ? 1U : in.wheels);
-    const Real nm_per_mps2 = clamp(in.mass_kg, 100.0f, 1.0e6f) * clamp(in.radius_m, 0.1f, 2.0f) / n;
+    const Real nm_per_mps2 = clamp(in.mass_kg, limits::kMassMin_kg, limits::kMassMax_kg) * clamp(in.radius_m, limits::kRadiusMin_m, limits::kRadiusMax_m) / n;
     // The reversers' share, where the engines tell it, is taken off the brakes' demand at once: their deploy and
     // their stow at 70 kt change the deceleration by up to 2.7 m/s^2 within a second or two, faster than the loop
     // follows.

@@ -1,5 +1,7 @@
 #include "supervisor/brake_gain_monitor.hpp"
 
+#include "config/limits.hpp"
+
 #include "common/counter.hpp"
 
 namespace bcu {
@@ -78,7 +80,7 @@ void BrakeGainMonitor::update(const BrakeGainInputs& in, const uint8_t wheels, c
                             (!by_deficit || (deficit_mps_[partner] >= floor_mps));
         if (judged) {
             const Real deficit_ratio = by_deficit ? (deficit_mps_[partner] / max_of(deficit_mps_[i], floor_mps)) : 1.0f;
-            const Real ratio = clamp((cmd_Nm[i] / cmd_Nm[partner]) * deficit_ratio, 0.0f, 10.0f);
+            const Real ratio = clamp((cmd_Nm[i] / cmd_Nm[partner]) * deficit_ratio, 0.0f, limits::kRatioStepMax);
             ratio_[i] += gain * (ratio - ratio_[i]);
             high_ticks_[i] = count_run(ratio_[i] > p.brake_gain_low_ratio, high_ticks_[i], kTickRunMax);
         } else {

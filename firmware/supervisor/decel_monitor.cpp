@@ -1,9 +1,11 @@
 #include "supervisor/decel_monitor.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 namespace {
-constexpr Real kMassMin_kg = 1000.0f;   // guards the division; the bus weight is range-checked upstream
+constexpr Real kMassMin_kg = limits::kMassDivisorMin_kg;
 constexpr uint32_t kCountMax = 100000U;  // saturation of the tick counters (far above any threshold's range)
 }  // namespace
 
@@ -52,7 +54,7 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
     for (uint8_t i = 0U; (i < in.wheels) && (i < kMaxWheels); ++i) {
         const DecelWheel& w = in.wheel[i];
         const Real omega = finite_or(w.omega_rad_s, 0.0f);
-        const Real torque = w.torque_known ? clamp(finite_or(w.torque_Nm, 0.0f), 0.0f, 1.0e6f) : 0.0f;
+        const Real torque = w.torque_known ? clamp(finite_or(w.torque_Nm, 0.0f), 0.0f, limits::kTorqueMax_Nm) : 0.0f;
         steady = steady && w.speed_valid && ((omega * r) > ((1.0f - p.decel_steady_slip) * v)) &&
                  (!w.torque_known || (torque >= p.decel_released_torque_Nm));
         // Eq. 1 of the wheel: J dw/dt = r F_x - T, so the tyre force is (T + J dw/dt) / r.
@@ -73,8 +75,8 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
     const Real k = clamp(p.tick_s / p.decel_window_s, 0.0f, 1.0f);
     // A braking aircraft does not speed up: a rise of the reference is a re-anchoring of the estimate (probe, free
     // wheel), not a deceleration, and counts as none (which can only over-state what the brakes achieve).
-    achieved_f_mps2_ += k * (clamp(achieved, 0.0f, 100.0f) - achieved_f_mps2_);
-    expected_f_mps2_ += k * (clamp(expected, -100.0f, 100.0f) - expected_f_mps2_);
+    achieved_f_mps2_ += k * (clamp(achieved, 0.0f, limits::kDecelFilteredMax_mps2) - achieved_f_mps2_);
+    expected_f_mps2_ += k * (clamp(expected, -limits::kDecelFilteredMax_mps2, limits::kDecelFilteredMax_mps2) - expected_f_mps2_);
     const bool low = (expected_f_mps2_ >= p.decel_expected_min_mps2) &&
                      (achieved_f_mps2_ < (p.decel_ratio * expected_f_mps2_));
     low_ticks_ = low ? ((low_ticks_ < kCountMax) ? (low_ticks_ + 1U) : kCountMax) : 0U;
@@ -97,10 +99,10 @@ void DecelMonitor::update_high(const Real expected_mps2, const Real wheel_decel_
         return;
     }
     const Real k = clamp(p.tick_s / p.decel_window_s, 0.0f, 1.0f);
-    high_exp_f_mps2_ += k * (clamp(expected_mps2, -100.0f, 100.0f) - high_exp_f_mps2_);
-    wheel_f_mps2_ += k * (clamp(wheel_decel_mps2, -100.0f, 100.0f) - wheel_f_mps2_);
+    high_exp_f_mps2_ += k * (clamp(expected_mps2, -limits::kDecelFilteredMax_mps2, limits::kDecelFilteredMax_mps2) - high_exp_f_mps2_);
+    wheel_f_mps2_ += k * (clamp(wheel_decel_mps2, -limits::kDecelFilteredMax_mps2, limits::kDecelFilteredMax_mps2) - wheel_f_mps2_);
     high_window_ = (high_window_ < kCountMax) ? (high_window_ + 1U) : kCountMax;
-    const Real braked_mps2 = wheel_f_mps2_ - clamp(finite_or(in.drag_mps2, 0.0f), 0.0f, 10.0f);
+    const Real braked_mps2 = wheel_f_mps2_ - clamp(finite_or(in.drag_mps2, 0.0f), 0.0f, limits::kDragDecelMax_mps2);
     // Beyond what the model (its multiple, once found) explains by decel_high_ratio for decel_high_ticks: the
     // speed estimate is asked for an anchor (suspect_, one tick), whose probe measures the multiple. The window
     // alone is no finding: slip changes of the wheels (onset, friction steps, the PI/NDI cycles of snow and ice)
@@ -132,7 +134,7 @@ bool DecelMonitor::step_window(ReleasedWindow& w, const bool watch, const Real o
         w.s = 0.0f;
         w.min_rad_s = omega_rad_s;
     } else if (!off) {
-        w.s = min_of(w.s + p.tick_s, 1.0e4f);
+        w.s = min_of(w.s + p.tick_s, limits::kTimerMax_s);
         w.min_rad_s = min_of(w.min_rad_s, omega_rad_s);
     } else {
         // an odd tick off: the window holds

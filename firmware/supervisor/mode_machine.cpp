@@ -1,5 +1,7 @@
 #include "supervisor/mode_machine.hpp"
 
+#include "config/limits.hpp"
+
 #include "supervisor/transition_table.hpp"
 
 namespace bcu {
@@ -43,14 +45,14 @@ constexpr Transition<BrakeMode> kTable[] = {
 constexpr Real kSpinUpStep_mps = 0.5f;
 
 Real count_up(const bool condition, const Real timer_s, const Real dt_s) {
-    return condition ? min_of(timer_s + dt_s, 1.0e4f) : 0.0f;
+    return condition ? min_of(timer_s + dt_s, limits::kTimerMax_s) : 0.0f;
 }
 
 }  // namespace
 
 void ModeMachine::configure(const ModeConfig& c) {
     c_ = c;
-    c_.tick_s = clamp(c.tick_s, 1.0e-4f, 0.1f);
+    c_.tick_s = clamp(c.tick_s, limits::kTickMin_s, limits::kTickMax_s);
     reset();
 }
 
@@ -149,7 +151,7 @@ BrakeMode ModeMachine::update(const ModeInputs& in) {
     if (entered_) {
         time_in_mode_s_ = 0.0f;
     } else {
-        time_in_mode_s_ = min_of(time_in_mode_s_ + c_.tick_s, 1.0e4f);
+        time_in_mode_s_ = min_of(time_in_mode_s_ + c_.tick_s, limits::kTimerMax_s);
     }
     return mode_;
 }

@@ -1,13 +1,15 @@
 #include "supervisor/protections.hpp"
 
+#include "config/limits.hpp"
+
 #include "common/counter.hpp"
 
 namespace bcu {
 
 void ReferenceGuard::configure(const ReferenceGuardConfig& c) {
     c_ = c;
-    c_.tick_s = clamp(c.tick_s, 1.0e-4f, 0.1f);
-    c_.decel_max_mps2 = clamp(c.decel_max_mps2, 1.0f, 20.0f);
+    c_.tick_s = clamp(c.tick_s, limits::kTickMin_s, limits::kTickMax_s);
+    c_.decel_max_mps2 = clamp(c.decel_max_mps2, limits::kRefDecelMin_mps2, limits::kRefDecelMax_mps2);
     c_.hold_decel_min_mps2 = clamp(c.hold_decel_min_mps2, 0.0f, c_.decel_max_mps2);
     c_.hold_decel_max_mps2 = clamp(c.hold_decel_max_mps2, c_.hold_decel_min_mps2, c_.decel_max_mps2);
     reset();
@@ -94,7 +96,7 @@ bool WheelProtection::update(const ProtectionInputs& in, const BcuParams& p) {
         released_s_ = 0.0f;
         omega_min_rad_s_ = omega;
     } else {
-        released_s_ = min_of(released_s_ + p.tick_s, 1.0e4f);
+        released_s_ = min_of(released_s_ + p.tick_s, limits::kTimerMax_s);
         omega_min_rad_s_ = min_of(omega_min_rad_s_, omega);
         if ((released_s_ >= p.spinup_recovery_s) && (omega < (omega_min_rad_s_ + p.spinup_progress_rad_s))) {
             no_spin_up_ = true;

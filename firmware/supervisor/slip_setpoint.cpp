@@ -1,24 +1,26 @@
 #include "supervisor/slip_setpoint.hpp"
 
+#include "config/limits.hpp"
+
 namespace bcu {
 
 void SlipSetpoint::configure(const SlipSetpointConfig& c, const Real dt_s) {
-    c_.min_slip = clamp(c.min_slip, 1.0e-4f, 0.5f);   // the table's floor of setpoint_min
+    c_.min_slip = clamp(c.min_slip, limits::kSetpointFloorMin, 0.5f);
     c_.max_slip = clamp(c.max_slip, c_.min_slip, 0.5f);
     c_.initial = clamp(c.initial, c_.min_slip, c_.max_slip);
-    c_.tau_s = clamp(c.tau_s, 1.0e-4f, 10.0f);
+    c_.tau_s = clamp(c.tau_s, limits::kTimeConstantMin_s, limits::kTimeConstantMax_s);
     c_.creep_per_s = clamp(c.creep_per_s, 0.0f, 1.0f);
-    c_.backoff_factor = clamp(c.backoff_factor, 0.1f, 1.0f);
-    c_.hysteresis_max = clamp(c.hysteresis_max, 0.0f, 0.2f);
+    c_.backoff_factor = clamp(c.backoff_factor, limits::kSetpointShareMin, 1.0f);
+    c_.hysteresis_max = clamp(c.hysteresis_max, 0.0f, limits::kHysteresisMax);
     c_.hysteresis_ratio = clamp(c.hysteresis_ratio, 0.0f, 2.0f);
-    c_.ceiling_ratio = clamp(c.ceiling_ratio, 0.1f, 1.0f);
+    c_.ceiling_ratio = clamp(c.ceiling_ratio, limits::kSetpointShareMin, 1.0f);
     c_.ceiling_relax_per_s = clamp(c.ceiling_relax_per_s, 0.0f, 1.0f);
-    c_.resume_settle_s = clamp(c.resume_settle_s, 0.0f, 10.0f);
-    c_.step_up_ratio = clamp(c.step_up_ratio, 1.0f, 100.0f);
+    c_.resume_settle_s = clamp(c.resume_settle_s, 0.0f, limits::kSettleMax_s);
+    c_.step_up_ratio = clamp(c.step_up_ratio, 1.0f, limits::kStepUpRatioMax);
     c_.step_up_creep_per_s = clamp(c.step_up_creep_per_s, 0.0f, 1.0f);
-    c_.resume_target_share = clamp(c.resume_target_share, 0.1f, 1.0f);
-    c_.onset_backoff = clamp(c.onset_backoff, 0.1f, 1.0f);
-    dt_s_ = clamp(dt_s, 1.0e-4f, 0.1f);
+    c_.resume_target_share = clamp(c.resume_target_share, limits::kSetpointShareMin, 1.0f);
+    c_.onset_backoff = clamp(c.onset_backoff, limits::kSetpointShareMin, 1.0f);
+    dt_s_ = clamp(dt_s, limits::kTickMin_s, limits::kTickMax_s);
     // Forward-Euler first-order lag; dt / tau <= 1 keeps it monotone.
     approach_per_tick_ = clamp(dt_s_ / c_.tau_s, 0.0f, 1.0f);
     start();

@@ -1,5 +1,7 @@
 #include "supervisor/wheel_monitor.hpp"
 
+#include "config/limits.hpp"
+
 #include "common/counter.hpp"
 #include "supervisor/supervisor_types.hpp"
 
@@ -7,8 +9,8 @@ namespace bcu {
 
 void WheelMonitor::configure(const BcuParams& p) {
     // Eq. 11 as x' = F x + G u with x = (p, p'), exact zero-order-hold discretisation.
-    const Real w0 = clamp(p.servo_omega0_rad_s, 1.0f, 500.0f);
-    const Real z = clamp(p.servo_zeta, 0.05f, 5.0f);
+    const Real w0 = clamp(p.servo_omega0_rad_s, 1.0f, limits::kServoOmegaMax_rad_s);
+    const Real z = clamp(p.servo_zeta, limits::kServoZetaMin, limits::kServoZetaMax);
     const Mat2 f{0.0f, 1.0f, -(w0 * w0), -(2.0f * z * w0)};
     const Mat2 g{0.0f, 0.0f, w0 * w0, 0.0f};
     zoh_discretise(f, g, p.tick_s, servo_phi_, servo_gamma_);
@@ -116,7 +118,7 @@ void WheelMonitor::check_speed(const WheelSample& s, const Real v_ref_mps, const
 bool WheelMonitor::check_speed_rate(const Real raw, const bool watch, const Real v_ref_mps, const BcuParams& p) {
     const Real step_max = p.monitor_omega_rate_max_rad_s2 * p.tick_s;
     const Real v_ref_rad_s =
-        clamp(finite_or(v_ref_mps, 0.0f), 0.0f, kSpeedPlausibleMax_mps) / clamp(p.rolling_radius_m, 0.1f, 2.0f);
+        clamp(finite_or(v_ref_mps, 0.0f), 0.0f, kSpeedPlausibleMax_mps) / clamp(p.rolling_radius_m, limits::kRadiusMin_m, limits::kRadiusMax_m);
     // Implausible drop (open circuit, connector): the reading falls faster than any wheel can and stays down.
     const bool drop = watch && ((omega_valid_ - raw) > step_max);
     // Implausible rise or over-speed (spurious edges): the sample is rejected, the previous one held.
@@ -195,7 +197,8 @@ void WheelMonitor::step_servo_model(const BcuParams& p) {
     p_model_Pa_ = (servo_phi_.a11 * p0) + (servo_phi_.a12 * d0) + (servo_gamma_.a11 * cmd_Pa_);
     dp_model_Pa_s_ = (servo_phi_.a21 * p0) + (servo_phi_.a22 * d0) + (servo_gamma_.a21 * cmd_Pa_);
     p_model_Pa_ = clamp(finite_or(p_model_Pa_, 0.0f), 0.0f, p.pressure_max_Pa);
-    dp_model_Pa_s_ = clamp(finite_or(dp_model_Pa_s_, 0.0f), -1.0e10f, 1.0e10f);
+    dp_model_Pa_s_ = clamp(finite_or(dp_model_Pa_s_, 0.0f), -limits::kPressureRateMax_Pa_s,
+                          limits::kPressureRateMax_Pa_s);
 }
 
 Real WheelMonitor::check_transducer(const Real p_raw_Pa, const bool in_range, const BcuParams& p) {
@@ -252,7 +255,7 @@ void WheelMonitor::check_residual(const Real p_Pa, const BcuParams& p) {
     // Brake chain: measured pressure against the model of what the command should have produced.
     const Real residual = p_Pa - p_model_Pa_;
     residual_f_Pa_ += (p.tick_s / p.monitor_chain_tau_s) * (residual - residual_f_Pa_);
-    residual_f_Pa_ = clamp(residual_f_Pa_, -1.0e8f, 1.0e8f);
+    residual_f_Pa_ = clamp(residual_f_Pa_, -limits::kPressureResidualMax_Pa, limits::kPressureResidualMax_Pa);
     const bool disagree = abs_of(residual_f_Pa_) > (p.monitor_chain_abs_Pa + (p.monitor_chain_rel * p_model_Pa_));
     chain_ticks_ = count_run(disagree, chain_ticks_, kTickRunMax);
     // At rest (the model within monitor_settled_band_Pa of the command for monitor_settled_ticks) eq. 11's

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "config/bcu_params.hpp"
+#include "config/param_table.hpp"
 #include "link/firmware_link.hpp"
 #include "plant/inertial_reference.hpp"
 #include "plant/plant.hpp"
@@ -15,6 +16,9 @@
 #include "runner/run_record.hpp"
 
 namespace sim {
+
+// One tick period: the plant steps by the tick the firmware's flight set runs (the table's tick_s, in float32).
+static_assert(static_cast<float>(kTick_s) == bcu::kDefaultParams.tick_s, "the plant tick is the flight set's tick_s");
 
 namespace {
 // One exchange with a link; the steps below capture the link and call this (no std::function is made per tick).

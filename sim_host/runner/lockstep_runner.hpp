@@ -15,13 +15,15 @@
 #include "config/bcu_params.hpp"
 #include "common/bcu_io.hpp"
 #include "hal/hal_frames.hpp"
+#include "plant/aircraft_params.hpp"
 #include "runner/landing_metrics.hpp"
 #include "runner/metrics.hpp"
 #include "scenario/scenario.hpp"
 
 namespace sim {
 
-constexpr double kTick_s = 0.007;
+// The BCU tick: the plant's (plant/aircraft_params.hpp), which the flight set's tick_s equals (lockstep_runner.cpp).
+constexpr double kTick_s = params::kTick_s;
 // The speed-estimate error is judged relative above this speed and absolute below it: at low speed a
 // fixed error is a large share of a small speed, while the slip it causes stays small.
 constexpr double kSpeedErrorSplit_mps = 20.0;
