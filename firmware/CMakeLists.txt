@@ -41,10 +41,11 @@ bcu_layer(supervisor
   SOURCES supervisor/slip_setpoint.cpp supervisor/mode_machine.cpp supervisor/autobrake.cpp
           supervisor/wheel_monitor.cpp supervisor/protections.cpp supervisor/decel_monitor.cpp
           supervisor/power_up_test.cpp supervisor/chain_test_pulse.cpp supervisor/yaw_limit.cpp
-          supervisor/brake_gain_monitor.cpp supervisor/supervisor.cpp supervisor/hydraulic_selector.cpp
+          supervisor/brake_gain_monitor.cpp supervisor/supervisor.cpp supervisor/supervisor_modes.cpp
+          supervisor/hydraulic_selector.cpp
           supervisor/inertial_monitor.cpp supervisor/reverser_monitor.cpp
   DEPS bcu_common bcu_config)
-bcu_layer(core SOURCES core/bcu_core.cpp core/brake_gain_adapt.cpp
+bcu_layer(core SOURCES core/bcu_core.cpp core/bcu_core_estimate.cpp core/brake_gain_adapt.cpp
   DEPS bcu_common bcu_config bcu_sensing bcu_estimation bcu_control bcu_supervisor)
 # Application layer: the only firmware code that touches the HAL.
 bcu_layer(app SOURCES app/bcu_app.cpp DEPS bcu_core bcu_hal_api)

@@ -29,7 +29,9 @@ add_executable(firmware_tests
   supervisor/test_brake_gain_monitor.cpp
   supervisor/test_supervisor.cpp
   supervisor/test_supervisor_faults.cpp
+  supervisor/test_supervisor_modes.cpp
   core/test_bcu_core.cpp
+  core/test_bcu_core_estimate.cpp
   supervisor/test_hydraulic_selector.cpp
   supervisor/test_inertial_monitor.cpp
   supervisor/test_reverser_monitor.cpp

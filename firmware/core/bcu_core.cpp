@@ -49,44 +49,13 @@ bool BcuCore::configure(const BcuParams& p, const uint32_t tick_budget_cycles) {
     return ok;
 }
 
-bool BcuCore::wheel_free(const uint8_t i) const {
-    // A wheel whose momentum balance shows (almost) no grip moment, not skidding, rolls at the aircraft speed.
-    const WheelChannel& w = wheel_[i];
-    // Against the grip this wheel has itself transmitted since brake onset: the fit-curve start value of
-    // grip_peak_Nm is a dry peak, against which a wheel skidding on ice would pass for free.
-    const Real free_Nm = p_.free_grip_share * max_of(w.grip_seen_Nm, p_.free_grip_floor_Nm);
-    // Its command is low too: a braked wheel whose transducer failed low reads no torque and no grip, and would
-    // anchor v_hat at its own slipping speed for the monitor's latency. Nor is it released by the spin-down
-    // protection: such a wheel spins back up on a slippery strip under a grip below the free threshold, far below
-    // the aircraft speed. Nor does it still spin up (J omega' = Psi - T_b): after a skid on ice the sliding grip
-    // is itself below the free share of the dry grip seen before the step. Nor was its brake dumped by the NDI,
-    // unless the estimate asks for an anchor: dumped at a step onto ice it slides at ~0.2 slip while the valve
-    // vents, the vent torque hiding the spin-up; with v_hat lifted high by a noisy wheel the dumped wheels are the
-    // ones that roll free, and are needed.
-    return (abs_of(w.momentum.psi_Nm()) < free_Nm) && (w.torque_applied_Nm < free_Nm) && (w.torque_cmd_Nm < free_Nm) &&
-           ((w.momentum.psi_Nm() - w.torque_applied_Nm) <= spinup_max_Nm_) &&
-           (w.mode != WheelMode::kReleased) && (!w.control.dumped() || probe_wanted(speed_.speed_mps())) && (w.slip_hat < p_.skid_slip) &&
-           (w.omega_rad_s > 0.0f) && bit_set(trusted_now_, i);
-}
-
-Real BcuCore::free_wheel_speed_mps() const {
-    Real fastest_free_rad_s = -1.0f;
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        if (free_rolling_[i]) {
-            fastest_free_rad_s = max_of(fastest_free_rad_s, wheel_[i].omega_rad_s);
-        }
-    }
-    return (fastest_free_rad_s > 0.0f) ? (fastest_free_rad_s * p_.rolling_radius_m) : -1.0f;
-}
-
-void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
+void BcuCore::apply_probe(const Real v_ref_mps, const bool autobrake_regulating, WheelPlan (&plan)[kMaxWheels]) {
     bool eligible[kMaxWheels] = {false, false, false, false};
     // A wheel that receives its whole deceleration-regulated autobrake demand is far below its friction peak, and
     // the fastest-wheel bound keeps the reference within its slip: it is not probed (a release would dent the
     // regulated deceleration). Once the slip controller limits it (low friction), it is probed again.
-    const bool regulated = supervisor_.autobrake().regulating();
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        const bool full_demand = regulated && (wheel_[i].torque_cmd_Nm >= (p_.probe_autobrake_share * plan[i].demand_Nm));
+        const bool full_demand = autobrake_regulating && (wheel_[i].torque_cmd_Nm >= (p_.probe_autobrake_share * plan[i].demand_Nm));
         const bool antiskid_law = (wheel_[i].law == ActiveLaw::kPiLaw) || (wheel_[i].law == ActiveLaw::kBaseline);
         eligible[i] = braking_ && (plan[i].mode == WheelMode::kAntiskid) && antiskid_law && !full_demand;
     }
@@ -108,47 +77,6 @@ void BcuCore::apply_probe(const Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]) {
         if (probed) {
             plan[i].demand_Nm = 0.0f;
         }
-    }
-}
-
-void BcuCore::start_braking() {
-    braking_ = true;
-    // After a touchdown k_d / m has the data-sheet floor, the airframe's share per braked wheel (one division a stop).
-    const Real kd_Ns2pm2 = p_.landing_kd_prior_Ns2pm2 * (static_cast<Real>(n_wheels_) / static_cast<Real>(kMaxWheels));
-    speed_.start_braking(supervisor_.landed() ? p_.touchdown_ground_s : 0.0f, kd_Ns2pm2 / max_of(supervisor_.mass_kg(), 1.0f));
-    probe_.start(n_wheels_);
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        wheel_[i].control.engage(0.0f);
-        wheel_[i].setpoint.start();
-        wheel_[i].grip_peak_Nm = p_.fit_peak_grip_Nm;
-        wheel_[i].grip_seen_Nm = 0.0f;
-        wheel_[i].probing = false;
-        wheel_[i].probe_resume_Nm = 0.0f;
-        wheel_[i].resume_lead_Nm = 0.0f;
-    }
-}
-
-void BcuCore::estimate_speed(const bool brake_request, const Real sum_psi_Nm, const Real fastest_mps) {
-    // Aircraft speed (eqs. 43-46).
-    if (brake_request && !braking_) {
-        start_braking();
-    } else if (!brake_request && braking_) {
-        braking_ = false;
-    } else {
-        // no transition
-    }
-    if (trusted_now_ != trusted_mask_) {
-        speed_.trusted_wheels_changed();
-    }
-    trusted_mask_ = trusted_now_;
-    if (braking_) {
-        speed_.update_braking(sum_psi_Nm, supervisor_.mass_kg(), fastest_mps, free_wheel_speed_mps());
-    } else {
-        speed_.update_free_rolling(fastest_mps);
-    }
-    if (!is_finite(speed_.speed_mps())) {
-        speed_.reset();
-        supervisor_.report_non_finite();
     }
 }
 
@@ -217,11 +145,12 @@ void BcuCore::control_wheel(const uint8_t i, const WheelPlan& plan, const Real v
     }
 }
 
-void BcuCore::sense_wheels(const BcuInput& in) {
+WheelSpeeds BcuCore::sense_wheels(const BcuInput& in) {
     // Sensing, input monitors and grip-moment observation (eq. 41). The observer is driven by the measured
     // brake pressure times the nominal brake gain (the applied torque: the valve lags the command, and a lag read
     // as torque would show as a grip change), or by the monitor's valve model once the transducer is distrusted;
     // on the active path's piston set (hydraulic_selector).
+    WheelSpeeds sensed{};
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
         WheelChannel& w = wheel_[i];
         const WheelInput& wi = in.wheel[i];
@@ -230,6 +159,7 @@ void BcuCore::sense_wheels(const BcuInput& in) {
         const WheelCheck c = supervisor_.check_wheel(
             i, WheelSample{omega_raw, wi.tooth_count, wi.last_edge_time_us, w.speedometer.has_reference(), p_raw}, p_);
         w.omega_rad_s = c.omega_rad_s;
+        sensed.omega_rad_s[i] = c.omega_rad_s;
         const Real torque_Nm = c.pressure_Pa * torque_per_pa_;
         w.torque_applied_Nm = torque_Nm;
         if (!w.observer_started && (c.omega_rad_s > 0.0f)) {
@@ -247,94 +177,23 @@ void BcuCore::sense_wheels(const BcuInput& in) {
         w.grip_seen_Nm = max_of(w.grip_seen_Nm * grip_peak_decay_, w.momentum.trusted_psi_Nm());
         psi_wheel_Nm_[i] = psi_Nm;
     }
+    return sensed;
 }
 
-uint8_t BcuCore::trusted_wheels() const {
-    uint8_t mask = 0U;
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        mask = supervisor_.wheel_antiskid_ok(i) ? static_cast<uint8_t>(mask | (1U << i)) : mask;
-    }
-    return mask;
+void BcuCore::plan(const ModeRecord& modes, const ReferenceRecord& ref, const BrakeMonitorRecord& monitors,
+                   const WheelState (&state)[kMaxWheels], WheelPlan (&plan)[kMaxWheels]) {
+    supervisor_.plan_wheels(ref, state, plan, p_);
+    adapt_brake_gain(monitors);
+    apply_probe(ref.v_ref_mps, modes.autobrake_regulating, plan);
 }
 
-Real BcuCore::grip_sum_Nm() const {
-    // A wheel whose antiskid is inoperative has no trusted grip moment: its brake torque may far exceed what the
-    // runway gives it (a metered wheel on a wet runway skids), so it would make the eq. 43 deceleration far too
-    // large and v_hat collapse. On one gear and one runway its grip is taken as the mean of the trusted wheels';
-    // its brake torque stands in only when no wheel is trusted.
-    const uint8_t mask = trusted_now_;
-    Real trusted_Nm = 0.0f;
-    uint8_t trusted = 0U;
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        if (bit_set(mask, i)) {
-            trusted_Nm += psi_wheel_Nm_[i];
-            ++trusted;
-        }
-    }
-    const Real mean_Nm = (trusted > 0U) ? (trusted_Nm / static_cast<Real>(trusted)) : 0.0f;
-    Real sum_Nm = trusted_Nm;
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        if (!bit_set(mask, i)) {
-            sum_Nm += (trusted > 0U) ? mean_Nm : wheel_[i].torque_applied_Nm;
-        }
-    }
-    return sum_Nm;
-}
-
-bool BcuCore::probe_wanted(const Real v_ref_mps) const {
-    // The error the speed estimate may have built up, against a budget relative to the speed (the slip error it
-    // makes is error / speed) and capped where a larger error would already cost braking at high speed.
-    return speed_.anchor_wanted(min_of(p_.probe_error_budget * v_ref_mps, p_.probe_error_budget_max_mps));
-}
-
-void BcuCore::estimate(const bool brake_request) {
-    trusted_now_ = trusted_wheels();
-    // Which wheels roll free this tick: read by the speed estimate's anchor and by the reference probe.
-    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        free_rolling_[i] = (i < n_wheels_) && wheel_free(i);
-    }
-    speed_.set_aircraft_motion(supervisor_.aircraft_motion());
-    estimate_speed(brake_request, grip_sum_Nm(), supervisor_.fastest_valid_mps());
-    supervisor_.judge_inertial(speed_.inertial_innovation_mps2(), p_);
-    supervisor_.set_drag_over_mass(speed_.drag_over_mass_1_m());
-    if (baseline_selected(p_)) {
-        update_baseline_references();
-    }
-}
-
-void BcuCore::update_baseline_references() {
-    // The baseline's per-wheel velocity references, slope-limited by the deceleration the applied torques give.
-    Real sum_applied_Nm = 0.0f;
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        sum_applied_Nm += wheel_[i].torque_applied_Nm;
-    }
-    for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        static_cast<void>(wheel_[i].baseline_ref.update(wheel_[i].omega_rad_s * p_.rolling_radius_m, braking_,
-                                                        sum_applied_Nm, supervisor_.mass_kg()));
-    }
-}
-
-Real BcuCore::plan(WheelPlan (&plan)[kMaxWheels]) {
-    WheelState state[kMaxWheels]{};
-    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        const WheelChannel& w = wheel_[i];
-        const bool antiskid = (w.mode == WheelMode::kAntiskid) && !w.probing;
-        state[i] = WheelState{w.omega_rad_s, w.torque_cmd_Nm, antiskid && (w.law == ActiveLaw::kPiLaw),
-                              antiskid && ((w.law == ActiveLaw::kPiLaw) || (w.law == ActiveLaw::kNdiLaw))};
-    }
-    const Real v_ref = supervisor_.plan_wheels(speed_.speed_mps(), state, plan, p_);
-    adapt_brake_gain();
-    apply_probe(v_ref, plan);
-    return v_ref;
-}
-
-void BcuCore::control(const WheelPlan (&plan)[kMaxWheels], const Real v_ref_mps) {
+void BcuCore::control(const WheelPlan (&plan)[kMaxWheels], const ReferenceRecord& ref) {
     // The PI -> NDI band narrows towards low speed, where the slip outruns the NDI's eq. 37 ramp (K(v) = Gamma v)
     // and a skid begun deep in a wide band ran on to the dump at ndi_dump_slip near the cut-out.
+    const Real v_ref_mps = ref.v_ref_mps;
     const Real band_share = clamp(v_ref_mps / p_.hysteresis_full_speed_mps, p_.hysteresis_low_speed_share, 1.0f);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        WheelChannel& w = wheel_[i];
-        w.slip_hat = slip_estimate(w.omega_rad_s * p_.rolling_radius_m, v_ref_mps, p_.speed_est_min_mps);   // eq. 45
+        wheel_[i].slip_hat = ref.slip_defined ? ref.slip[i] : 0.0f;   // eq. 45
         control_wheel(i, plan[i], v_ref_mps, band_share);
     }
 }
@@ -344,18 +203,23 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
         const uint8_t pins = in.program_pins_wheels;
         n_wheels_ = ((pins >= 1U) && (pins <= kMaxWheels)) ? pins : static_cast<uint8_t>(p_.braked_wheels);
     }
-    // One pass: hydraulic path -> sense and monitor -> modes and demand -> estimate -> plan -> control -> command.
+    // One pass, each stage handing the next its record: hydraulic path -> sense -> modes and demand -> estimate
+    // -> monitor -> plan -> control -> command.
     if (hydraulics_.update(in.hydraulics, p_)) {
         supervisor_.change_path(p_);
     }
     supervisor_.set_source_limit_Nm(hydraulics_.pressure_limit_Pa(p_) * torque_per_pa_);
-    sense_wheels(in);
-    const bool brake_request = supervisor_.update_modes(in, n_wheels_, p_);
-    estimate(brake_request);
+    const WheelSpeeds sensed = sense_wheels(in);                                  // sense
+    const ModeRecord modes = supervisor_.update_modes(in, sensed, n_wheels_, p_);  // modes and demand
+    const SpeedRecord speed = estimate(modes);                                     // estimate ...
+    WheelState state[kMaxWheels]{};
+    wheel_states(state);
+    const ReferenceRecord ref = reference(speed.v_hat_mps, state);                // ... reference and slip
+    const BrakeMonitorRecord monitors = supervisor_.monitor_brakes(speed, ref.v_ref_mps, state, p_);   // monitor
     WheelPlan wheel_plan[kMaxWheels]{};
-    const Real v_ref_mps = plan(wheel_plan);
-    control(wheel_plan, v_ref_mps);
-    command(out);
+    plan(modes, ref, monitors, state, wheel_plan);                                 // plan
+    control(wheel_plan, ref);                                                      // control
+    command(out);                                                                  // command
 }
 
 void BcuCore::command(BcuOutput& out) {

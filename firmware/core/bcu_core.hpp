@@ -1,8 +1,10 @@
 // The BCU core: one tick (BcuParams::tick_s) for up to kMaxWheels braked wheels, from a plain input record to a
-// plain output record. A tick is one pass (tick()): sense (speedometers, input monitors, grip moments) -> modes and
-// demand (supervisor: inputs validated once) -> estimate (free-rolling wheels, aircraft speed) -> plan (reference
-// guard, protections, chain-test pulse, reference probe) -> control (setpoint, PI / NDI) -> command (valve commands
-// and the output record, written in one place). It never sees the HAL; the application layer (app/) does the I/O.
+// plain output record. A tick is one pass (tick()), each stage handing the next one record
+// (supervisor/tick_records.hpp): sense (speedometers, input monitors, grip moments) -> modes and demand
+// (supervisor: inputs validated once) -> estimate (free-rolling wheels, aircraft speed, reference speed, slip) ->
+// monitor (decel and brake-gain monitors, chain-test pulse) -> plan (protections, per-wheel mode and demand,
+// brake-gain step, reference probe) -> control (setpoint, PI / NDI) -> command (valve commands and the output
+// record, written in one place). It never sees the HAL; the application layer (app/) does the I/O.
 #ifndef BCU_CORE_BCU_CORE_HPP
 #define BCU_CORE_BCU_CORE_HPP
 
@@ -40,9 +42,9 @@ struct WheelChannel {
     Real resume_lead_Nm;      // valve lead added to the command on the next slip-control tick (a probe's end)
     Real torque_cmd_Nm;
     Real torque_applied_Nm;   // measured pressure x the torque model's brake gain (BcuCore::torque_per_pa_)
-    Real slip_hat;
+    Real slip_hat;            // eq. 45 of the last control stage (ReferenceRecord: computed once a tick)
     Real lambda_c;
-    Real omega_rad_s;         // validated by the supervisor's input monitor
+    Real omega_rad_s;         // validated by the supervisor's input monitor: its one store (WheelSpeeds hands it on)
     ActiveLaw law;
     WheelMode mode;
 
@@ -86,29 +88,31 @@ public:
 
 private:
     // Speedometers, input monitors, ESO and momentum balance of every wheel (grip moments into psi_wheel_Nm_).
-    void sense_wheels(const BcuInput& in);
-    void start_braking();
+    WheelSpeeds sense_wheels(const BcuInput& in);
+    void start_braking(const ModeRecord& modes);
     Real free_wheel_speed_mps() const;
-    uint8_t trusted_wheels() const;   // bit i: wheel i's grip moment is trusted (its antiskid is operative)
     Real grip_sum_Nm() const;         // of psi_wheel_Nm_ over the wheels of trusted_now_
     bool probe_wanted(Real v_ref_mps) const;
     bool wheel_free(uint8_t i) const;
-    void apply_probe(Real v_ref_mps, WheelPlan (&plan)[kMaxWheels]);
-    void estimate_speed(bool brake_request, Real sum_psi_Nm, Real fastest_mps);
+    void apply_probe(Real v_ref_mps, bool autobrake_regulating, WheelPlan (&plan)[kMaxWheels]);
+    void estimate_speed(const ModeRecord& modes, Real sum_psi_Nm);
     // band_share: the share of the setpoint's hysteresis band at this speed (control()).
     void control_wheel(uint8_t i, const WheelPlan& plan, Real v_ref_mps, Real band_share);
     void control_baseline(WheelChannel& w, const WheelPlan& plan, bool engaging);
-    void update_baseline_references();
+    void update_baseline_references(Real mass_kg);
     // The stages of a tick after sense_wheels() and the supervisor's modes (see tick()).
-    void estimate(bool brake_request);
-    Real plan(WheelPlan (&plan)[kMaxWheels]);
-    void control(const WheelPlan (&plan)[kMaxWheels], Real v_ref_mps);
+    SpeedRecord estimate(const ModeRecord& modes);
+    void wheel_states(WheelState (&state)[kMaxWheels]) const;
+    ReferenceRecord reference(Real v_hat_mps, const WheelState (&state)[kMaxWheels]);
+    void plan(const ModeRecord& modes, const ReferenceRecord& ref, const BrakeMonitorRecord& monitors,
+              const WheelState (&state)[kMaxWheels], WheelPlan (&plan)[kMaxWheels]);
+    void control(const WheelPlan (&plan)[kMaxWheels], const ReferenceRecord& ref);
     // The one writer of BcuOutput: valve commands (through the supervisor's chain-test pulse and valve model),
     // the diagnostics, then the supervisor's report.
     void command(BcuOutput& out);
     // Once the supervisor's brakes-too-strong rule has latched a brake-gain multiple: the torque model takes it
     // (core/brake_gain_adapt.cpp).
-    void adapt_brake_gain();
+    void adapt_brake_gain(const BrakeMonitorRecord& monitors);
 
     BcuParams p_{};
     WheelChannel wheel_[kMaxWheels]{};
@@ -129,8 +133,8 @@ private:
     Real spinup_max_Nm_{0.0f};     // J a / r of free_spinup_max_mps2: set by configure()
     bool free_rolling_[kMaxWheels]{};
     uint8_t trusted_mask_{0U};     // wheels whose grip moment fed the speed estimate last tick
-    // This tick's trusted wheels, taken once after the supervisor's modes: the wheel faults and the brake-gain
-    // monitor change only in sense_wheels() and plan(), so free rolling, the grip sum and the estimate agree.
+    // This tick's trusted wheels, from the modes record: the wheel faults and the brake-gain monitor change only in
+    // the sense and monitor stages, so free rolling, the grip sum and the estimate agree.
     uint8_t trusted_now_{0U};
     Real psi_wheel_Nm_[kMaxWheels]{};   // each wheel's momentum-balance grip moment this tick
 };

@@ -12,7 +12,7 @@
 
 namespace bcu {
 
-void BcuCore::adapt_brake_gain() {
+void BcuCore::adapt_brake_gain(const BrakeMonitorRecord& monitors) {
     // The speed estimate's anchors measure the same: its learnt grip scale is the unit's brake gain (times the bus
     // weight's error) over the model's. Past decel_high_scale, outside the healthy envelope, it is the finding;
     // but only while every wheel is trusted: a wheel fault (missing teeth, a transducer failed low) corrupts the
@@ -20,18 +20,18 @@ void BcuCore::adapt_brake_gain() {
     // And only after the wheels' window has asked for an anchor since braking began (or since the last step):
     // a wheel reading low (missing teeth) passes for a free-rolling anchor below the aircraft and teaches the
     // scale high with no wheel decelerating faster than the model explains.
-    if (supervisor_.brake_gain_suspect()) {
+    if (monitors.gain_suspect) {
         speed_.request_anchor();
         gain_suspected_ = true;
     }
     const Real c = speed_.grip_scale();
     const bool all_trusted = trusted_now_ == static_cast<uint8_t>((1U << n_wheels_) - 1U);
+    // The supervisor's multiple only ever rises; q is this step of it.
+    Real target = monitors.gain_ratio;
     if (gain_suspected_ && all_trusted && (c >= p_.decel_high_scale)) {
         gain_suspected_ = false;
-        supervisor_.report_brake_gain_high(gain_ratio_ * c, p_);
+        target = supervisor_.report_brake_gain_high(gain_ratio_ * c, p_);
     }
-    // The supervisor's multiple only ever rises; q is this step of it.
-    const Real target = supervisor_.brake_gain_ratio();
     if (!(target > gain_ratio_)) {
         return;
     }

@@ -5,17 +5,8 @@
 namespace bcu {
 
 namespace {
-Real pedal_checked(const Real x, const Real tolerance, bool& invalid) {
-    const bool ok = is_finite(x) && (x >= -tolerance) && (x <= (1.0f + tolerance));
-    invalid = invalid || !ok;
-    return ok ? clamp(x, 0.0f, 1.0f) : 0.0f;
-}
-
 uint32_t min_u32(const uint32_t a, const uint32_t b) { return (a < b) ? a : b; }
 
-bool brakes_allowed(const BrakeMode m) {
-    return (m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed) || (m == BrakeMode::kDegraded);
-}
 // The "cap" of a wheel whose demand nothing capped: above any command the torque limit allows.
 constexpr Real kNoCapTorqueFactor = 2.0f;
 }  // namespace
@@ -46,7 +37,6 @@ void Supervisor::configure(const BcuParams& p, const bool params_ok, const Real 
         protect_[i].reset();
         demand_Nm_[i] = 0.0f;
         cap_Nm_[i] = kNoCapTorqueFactor * torque_max_Nm_;
-        omega_valid_[i] = 0.0f;
         pressure_Pa_[i] = 0.0f;
     }
     decel_.configure(p);
@@ -67,7 +57,6 @@ WheelCheck Supervisor::check_wheel(const uint8_t wheel, const WheelSample& s, co
         return WheelCheck{0.0f, 0.0f, false};
     }
     const WheelCheck c = monitor_[wheel].check(s, guard_.speed_mps(), p);
-    omega_valid_[wheel] = c.omega_rad_s;
     pressure_Pa_[wheel] = c.pressure_Pa;
     return c;
 }
@@ -108,98 +97,7 @@ bool Supervisor::wheel_slip_ok(const uint8_t wheel) const {
     return ((f & (WheelMonitor::kSpeedFaults | fault::kNoSpinUp)) == 0U) && !valve_suspect;
 }
 
-void Supervisor::update_overrun(const uint32_t last_tick_cycles, const BcuParams& p) {
-    const bool over = last_tick_cycles > p.tick_budget_cycles;
-    if (over) {
-        overruns_total_ = (overruns_total_ < 0xFFFFFFFFU) ? (overruns_total_ + 1U) : overruns_total_;
-        overrun_run_ = (overrun_run_ < 0xFFFFU) ? (overrun_run_ + 1U) : overrun_run_;
-    } else {
-        overrun_run_ = 0U;
-    }
-    if (overrun_run_ > p.overrun_run_max) {
-        unit_faults_ |= fault::kOverrun;
-    }
-}
-
-void Supervisor::run_power_up_test(const BcuInput& in) {
-    // Power-up test: the valves are held at zero while it runs (mode kPowerUpTest).
-    if (!bit_.done()) {
-        Real pressures[kMaxWheels]{};
-        for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-            pressures[i] = in.wheel[i].pressure_Pa;
-        }
-        bit_.update(pressures, wheels_);
-        if (bit_.done()) {
-            unit_faults_ |= bit_.unit_failed() ? fault::kBitFailed : 0U;
-            for (uint8_t i = 0U; i < wheels_; ++i) {
-                if ((bit_.transducer_failed() & (1U << i)) != 0U) {
-                    monitor_[i].latch(fault::kTransducer);
-                }
-            }
-        }
-    }
-}
-
-void Supervisor::update_fastest_valid(const BcuParams& p) {
-    // No wheel speed left to build a reference from: the whole unit reverts.
-    uint8_t valid = 0U;
-    Real fastest_rad_s = 0.0f;
-    for (uint8_t i = 0U; i < wheels_; ++i) {
-        if (monitor_[i].speed_valid()) {
-            ++valid;
-            fastest_rad_s = max_of(fastest_rad_s, omega_valid_[i]);
-        }
-    }
-    if ((wheels_ > 0U) && (valid == 0U)) {
-        unit_faults_ |= fault::kNoReference;
-    }
-    fastest_valid_mps_ = fastest_rad_s * p.rolling_radius_m;
-}
-
-bool Supervisor::update_modes(const BcuInput& in, const uint8_t wheels, const BcuParams& p) {
-    wheels_ = (wheels > kMaxWheels) ? kMaxWheels : wheels;
-    status_faults_ = 0U;
-    update_overrun(in.last_tick_cycles, p);
-    run_power_up_test(in);
-    update_fastest_valid(p);
-    aircraft_.update(in, fastest_valid_mps_ > p.antiskid_cutout_mps, p);
-    motion_ = AircraftMotion{aircraft_.inertial.usable(), aircraft_.inertial.along_accel_mps2(),
-                             aircraft_.reverser.reverse_thrust_N() / max_of(mass_kg_, 1.0f)};
-    const BrakeMode unit_mode = modes_.update(ModeInputs{bit_.done(), unit_faults_ != 0U, in.weight_on_wheels,
-                                                         fastest_valid_mps_, guard_.speed_mps(), motion_});
-
-    bool input_invalid = false;
-    Real pedal[kMaxWheels]{};
-    Real pedal_max = 0.0f;
-    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        pedal[i] = pedal_checked(in.pedal_01[i], p.pedal_tolerance_01, input_invalid);
-        pedal_max = max_of(pedal_max, (i < wheels_) ? pedal[i] : 0.0f);
-    }
-    status_faults_ |= input_invalid ? fault::kInputInvalid : 0U;
-    const bool weight_ok = is_finite(in.gross_weight_kg) && (in.gross_weight_kg >= p.gross_weight_min_kg) &&
-                           (in.gross_weight_kg <= p.gross_weight_max_kg);
-    status_faults_ |= weight_ok ? 0U : fault::kWeightInvalid;
-    mass_kg_ = weight_ok ? in.gross_weight_kg : p.gross_weight_default_kg;
-
-    const Real ab_Nm = autobrake_.update(AutobrakeInputs{in.autobrake, unit_mode, modes_.time_in_mode_s(), pedal_max,
-                                                         in.brake_enable, guard_.speed_mps(), mass_kg_,
-                                                         p.rolling_radius_m, wheels_, torque_max_Nm_,
-                                                         autobrake_limited_, motion_});
-    const bool allowed = brakes_allowed(unit_mode) && (in.weight_on_wheels || (unit_mode != BrakeMode::kDegraded));
-    braking_ = false;
-    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        const Real pilot_Nm = in.brake_enable ? torque_max_Nm_ : (pedal[i] * torque_max_Nm_);
-        const Real d = min_of(max_of(pilot_Nm, ab_Nm), source_limit_Nm_);
-        demand_Nm_[i] = (allowed && (i < wheels_)) ? d : 0.0f;
-        braking_ = braking_ || (demand_Nm_[i] > p.demand_min_Nm);
-    }
-    return braking_;
-}
-
-Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWheels], WheelPlan plan[kMaxWheels],
-                             const BcuParams& p) {
-    const BrakeMode unit_mode = modes_.mode();
-    const Real r = p.rolling_radius_m;
+Real Supervisor::reference(const Real v_est_mps, const WheelState wheel[kMaxWheels], const BcuParams& p) {
     // Collective skid: every valid braked wheel deep in slip against the estimator's own speed (not the guarded
     // reference, which the hold itself would keep high: no feedback from the guard into its trigger).
     const Real v_prev = max_of(finite_or(v_est_mps, 0.0f), p.speed_est_min_mps);
@@ -208,13 +106,19 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     for (uint8_t i = 0U; i < wheels_; ++i) {
         if (monitor_[i].speed_valid()) {
             ++valid;
-            const Real slip = 1.0f - ((wheel[i].omega_rad_s * r) / v_prev);
+            const Real slip = 1.0f - ((wheel[i].omega_rad_s * p.rolling_radius_m) / v_prev);
             deep = (slip > p.collective_skid_slip) ? static_cast<uint8_t>(deep + 1U) : deep;
         }
     }
-    const bool collective = (unit_mode == BrakeMode::kGround) && (valid > 0U) && (deep == valid);
-    const Real v_ref = guard_.update(v_est_mps, fastest_valid_mps_, collective, braking_);
+    const bool collective = (modes_.mode() == BrakeMode::kGround) && (valid > 0U) && (deep == valid);
+    return guard_.update(v_est_mps, fastest_valid_mps_, collective, braking_);
+}
 
+BrakeMonitorRecord Supervisor::monitor_brakes(const SpeedRecord& speed, const Real v_ref, const WheelState wheel[kMaxWheels],
+                                              const BcuParams& p) {
+    aircraft_.inertial.judge(speed.inertial_innovation_mps2, p);
+    drag_over_mass_1_m_ = clamp(finite_or(speed.drag_over_mass_1_m, 0.0f), 0.0f, 1.0f);
+    const Real r = p.rolling_radius_m;
     Real cmd_Nm[kMaxWheels]{};
     Real deficit_mps[kMaxWheels]{};
     uint8_t steady = 0U;
@@ -232,12 +136,20 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
                                                                        : at_cap;
     }
     // Every wheel under the PI law with a healthy chain: the brakes-too-strong window may run.
-    update_decel_monitor(v_ref, steady == static_cast<uint8_t>((1U << wheels_) - 1U), p);
+    update_decel_monitor(v_ref, steady == static_cast<uint8_t>((1U << wheels_) - 1U), wheel, p);
     gain_.update(BrakeGainInputs{cmd_Nm, deficit_mps, steady, controlled, yaw_held_mask_, at_cap}, wheels_, p);
+    chain_test_.update(braking_, v_ref, p);
+    return BrakeMonitorRecord{decel_.high_suspect(), brake_gain_ratio()};
+}
+
+void Supervisor::plan_wheels(const ReferenceRecord& ref, const WheelState wheel[kMaxWheels], WheelPlan plan[kMaxWheels],
+                             const BcuParams& p) {
+    const BrakeMode unit_mode = modes_.mode();
+    const Real v_ref = ref.v_ref_mps;
     release_active_ = false;
     bool limited = false;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        plan_wheel(i, unit_mode, wheel, v_ref, p, plan[i]);
+        plan_wheel(i, unit_mode, wheel, v_ref, ref.slip[i], p, plan[i]);
         limited = limited || ((plan[i].mode == WheelMode::kAntiskid) &&
                               (wheel[i].torque_cmd_Nm < (p.autobrake_limited_share * demand_Nm_[i])));
     }
@@ -247,19 +159,18 @@ Real Supervisor::plan_wheels(const Real v_est_mps, const WheelState wheel[kMaxWh
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         cap_Nm_[i] = (plan[i].demand_Nm < demand_Nm_[i]) ? plan[i].demand_Nm : (kNoCapTorqueFactor * torque_max_Nm_);
     }
-    chain_test_.update(braking_, v_ref, p);
-    return v_ref;
 }
 
-void Supervisor::update_decel_monitor(const Real v_ref_mps, const bool all_pi, const BcuParams& p) {
+void Supervisor::update_decel_monitor(const Real v_ref_mps, const bool all_pi, const WheelState wheel[kMaxWheels],
+                                      const BcuParams& p) {
     const BrakeMode m = modes_.mode();
     const Real drag_mps2 = drag_over_mass_1_m_ * v_ref_mps * v_ref_mps;
     DecelInputs d{braking_ && ((m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed)), v_ref_mps, mass_kg_,
                   drag_mps2, all_pi, wheels_, {}};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const bool known = (monitor_[i].faults() & (fault::kTransducer | fault::kBrakeChain)) == 0U;
-        d.wheel[i] = DecelWheel{omega_valid_[i], pressure_Pa_[i] * p.brake_gain_Nm_per_Pa, monitor_[i].speed_valid(),
-                                known};
+        d.wheel[i] = DecelWheel{wheel[i].omega_rad_s, pressure_Pa_[i] * p.brake_gain_Nm_per_Pa,
+                                monitor_[i].speed_valid(), known};
     }
     decel_.update(d, p);
     // A wheel that reads stopped with its brake released has lost its speed sensor (decel_monitor.hpp).
@@ -296,7 +207,7 @@ void Supervisor::limit_yaw(const WheelState wheel[kMaxWheels], const Real v_ref_
 }
 
 void Supervisor::plan_wheel(const uint8_t i, const BrakeMode unit_mode, const WheelState wheel[kMaxWheels],
-                            const Real v_ref, const BcuParams& p, WheelPlan& out) {
+                            const Real v_ref, const Real slip, const BcuParams& p, WheelPlan& out) {
     out.demand_Nm = demand_Nm_[i];
     if ((i >= wheels_) || (demand_Nm_[i] <= p.demand_min_Nm)) {
         out.mode = WheelMode::kOff;
@@ -312,8 +223,6 @@ void Supervisor::plan_wheel(const uint8_t i, const BrakeMode unit_mode, const Wh
     const bool antiskid = ((unit_mode == BrakeMode::kGround) || (unit_mode == BrakeMode::kLowSpeed)) && slip_ok;
     const uint8_t partner = static_cast<uint8_t>(i ^ 1U);
     const bool partner_ok = (partner < wheels_) && monitor_[partner].speed_valid();
-    const Real slip = clamp(1.0f - ((wheel[i].omega_rad_s * p.rolling_radius_m) / max_of(v_ref, p.speed_est_min_mps)),
-                            0.0f, 1.0f);
     const bool starved = wheel[i].torque_cmd_Nm < (p.starved_share * demand_Nm_[i]);
     const bool open_loop = unit_mode == BrakeMode::kLowSpeed;
     const bool release = protect_[i].update(ProtectionInputs{wheel[i].omega_rad_s,

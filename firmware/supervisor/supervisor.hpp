@@ -1,8 +1,9 @@
-// The BCU supervisor: monitors, modes, demand, protections and crew alerts. The core calls it in the order of
-// the per-tick data flow:
-//   sensing -> check_wheel() (input monitors) -> update_modes() (mode machine, autobrake, demand)
-//   -> estimation -> plan_wheels() (reference guard, protections, per-wheel mode) -> control
-//   -> command_written() (servo model of the brake-chain monitor) -> report().
+// The BCU supervisor: monitors, modes, demand, protections and crew alerts. The core calls it stage by stage,
+// handing each call the record of the stage before (supervisor/tick_records.hpp):
+//   sense: check_wheel() (input monitors) -> modes: update_modes() (mode machine, autobrake, demand) -> ModeRecord
+//   -> estimate: reference() (the guard on the core's v_hat) -> monitor: monitor_brakes() (decel and brake-gain
+//   monitors, chain-test pulse) -> plan: plan_wheels() (protections, per-wheel mode and demand) -> control
+//   -> command: valve_command() (servo model of the brake-chain monitor) -> report().
 #ifndef BCU_SUPERVISOR_SUPERVISOR_HPP
 #define BCU_SUPERVISOR_SUPERVISOR_HPP
 
@@ -21,21 +22,10 @@
 #include "supervisor/power_up_test.hpp"
 #include "supervisor/protections.hpp"
 #include "supervisor/supervisor_types.hpp"
+#include "supervisor/tick_records.hpp"
 #include "supervisor/wheel_monitor.hpp"
 
 namespace bcu {
-
-struct WheelPlan {
-    WheelMode mode;
-    Real demand_Nm;   // torque demanded of this wheel (the slip controller only ever reduces it)
-};
-
-struct WheelState {
-    Real omega_rad_s;       // validated speed
-    Real torque_cmd_Nm;     // command of the previous tick
-    bool steady;            // under the PI law, neither probed nor released (brake-gain monitor)
-    bool controlled;        // under slip control (PI or NDI), neither probed nor released (the monitor's averages)
-};
 
 // The supervisor keeps no copy of the parameter set: the core passes its (validated) set to every call that
 // reads it; configure() sets up the parts, which keep their own small records.
@@ -45,61 +35,55 @@ public:
     // observer_phi: the grip observer's discretisation, checked by the power-up test.
     void configure(const BcuParams& p, bool params_ok, Real torque_max_Nm, const Mat2& observer_phi);
 
-    // Sensing stage: input monitors of wheel i.
+    // Sense: input monitors of wheel i.
     WheelCheck check_wheel(uint8_t wheel, const WheelSample& s, const BcuParams& p);
-    // Crew and bus inputs validated (pedals, gross weight), overrun and power-up test, modes and demand.
-    // Returns true when the brakes are applied this tick.
-    bool update_modes(const BcuInput& in, uint8_t wheels, const BcuParams& p);
-    // Reference guard, protections and the chain-test pulse, after the estimation. Returns the reference speed
-    // for the slip.
-    Real plan_wheels(Real v_est_mps, const WheelState wheel[kMaxWheels], WheelPlan plan[kMaxWheels],
+    // Modes and demand: crew and bus inputs validated (pedals, gross weight), overrun and power-up test, modes and
+    // demand, on the speeds the input monitors validated.
+    ModeRecord update_modes(const BcuInput& in, const WheelSpeeds& sensed, uint8_t wheels, const BcuParams& p);
+    // Estimate: the reference speed for the slip, the guard on the speed estimate v_est_mps (collective skid).
+    Real reference(Real v_est_mps, const WheelState wheel[kMaxWheels], const BcuParams& p);
+    // Monitor: the inertial word judged against the estimate, the decel monitor (both rules) and the brake-gain
+    // monitor on this tick's reference, the chain-test pulse's phase.
+    BrakeMonitorRecord monitor_brakes(const SpeedRecord& speed, Real v_ref_mps, const WheelState wheel[kMaxWheels],
+                                      const BcuParams& p);
+    // Plan: protections, per-wheel mode and demand (the slips of the reference record), the yaw limit.
+    void plan_wheels(const ReferenceRecord& ref, const WheelState wheel[kMaxWheels], WheelPlan plan[kMaxWheels],
                      const BcuParams& p);
-    // Command stage: the valve command of wheel i from the controlled one (the chain-test dip applied), which also
+    // Command: the valve command of wheel i from the controlled one (the chain-test dip applied), which also
     // drives the monitor's servo model for the next tick's brake-chain check.
     Real valve_command(uint8_t wheel, Real cmd_Pa, bool antiskid, const BcuParams& p);
     // A non-finite internal state was found and reset by the core.
     void report_non_finite() { unit_faults_ |= fault::kNonFinite; }
     void report(BcuOutput& out) const;
 
-    BrakeMode mode() const { return modes_.mode(); }
-    bool landed() const { return modes_.landed(); }
-    Real v_ref_mps() const { return guard_.speed_mps(); }
-    Real fastest_valid_mps() const { return fastest_valid_mps_; }
-    // Validated gross weight of this tick (the default when the bus weight is invalid).
-    Real mass_kg() const { return mass_kg_; }
-    // The speed estimate's drag constant k_d/m (eq. 46), for the brakes-too-strong rule of the decel monitor.
-    void set_drag_over_mass(const Real kd_over_m_1_m) { drag_over_mass_1_m_ = clamp(finite_or(kd_over_m_1_m, 0.0f), 0.0f, 1.0f); }
-    // The brake-gain multiple found by that rule (1 until it latches): the core's torque model takes it.
-    // The speed estimate's anchors found the brakes q times stronger than the model (core/brake_gain_adapt.cpp).
-    void report_brake_gain_high(const Real multiple, const BcuParams& p) { decel_.raise_high(multiple, p); }
-    bool brake_gain_suspect() const { return decel_.high_suspect(); }
+    // The speed estimate's anchors found the brakes `multiple` times stronger than the model
+    // (core/brake_gain_adapt.cpp). Returns the brake-gain multiple the core's torque model is then to take.
+    Real report_brake_gain_high(const Real multiple, const BcuParams& p) {
+        decel_.raise_high(multiple, p);
+        return brake_gain_ratio();
+    }
+    // The brakes now answer through the alternate path: every wheel's pressure checks re-arm
+    // (hydraulic_selector.hpp); the brake-pressure limit of the active source.
+    void change_path(const BcuParams& p);
+    void set_source_limit_Nm(const Real torque_Nm) { source_limit_Nm_ = torque_Nm; }
+
+private:
     Real brake_gain_ratio() const { return decel_.decel_high() ? decel_.high_gain() : 1.0f; }
     // No fault at all on this wheel: its grip moment can be trusted.
     bool wheel_antiskid_ok(uint8_t wheel) const;
     // Its speed reading is valid and its valve answers: slip control can run on it.
     bool wheel_slip_ok(uint8_t wheel) const;
-    const Autobrake& autobrake() const { return autobrake_; }
-    // The brakes now answer through the alternate path: every wheel's pressure checks re-arm
-    // (hydraulic_selector.hpp); the brake-pressure limit of the active source.
-    void change_path(const BcuParams& p);
-    void set_source_limit_Nm(const Real torque_Nm) { source_limit_Nm_ = torque_Nm; }
-    uint32_t overruns() const { return overruns_total_; }
-    // The speed estimate's judgement of the inertial reference's word (inertial_monitor.hpp).
-    void judge_inertial(const Real innovation_mps2, const BcuParams& p) { aircraft_.inertial.judge(innovation_mps2, p); }
-    // What the monitored aircraft inputs tell of the motion this tick (update_modes takes it once): the inertial
-    // word, and the reversers' deceleration, their thrust over the validated weight.
-    const AircraftMotion& aircraft_motion() const { return motion_; }
-
-private:
     uint32_t wheel_faults(uint8_t wheel) const;
     bool partner_controlled(uint8_t wheel, BrakeMode unit_mode, const BcuParams& p) const;
-    void plan_wheel(uint8_t i, BrakeMode unit_mode, const WheelState wheel[kMaxWheels], Real v_ref, const BcuParams& p,
-                    WheelPlan& out);
+    void plan_wheel(uint8_t i, BrakeMode unit_mode, const WheelState wheel[kMaxWheels], Real v_ref, Real slip,
+                    const BcuParams& p, WheelPlan& out);
     void update_overrun(uint32_t last_tick_cycles, const BcuParams& p);
     void run_power_up_test(const BcuInput& in);
-    void update_fastest_valid(const BcuParams& p);
+    void update_fastest_valid(const WheelSpeeds& sensed, const BcuParams& p);
+    Real pedal_demand(const BcuInput& in, const BcuParams& p, Real (&pedal)[kMaxWheels]);
+    void update_demand(const BcuInput& in, BrakeMode unit_mode, const BcuParams& p);
     void limit_yaw(const WheelState wheel[kMaxWheels], Real v_ref_mps, WheelPlan plan[kMaxWheels], const BcuParams& p);
-    void update_decel_monitor(Real v_ref_mps, bool all_pi, const BcuParams& p);
+    void update_decel_monitor(Real v_ref_mps, bool all_pi, const WheelState wheel[kMaxWheels], const BcuParams& p);
 
     Real torque_max_Nm_{0.0f};   // set by configure()
     Real torque_alt_Nm_{0.0f};
@@ -114,7 +98,6 @@ private:
     WheelMonitor monitor_[kMaxWheels]{};
     WheelProtection protect_[kMaxWheels]{};
     Real demand_Nm_[kMaxWheels]{};
-    Real omega_valid_[kMaxWheels]{};
     Real fastest_valid_mps_{0.0f};
     Real drag_over_mass_1_m_{0.0f};
     Real mass_kg_{0.0f};
