@@ -7,7 +7,7 @@
 //  - Results are computed exactly in 64 bits and rounded once. A result outside the range saturates and
 //    increments the saturation counter (saturation_count()), which the supervisor or the run summary reads:
 //    a fixed build that was at its limits says so.
-//  - Rounding is half away from zero: round(-x) = -round(x). The slip and torque laws are odd in their errors,
+//  - Rounding is half away from zero: rnd(-x) = -rnd(x). The slip and torque laws are odd in their errors,
 //    so a sign-symmetric rounding adds no offset at zero error; the tie bias (0.5 LSB on exact ties only, at a
 //    rate of 2^-s for s discarded bits) is far below one LSB of drift. Half-even would remove that bias but
 //    costs a parity test per operation on the M3.

@@ -28,7 +28,7 @@
 //  - under-reading wheel: the same for a wheel reading silent_under_slip below the fastest other valid wheel (no
 //    wheel rolls faster than the ground, so that is no estimate's error) for silent_under_time_s: a released
 //    wheel's grip brings it to the ground speed within ~0.05 s, so a steady shortfall is its sensor's (missing
-//    teeth spread round the wheel, one in nearly every tick's edge interval: a steady under-read, no dip).
+//    teeth spread over the circumference, one in nearly every tick's edge interval: a steady under-read, no dip).
 //    Latched in the same mask (the same reaction). Not on a single wheel: no other wheel to compare with.
 #ifndef BCU_SUPERVISOR_DECEL_MONITOR_HPP
 #define BCU_SUPERVISOR_DECEL_MONITOR_HPP
