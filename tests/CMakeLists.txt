@@ -169,6 +169,12 @@ set_tests_properties(function_size_selftest_sim_host PROPERTIES LABELS "gate" SK
 add_test(NAME function_size_selftest_tools COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/function_size_selftest.sh
          ${PROJECT_SOURCE_DIR} tools 80)
 set_tests_properties(function_size_selftest_tools PROPERTIES LABELS "gate" SKIP_RETURN_CODE 77)
+# ... and the Python tools to the same 80 lines (tools/gates/py_function_size.py), failing at 81 on a planted file.
+add_test(NAME tools_py_function_size COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/gates/py_function_size.py
+         ${PROJECT_SOURCE_DIR} 80)
+add_test(NAME tools_py_function_size_selftest COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/py_function_size_selftest.sh
+         ${PROJECT_SOURCE_DIR} 80)
+set_tests_properties(tools_py_function_size tools_py_function_size_selftest PROPERTIES LABELS "gate" SKIP_RETURN_CODE 77)
 # No source, script or test file over 400 lines (firmware, hal, sim_host, tools, tests), and the gate fails with a
 # limit just below the longest file.
 add_test(NAME file_size_gate COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/file_size.sh ${PROJECT_SOURCE_DIR} 400)
