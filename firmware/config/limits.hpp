@@ -17,20 +17,15 @@ namespace bcu {
 namespace limits {
 
 // The table's range of a Real field, at compile time (every bound below that uses them is a constexpr).
-constexpr Real param_min(const Real BcuParams::*const field) {
+constexpr Real param_bound(const Real BcuParams::*const field, const bool upper) {
     Real v = 0.0f;
     for (const ParamEntry& e : kParamTable) {
-        v = (e.real == field) ? e.min_value : v;
+        v = (e.real == field) ? (upper ? e.max_value : e.min_value) : v;
     }
     return v;
 }
-constexpr Real param_max(const Real BcuParams::*const field) {
-    Real v = 0.0f;
-    for (const ParamEntry& e : kParamTable) {
-        v = (e.real == field) ? e.max_value : v;
-    }
-    return v;
-}
+constexpr Real param_min(const Real BcuParams::*const field) { return param_bound(field, false); }
+constexpr Real param_max(const Real BcuParams::*const field) { return param_bound(field, true); }
 
 // ---- Time. A module's tick is held to [0.1 ms, 100 ms]: it divides by it and discretises with it (the table
 // holds the tick to 6.8..7.8 ms).
