@@ -8,6 +8,15 @@ option(BCU_BUILD_TESTS "Build the GoogleTest suite (host only)" ON)
 option(BCU_SANITIZE "Build with ASan and UBSan (host only)" OFF)
 option(BCU_FUZZ "Build the libFuzzer harness tests/fuzz (needs clang; see tools/fuzz.sh)" OFF)
 option(BCU_COVERAGE "Build with --coverage for branch coverage (host only, tools/coverage.sh)" OFF)
+# The firmware's numeric type (common/real.hpp): float32 (default) or the saturating Q31.32 fixed point of an
+# FPU-less target (firmware/common/FIXED_POINT.md). Global, so firmware, link codec, simulator and tests agree.
+set(BCU_NUMERIC "float" CACHE STRING "Firmware numeric type Real: float or fixed")
+set_property(CACHE BCU_NUMERIC PROPERTY STRINGS float fixed)
+if(BCU_NUMERIC STREQUAL "fixed")
+  add_compile_definitions(BCU_NUMERIC_FIXED=1)
+elseif(NOT BCU_NUMERIC STREQUAL "float")
+  message(FATAL_ERROR "BCU_NUMERIC must be float or fixed, not '${BCU_NUMERIC}'")
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -27,7 +27,7 @@ function(bcu_layer folder)
   target_link_libraries(bcu_${folder} PUBLIC ${L_DEPS} PRIVATE bcu_strict_flags)
 endfunction()
 
-bcu_layer(common SOURCES common/mat2.cpp common/fixed_q.cpp)
+bcu_layer(common SOURCES common/mat2.cpp common/fixed_q.cpp common/fixed_real.cpp)
 bcu_layer(config SOURCES config/bcu_params.cpp DEPS bcu_common)
 bcu_layer(sensing SOURCES sensing/wheel_speed_estimator.cpp DEPS bcu_common bcu_config)
 bcu_layer(estimation

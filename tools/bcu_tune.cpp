@@ -49,7 +49,8 @@ bool apply_override(bcu::BcuParams& p, const char* arg, const char* eq) {
     if (!number || !bcu::param_set_by_name(p, name.c_str(), static_cast<float>(value))) {
         std::cerr << "bcu_tune: " << name << " = " << sim::shown(text) << ": expected "
                   << (e->real != nullptr ? "a decimal number" : "a whole number") << " in ["
-                  << tools::float_text(e->min_value) << ", " << tools::float_text(e->max_value) << "] " << e->unit
+                  << tools::float_text(bcu::real_to_hal(e->min_value)) << ", "
+                  << tools::float_text(bcu::real_to_hal(e->max_value)) << "] " << e->unit
                   << "\n";
         return false;
     }
@@ -98,8 +99,8 @@ bool parse_overrides(int argc, char** argv, bcu::BcuParams& p, std::string& trac
 // The set within every range of the table and its cross-field rules; false after saying which is broken.
 bool set_within_rules(const bcu::BcuParams& p) {
     if (const bcu::ParamEntry* bad = bcu::param_first_out_of_range(p)) {
-        std::cerr << "bcu_tune: " << bad->name << " = " << bcu::param_value(p, *bad) << " is outside ["
-                  << bad->min_value << ", " << bad->max_value << "] " << bad->unit << "\n";
+        std::cerr << "bcu_tune: " << bad->name << " = " << bcu::real_to_hal(bcu::param_value(p, *bad)) << " is outside ["
+                  << bcu::real_to_hal(bad->min_value) << ", " << bcu::real_to_hal(bad->max_value) << "] " << bad->unit << "\n";
         return false;
     }
     if (const char* rule = bcu::params_cross_rule_broken(p)) {

@@ -35,8 +35,8 @@ std::string param_list_text() {
                   "description");
     out << line;
     for (const bcu::ParamEntry& e : bcu::kParamTable) {
-        std::snprintf(line, sizeof line, "%-30s %12s %12s %12s %-8s %s\n", e.name, float_text(e.default_value).c_str(),
-                      float_text(e.min_value).c_str(), float_text(e.max_value).c_str(), e.unit, e.source);
+        std::snprintf(line, sizeof line, "%-30s %12s %12s %12s %-8s %s\n", e.name, float_text(bcu::real_to_hal(e.default_value)).c_str(),
+                      float_text(bcu::real_to_hal(e.min_value)).c_str(), float_text(bcu::real_to_hal(e.max_value)).c_str(), e.unit, e.source);
         out << line;
     }
     return out.str();
@@ -56,8 +56,8 @@ std::string parameters_markdown() {
            "| name | default | min | max | unit | source / reason |\n"
            "|---|---:|---:|---:|---|---|\n";
     for (const bcu::ParamEntry& e : bcu::kParamTable) {
-        out << "| `" << e.name << "` | " << float_text(e.default_value) << " | " << float_text(e.min_value) << " | "
-            << float_text(e.max_value) << " | " << e.unit << " | " << e.source << " |\n";
+        out << "| `" << e.name << "` | " << float_text(bcu::real_to_hal(e.default_value)) << " | " << float_text(bcu::real_to_hal(e.min_value)) << " | "
+            << float_text(bcu::real_to_hal(e.max_value)) << " | " << e.unit << " | " << e.source << " |\n";
     }
     return out.str();
 }

@@ -46,50 +46,50 @@ void app_step() {
         const hal::ToothCapture c = hal::wheel_capture(i);
         in.wheel[i].tooth_count = c.edge_count;
         in.wheel[i].last_edge_time_us = c.last_edge_time_us;
-        in.wheel[i].pressure_Pa = hal::brake_pressure_Pa(i);
+        in.wheel[i].pressure_Pa = real_from_hal(hal::brake_pressure_Pa(i));
     }
     const hal::PilotDemand pilot = hal::pilot_demand();
     // Left pedal meters the left gear (wheels 0, 1), right pedal the right gear (wheels 2, 3).
-    in.pedal_01[0] = pilot.pedal_left_01;
-    in.pedal_01[1] = pilot.pedal_left_01;
-    in.pedal_01[2] = pilot.pedal_right_01;
-    in.pedal_01[3] = pilot.pedal_right_01;
+    in.pedal_01[0] = real_from_hal(pilot.pedal_left_01);
+    in.pedal_01[1] = in.pedal_01[0];
+    in.pedal_01[2] = real_from_hal(pilot.pedal_right_01);
+    in.pedal_01[3] = in.pedal_01[2];
     in.autobrake = to_autobrake(pilot.autobrake);
     const hal::Discretes d = hal::discretes();
     in.weight_on_wheels = d.weight_on_wheels;
     in.brake_enable = d.brake_enable;
-    in.gross_weight_kg = d.gross_weight_kg;
+    in.gross_weight_kg = real_from_hal(d.gross_weight_kg);
     in.program_pins_wheels = d.program_pins_wheels;
     const hal::HydraulicSensors hs = hal::hydraulic_sensors();
     in.hydraulics.alternate_installed = hs.alternate_installed;
-    in.hydraulics.normal_supply_Pa = hs.normal_supply_Pa;
-    in.hydraulics.alternate_supply_Pa = hs.alternate_supply_Pa;
-    in.hydraulics.accumulator_Pa = hs.accumulator_Pa;
+    in.hydraulics.normal_supply_Pa = real_from_hal(hs.normal_supply_Pa);
+    in.hydraulics.alternate_supply_Pa = real_from_hal(hs.alternate_supply_Pa);
+    in.hydraulics.accumulator_Pa = real_from_hal(hs.accumulator_Pa);
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        in.hydraulics.alt_pressure_Pa[i] = hs.alt_pressure_Pa[i];
+        in.hydraulics.alt_pressure_Pa[i] = real_from_hal(hs.alt_pressure_Pa[i]);
     }
     const hal::InertialData ir = hal::inertial();
     in.inertial.installed = ir.installed;
     in.inertial.valid = ir.valid;
-    in.inertial.along_accel_mps2 = ir.along_accel_mps2;
+    in.inertial.along_accel_mps2 = real_from_hal(ir.along_accel_mps2);
     const hal::ReverserData rv = hal::reverser();
     in.reverser.installed = rv.installed;
     in.reverser.valid = rv.valid;
     in.reverser.deployed = rv.deployed;
-    in.reverser.reverse_thrust_N = rv.reverse_thrust_N;
+    in.reverser.reverse_thrust_N = real_from_hal(rv.reverse_thrust_N);
     in.last_tick_cycles = cycles_now - g_prev_cycles;
     g_prev_cycles = cycles_now;
 
     g_core.tick(in, g_output);
 
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        hal::set_valve_command(i, g_output.valve_cmd_Pa[i]);
+        hal::set_valve_command(i, real_to_hal(g_output.valve_cmd_Pa[i]));
     }
     hal::set_crew_alert(g_output.alerts);
     hal::HydraulicCommands hc{};
     hc.normal_shutoff = g_output.hydraulics.normal_shutoff;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        hc.alt_valve_cmd_Pa[i] = g_output.hydraulics.alt_valve_cmd_Pa[i];
+        hc.alt_valve_cmd_Pa[i] = real_to_hal(g_output.hydraulics.alt_valve_cmd_Pa[i]);
     }
     hal::set_hydraulic_commands(hc);
 }

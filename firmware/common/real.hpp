@@ -4,10 +4,37 @@
 #define BCU_COMMON_REAL_HPP
 
 #include <cstdint>
+#include <cstring>
+
+#if defined(BCU_NUMERIC_FIXED)
+#include "common/fixed_real.hpp"
+#endif
 
 namespace bcu {
 
+#if defined(BCU_NUMERIC_FIXED)
+// BCU_NUMERIC=fixed: saturating Q31.32 in an int64_t (common/fixed_real.hpp, common/FIXED_POINT.md).
+using Real = fixed::Real64;
+
+// The HAL and link carry IEEE binary32: converted by integer code only (no float operation at run time).
+inline Real real_from_hal(const float x) {
+    uint32_t bits = 0U;
+    std::memcpy(&bits, &x, sizeof(bits));
+    return Real::from_ieee_bits(bits);
+}
+inline float real_to_hal(const Real x) { return static_cast<float>(x); }
+// Results clipped to the range, divisions by zero and non-finite HAL inputs since the last reset.
+inline uint32_t real_saturation_count() { return fixed::saturation_count(); }
+inline void reset_real_saturation_count() { fixed::reset_saturation_count(); }
+#else
 using Real = float;
+
+inline Real real_from_hal(const float x) { return x; }
+inline float real_to_hal(const Real x) { return x; }
+// float32 clips nothing silently (every clip is an explicit clamp): the count is 0.
+inline uint32_t real_saturation_count() { return 0U; }
+inline void reset_real_saturation_count() {}
+#endif
 
 constexpr Real kPi = 3.14159265358979f;
 constexpr Real kTwoPi = 6.28318530717959f;

@@ -309,8 +309,13 @@ inline constexpr ParamEntry kParamTable[] = {
 inline constexpr uint32_t kParamCount = static_cast<uint32_t>(sizeof(kParamTable) / sizeof(kParamTable[0]));
 
 // Every field is a 4-byte Real or count and the table names each field once: then the table covers BcuParams.
+#if !defined(BCU_NUMERIC_FIXED)
 static_assert(sizeof(Real) == sizeof(uint32_t), "one parameter is one 32-bit word");
 static_assert(sizeof(BcuParams) == (sizeof(Real) * kParamCount), "a BcuParams field is missing from kParamTable");
+#else
+// The fixed-point Real is 8 bytes beside 4-byte counts: the float build's exact check stands for both.
+static_assert(sizeof(BcuParams) <= (sizeof(Real) * kParamCount), "BcuParams has a field kParamTable lacks");
+#endif
 
 constexpr bool param_fields_distinct() {
     for (uint32_t i = 0U; i < kParamCount; ++i) {

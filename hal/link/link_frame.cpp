@@ -48,6 +48,8 @@ public:
         std::memcpy(&bits, &v, sizeof(bits));
         u32(bits);
     }
+    // A firmware Real travels as binary32 (the fixed-point build converts by integer code, common/real.hpp).
+    void real(const bcu::Real v) { f32(bcu::real_to_hal(v)); }
     size_t size() const { return n_; }
 
 private:
@@ -81,6 +83,7 @@ public:
         std::memcpy(&v, &bits, sizeof(v));
         return v;
     }
+    bcu::Real real() { return bcu::real_from_hal(f32()); }
     // Discretes travel as 0/1 bytes; anything else marks the frame as corrupt.
     bool flag(bool& ok) {
         const uint8_t b = u8();
@@ -220,31 +223,31 @@ DecodeStatus decode_sensor(const uint8_t* frame, uint32_t& seq, SensorFrame& in)
 void encode_output(const uint32_t seq, const bcu::BcuOutput& out_rec, const LinkCounters& counters, uint8_t* out) {
     Writer w(out);
     put_header(w, kOutputMagic, seq, kOutputPayloadBytes);
-    for (const float v : out_rec.valve_cmd_Pa) {
-        w.f32(v);
+    for (const bcu::Real v : out_rec.valve_cmd_Pa) {
+        w.real(v);
     }
     for (const bcu::WheelDiag& d : out_rec.wheel) {
-        w.f32(d.omega_meas_rad_s);
-        w.f32(d.omega_hat_rad_s);
-        w.f32(d.psi_hat_Nm);
-        w.f32(d.slip_hat);
-        w.f32(d.slip_setpoint);
-        w.f32(d.torque_cmd_Nm);
+        w.real(d.omega_meas_rad_s);
+        w.real(d.omega_hat_rad_s);
+        w.real(d.psi_hat_Nm);
+        w.real(d.slip_hat);
+        w.real(d.slip_setpoint);
+        w.real(d.torque_cmd_Nm);
         w.u8(static_cast<uint8_t>(d.law));
         w.u8(d.mode);
         w.u8(d.faults);
     }
-    w.f32(out_rec.v_hat_mps);
-    w.f32(out_rec.drag_over_mass_1_m);
+    w.real(out_rec.v_hat_mps);
+    w.real(out_rec.drag_over_mass_1_m);
     w.u32(out_rec.alerts);
     w.u32(out_rec.faults);
     w.u8(out_rec.mode);
     w.u8(out_rec.autobrake_state);
-    w.f32(out_rec.v_ref_mps);
+    w.real(out_rec.v_ref_mps);
     w.u32(out_rec.overruns);
     w.u8(out_rec.hydraulics.normal_shutoff ? 1U : 0U);
-    for (const float v : out_rec.hydraulics.alt_valve_cmd_Pa) {
-        w.f32(v);
+    for (const bcu::Real v : out_rec.hydraulics.alt_valve_cmd_Pa) {
+        w.real(v);
     }
     w.u8(out_rec.hydraulics.faults);
     w.u8(out_rec.inertial_state);
@@ -265,33 +268,33 @@ DecodeStatus decode_output(const uint8_t* frame, uint32_t& seq, bcu::BcuOutput& 
     Reader r(&frame[kHeaderBytes]);
     bcu::BcuOutput o{};
     bool ok = true;
-    for (float& v : o.valve_cmd_Pa) {
-        v = r.f32();
+    for (bcu::Real& v : o.valve_cmd_Pa) {
+        v = r.real();
     }
     for (bcu::WheelDiag& d : o.wheel) {
-        d.omega_meas_rad_s = r.f32();
-        d.omega_hat_rad_s = r.f32();
-        d.psi_hat_Nm = r.f32();
-        d.slip_hat = r.f32();
-        d.slip_setpoint = r.f32();
-        d.torque_cmd_Nm = r.f32();
+        d.omega_meas_rad_s = r.real();
+        d.omega_hat_rad_s = r.real();
+        d.psi_hat_Nm = r.real();
+        d.slip_hat = r.real();
+        d.slip_setpoint = r.real();
+        d.torque_cmd_Nm = r.real();
         const uint8_t law = r.u8();
         ok = ok && (law <= static_cast<uint8_t>(bcu::ActiveLaw::kBaseline));
         d.law = ok ? static_cast<bcu::ActiveLaw>(law) : bcu::ActiveLaw::kOff;
         d.mode = r.u8();
         d.faults = r.u8();
     }
-    o.v_hat_mps = r.f32();
-    o.drag_over_mass_1_m = r.f32();
+    o.v_hat_mps = r.real();
+    o.drag_over_mass_1_m = r.real();
     o.alerts = r.u32();
     o.faults = r.u32();
     o.mode = r.u8();
     o.autobrake_state = r.u8();
-    o.v_ref_mps = r.f32();
+    o.v_ref_mps = r.real();
     o.overruns = r.u32();
     o.hydraulics.normal_shutoff = r.flag(ok);
-    for (float& v : o.hydraulics.alt_valve_cmd_Pa) {
-        v = r.f32();
+    for (bcu::Real& v : o.hydraulics.alt_valve_cmd_Pa) {
+        v = r.real();
     }
     o.hydraulics.faults = r.u8();
     o.inertial_state = r.u8();

@@ -55,9 +55,11 @@ TraceRow trace_row(const Plant& plant, const bcu::BcuOutput& out, int n, bool br
     for (int i = 0; i < n; ++i) {
         const WheelTruth w = plant.wheel(i);
         const bcu::WheelDiag& d = out.wheel[i];
-        row.wheel[i] = TraceWheel{static_cast<float>(w.omega_rad_s), d.omega_meas_rad_s, static_cast<float>(w.slip),
-                                  d.slip_hat, d.slip_setpoint, d.torque_cmd_Nm, static_cast<float>(w.torque_Nm),
-                                  static_cast<float>(w.grip_moment_Nm), d.psi_hat_Nm, static_cast<float>(w.mu),
+        row.wheel[i] = TraceWheel{static_cast<float>(w.omega_rad_s), bcu::real_to_hal(d.omega_meas_rad_s),
+                                  static_cast<float>(w.slip), bcu::real_to_hal(d.slip_hat),
+                                  bcu::real_to_hal(d.slip_setpoint), bcu::real_to_hal(d.torque_cmd_Nm),
+                                  static_cast<float>(w.torque_Nm), static_cast<float>(w.grip_moment_Nm),
+                                  bcu::real_to_hal(d.psi_hat_Nm), static_cast<float>(w.mu),
                                   static_cast<float>(w.mu_peak), static_cast<float>(w.normal_load_N),
                                   static_cast<uint8_t>(d.law), d.mode, d.faults};
     }

@@ -1,0 +1,205 @@
+// The fixed-point Real of the BCU_NUMERIC=fixed build (common/real.hpp): a saturating signed Q31.32 number,
+// value = raw / 2^32 with raw an int64_t. One format holds every signal of the parameter table at once (2e7 Pa
+// beside 1e-4 of slip, gains spanning 1e6: firmware/common/FIXED_POINT.md, "Why one wide format"), so the
+// float32 firmware runs on it unchanged in its source.
+//
+// Semantics (all integer; no floating-point operation runs except in constant expressions):
+//  - Range symmetric, raw in [-(2^63 - 1), 2^63 - 1] (+-2.1e9, LSB 2.3e-10): INT64_MIN is never produced, so
+//    negation is total. A result outside saturates and adds one to the saturation counter (fixed_q's counter:
+//    fixed::saturation_count()), as do division by zero and a NaN or Inf decoded at the HAL boundary.
+//  - + and - exact (or saturated). * and / formed exactly (96/128-bit intermediate from 32x32 partial
+//    products: no __int128, which the Cortex-M3 lacks) and rounded once, half away from zero.
+//  - Construction from a float literal is constexpr and exact to the literal (rounded half away from zero
+//    below 2^-32): `Real x = 0.5f` folds at compile time; the M3 image gate shows no float code reaches run time.
+//    Integers convert explicitly (static_cast<Real>(n) and static_cast<uint32_t>(x): truncation toward zero,
+//    as float; saturated to the target range and counted).
+//  - The HAL and link carry IEEE binary32: from_ieee_bits()/ieee_bits() convert with integer code only
+//    (round to nearest even), so the host-fixed build and the Cortex-M3 give the same bits.
+#ifndef BCU_COMMON_FIXED_REAL_HPP
+#define BCU_COMMON_FIXED_REAL_HPP
+
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+#include "common/fixed_q.hpp"
+
+namespace bcu {
+namespace fixed {
+
+constexpr int64_t kRaw64Max = 9223372036854775807LL;
+constexpr int64_t kRaw64Min = -kRaw64Max;
+constexpr int32_t kFracBits64 = 32;
+
+namespace wide {
+
+inline int64_t saturated(const bool negative) {
+    note_saturation();
+    return negative ? kRaw64Min : kRaw64Max;
+}
+
+// a + b saturated: the wrapped unsigned sum overflowed when both inputs share a sign the sum lacks.
+constexpr int64_t add(const int64_t a, const int64_t b) {
+    const uint64_t s = static_cast<uint64_t>(a) + static_cast<uint64_t>(b);
+    const bool a_neg = a < 0;
+    const bool s_neg = (s >> 63U) != 0U;
+    if ((a_neg == (b < 0)) && (a_neg != s_neg)) {
+        return saturated(a_neg);
+    }
+    if (s == (static_cast<uint64_t>(1) << 63U)) {
+        return saturated(true);
+    }
+    return static_cast<int64_t>(s);
+}
+
+constexpr uint64_t magnitude(const int64_t v) {
+    return (v >= 0) ? static_cast<uint64_t>(v) : (static_cast<uint64_t>(-(v + 1)) + 1U);
+}
+
+constexpr int64_t with_sign(const uint64_t mag, const bool negative) {
+    if (mag > static_cast<uint64_t>(kRaw64Max)) {
+        return saturated(negative);
+    }
+    const int64_t m = static_cast<int64_t>(mag);
+    return negative ? -m : m;
+}
+
+// (a * b) / 2^32 rounded half away from zero, from four 32x32 -> 64 partial products of the magnitudes.
+constexpr int64_t mul(const int64_t a, const int64_t b) {
+    const bool negative = (a < 0) != (b < 0);
+    const uint64_t ua = magnitude(a);
+    const uint64_t ub = magnitude(b);
+    const uint64_t a_hi = ua >> 32U;
+    const uint64_t a_lo = ua & 0xFFFFFFFFULL;
+    const uint64_t b_hi = ub >> 32U;
+    const uint64_t b_lo = ub & 0xFFFFFFFFULL;
+    const uint64_t hh = a_hi * b_hi;
+    if (hh >= (static_cast<uint64_t>(1) << 31U)) {
+        return saturated(negative);
+    }
+    // ll + 2^31 cannot wrap: ll <= (2^32 - 1)^2.
+    const uint64_t terms[3] = {a_lo * b_hi, a_hi * b_lo, ((a_lo * b_lo) + 0x80000000ULL) >> 32U};
+    uint64_t acc = hh << 32U;
+    for (const uint64_t t : terms) {
+        if (t > (static_cast<uint64_t>(kRaw64Max) - acc)) {
+            return saturated(negative);
+        }
+        acc += t;
+    }
+    return with_sign(acc, negative);
+}
+
+// (a * 2^32) / b rounded half away from zero, saturated; b = 0 saturates by the sign of a (0 / 0 gives 0).
+int64_t div(int64_t a, int64_t b);
+
+// IEEE binary32 bit pattern <-> raw, integer only (the HAL boundary).
+int64_t from_ieee_bits(uint32_t bits);
+uint32_t to_ieee_bits(int64_t raw);
+
+// Truncation toward zero to an integer in [lo, hi], saturated and counted outside it.
+constexpr int64_t to_integer(const int64_t raw, const int64_t lo, const int64_t hi) {
+    const uint64_t whole = magnitude(raw) >> 32U;
+    const int64_t n = (raw < 0) ? -static_cast<int64_t>(whole) : static_cast<int64_t>(whole);
+    if (n > hi) {
+        note_saturation();
+        return hi;
+    }
+    if (n < lo) {
+        note_saturation();
+        return lo;
+    }
+    return n;
+}
+
+// An integer times 2^32, saturated.
+constexpr int64_t from_integer(const int64_t n) {
+    constexpr int64_t kLimit = kRaw64Max >> 32U;
+    if ((n > kLimit) || (n < -kLimit)) {
+        return saturated(n < 0);
+    }
+    return n * (static_cast<int64_t>(1) << 32U);
+}
+
+// A float (compile-time constant) times 2^32, rounded half away from zero. Beyond the range it folds to the
+// range end, uncounted (it is a constant: the firmware's clamp bounds of 1e10 become 2.1e9); NaN gives 0.
+constexpr int64_t from_float(const float x) {
+    const float scaled = x * 4294967296.0f;
+    constexpr float kTop = 9223372036854775808.0f;
+    if (scaled >= kTop) {
+        return kRaw64Max;
+    }
+    if (scaled <= -kTop) {
+        return kRaw64Min;
+    }
+    if (!(scaled == scaled)) {
+        return 0;
+    }
+    const float mag = (scaled < 0.0f) ? -scaled : scaled;
+    const int64_t whole = static_cast<int64_t>(mag);
+    const int64_t rounded = ((mag - static_cast<float>(whole)) >= 0.5f) ? (whole + 1) : whole;
+    return (scaled < 0.0f) ? -rounded : rounded;
+}
+
+}  // namespace wide
+
+class Real64 {
+public:
+    constexpr Real64() = default;
+    // Not explicit: float literals in the firmware ("0.5f") become Real constants at compile time.
+    // NOLINTNEXTLINE(google-explicit-constructor, hicpp-explicit-conversions)
+    constexpr Real64(const float x) : raw_(wide::from_float(x)) {}
+    template <typename T, typename std::enable_if<std::is_integral<T>::value, int>::type = 0>
+    constexpr explicit Real64(const T n) : raw_(wide::from_integer(static_cast<int64_t>(n))) {}
+
+    static constexpr Real64 from_raw(const int64_t raw) {
+        Real64 r;
+        r.raw_ = (raw == (-kRaw64Max - 1)) ? wide::saturated(true) : raw;
+        return r;
+    }
+    static Real64 from_ieee_bits(const uint32_t bits) { return from_raw(wide::from_ieee_bits(bits)); }
+    constexpr int64_t raw() const { return raw_; }
+    uint32_t ieee_bits() const { return wide::to_ieee_bits(raw_); }
+
+    template <typename T, typename std::enable_if<std::is_integral<T>::value, int>::type = 0>
+    constexpr explicit operator T() const {
+        constexpr int64_t kLo = static_cast<int64_t>(std::numeric_limits<T>::min());
+        constexpr int64_t kHi = static_cast<int64_t>(std::numeric_limits<T>::max() >> (sizeof(T) == 8U ? 1U : 0U));
+        return static_cast<T>(wide::to_integer(raw_, kLo, kHi));
+    }
+
+    // The nearest binary32 (integer code, as at the HAL), and that value widened: for the host tools and tests.
+    explicit operator float() const {
+        const uint32_t bits = ieee_bits();
+        float f = 0.0f;
+        std::memcpy(&f, &bits, sizeof(f));
+        return f;
+    }
+    explicit operator double() const { return static_cast<double>(static_cast<float>(*this)); }
+
+    constexpr Real64 operator-() const { return from_raw(-raw_); }
+    constexpr Real64 operator+() const { return *this; }
+    constexpr Real64& operator+=(const Real64 o) { raw_ = wide::add(raw_, o.raw_); return *this; }
+    constexpr Real64& operator-=(const Real64 o) { raw_ = wide::add(raw_, -o.raw_); return *this; }
+    constexpr Real64& operator*=(const Real64 o) { raw_ = wide::mul(raw_, o.raw_); return *this; }
+    Real64& operator/=(const Real64 o) { raw_ = wide::div(raw_, o.raw_); return *this; }
+
+    friend constexpr Real64 operator+(Real64 a, const Real64 b) { return a += b; }
+    friend constexpr Real64 operator-(Real64 a, const Real64 b) { return a -= b; }
+    friend constexpr Real64 operator*(Real64 a, const Real64 b) { return a *= b; }
+    friend Real64 operator/(Real64 a, const Real64 b) { return a /= b; }
+    friend constexpr bool operator==(const Real64 a, const Real64 b) { return a.raw_ == b.raw_; }
+    friend constexpr bool operator!=(const Real64 a, const Real64 b) { return a.raw_ != b.raw_; }
+    friend constexpr bool operator<(const Real64 a, const Real64 b) { return a.raw_ < b.raw_; }
+    friend constexpr bool operator<=(const Real64 a, const Real64 b) { return a.raw_ <= b.raw_; }
+    friend constexpr bool operator>(const Real64 a, const Real64 b) { return a.raw_ > b.raw_; }
+    friend constexpr bool operator>=(const Real64 a, const Real64 b) { return a.raw_ >= b.raw_; }
+
+private:
+    int64_t raw_{0};
+};
+
+}  // namespace fixed
+}  // namespace bcu
+
+#endif  // BCU_COMMON_FIXED_REAL_HPP
