@@ -29,6 +29,7 @@ AutobrakeSelect to_autobrake(const hal::AutobrakeSelector s) {
 
 bool app_init(const BcuParams& p) {
     hal::init();
+    reset_real_saturation_count();
     const bool ok = g_core.configure(p);
     g_output = BcuOutput{};
     g_prev_cycles = hal::cycle_counter();

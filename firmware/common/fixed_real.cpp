@@ -11,15 +11,16 @@ namespace {
 // The 32 fraction bits of r / d for r < d (r * 2^32 / d), and whether the rest is at least half of d.
 // One 64-bit division when r * 2^32 fits, else 32 restoring steps (d > 2^32 there, so 2r never wraps).
 uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_up) {
-    if ((r >> 32U) == 0U) {
-        const uint64_t n = r << 32U;
+    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
+    if ((r >> (64U - kF)) == 0U) {
+        const uint64_t n = r << kF;
         const uint64_t rest = n % d;
         round_up = rest >= (d - rest);
         return n / d;
     }
     uint64_t rest = r;
     uint64_t q = 0U;
-    for (uint32_t i = 0U; i < 32U; ++i) {
+    for (uint32_t i = 0U; i < kF; ++i) {
         const bool carry = (rest >> 63U) != 0U;
         rest <<= 1U;
         q <<= 1U;
@@ -46,12 +47,13 @@ int64_t div(const int64_t a, const int64_t b) {
     const uint64_t ua = magnitude(a);
     const uint64_t ub = magnitude(b);
     const uint64_t whole = ua / ub;
-    if (whole >= (static_cast<uint64_t>(1) << 31U)) {
+    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
+    if ((whole >> (63U - kF)) != 0U) {
         return saturated(negative);
     }
     bool round_up = false;
     const uint64_t frac = fraction_of(ua % ub, ub, round_up);
-    const uint64_t q = (whole << 32U) + frac + (round_up ? 1U : 0U);
+    const uint64_t q = (whole << kF) + frac + (round_up ? 1U : 0U);
     return with_sign(q, negative);
 }
 
@@ -71,10 +73,10 @@ int64_t from_ieee_bits(const uint32_t bits) {
     if (e == 0) {
         return 0;
     }
-    const int32_t shift = e - 118;
+    const int32_t shift = (e - 150) + kFracBits64;
     uint64_t mag = 0U;
     if (shift >= 0) {
-        if (shift > 39) {
+        if (shift > 39) {   // 2^24 * 2^39 = 2^63
             return saturated(negative);
         }
         mag = m << static_cast<uint32_t>(shift);
@@ -110,7 +112,7 @@ uint32_t to_ieee_bits(const int64_t raw) {
     } else {
         mag <<= (23U - top);
     }
-    const uint32_t biased = (top + 127U) - 32U;
+    const uint32_t biased = (top + 127U) - static_cast<uint32_t>(kFracBits64);
     return sign | (biased << 23U) | static_cast<uint32_t>(mag & 0x7FFFFFU);
 }
 

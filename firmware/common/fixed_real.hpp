@@ -30,7 +30,10 @@ namespace fixed {
 
 constexpr int64_t kRaw64Max = 9223372036854775807LL;
 constexpr int64_t kRaw64Min = -kRaw64Max;
-constexpr int32_t kFracBits64 = 32;
+#ifndef BCU_FIXED_FRAC_BITS
+#define BCU_FIXED_FRAC_BITS 32
+#endif
+constexpr int32_t kFracBits64 = BCU_FIXED_FRAC_BITS;
 
 namespace wide {
 
@@ -65,29 +68,30 @@ constexpr int64_t with_sign(const uint64_t mag, const bool negative) {
     return negative ? -m : m;
 }
 
-// (a * b) / 2^32 rounded half away from zero, from four 32x32 -> 64 partial products of the magnitudes.
+// The 128-bit product hi:lo of two magnitudes from four 32x32 -> 64 partial products (no __int128 on the M3).
+constexpr uint64_t kLow32 = 0xFFFFFFFFULL;
+constexpr uint64_t product_hi(const uint64_t a, const uint64_t b, uint64_t& lo) {
+    const uint64_t ll = (a & kLow32) * (b & kLow32);
+    const uint64_t lh = (a & kLow32) * (b >> 32U);
+    const uint64_t hl = (a >> 32U) * (b & kLow32);
+    const uint64_t mid = (ll >> 32U) + (lh & kLow32) + (hl & kLow32);
+    lo = (mid << 32U) | (ll & kLow32);
+    return ((a >> 32U) * (b >> 32U)) + (lh >> 32U) + (hl >> 32U) + (mid >> 32U);
+}
+
+// (a * b) / 2^F rounded half away from zero (on the magnitudes), saturated.
 constexpr int64_t mul(const int64_t a, const int64_t b) {
     const bool negative = (a < 0) != (b < 0);
-    const uint64_t ua = magnitude(a);
-    const uint64_t ub = magnitude(b);
-    const uint64_t a_hi = ua >> 32U;
-    const uint64_t a_lo = ua & 0xFFFFFFFFULL;
-    const uint64_t b_hi = ub >> 32U;
-    const uint64_t b_lo = ub & 0xFFFFFFFFULL;
-    const uint64_t hh = a_hi * b_hi;
-    if (hh >= (static_cast<uint64_t>(1) << 31U)) {
+    uint64_t lo = 0U;
+    uint64_t hi = product_hi(magnitude(a), magnitude(b), lo);
+    constexpr uint64_t kHalf = static_cast<uint64_t>(1) << static_cast<uint32_t>(kFracBits64 - 1);
+    const uint64_t lo_r = lo + kHalf;
+    hi += (lo_r < lo) ? 1U : 0U;
+    if ((hi >> static_cast<uint32_t>(kFracBits64 - 1)) != 0U) {
         return saturated(negative);
     }
-    // ll + 2^31 cannot wrap: ll <= (2^32 - 1)^2.
-    const uint64_t terms[3] = {a_lo * b_hi, a_hi * b_lo, ((a_lo * b_lo) + 0x80000000ULL) >> 32U};
-    uint64_t acc = hh << 32U;
-    for (const uint64_t t : terms) {
-        if (t > (static_cast<uint64_t>(kRaw64Max) - acc)) {
-            return saturated(negative);
-        }
-        acc += t;
-    }
-    return with_sign(acc, negative);
+    const uint64_t q = (hi << static_cast<uint32_t>(64 - kFracBits64)) | (lo_r >> static_cast<uint32_t>(kFracBits64));
+    return with_sign(q, negative);
 }
 
 // (a * 2^32) / b rounded half away from zero, saturated; b = 0 saturates by the sign of a (0 / 0 gives 0).
@@ -99,7 +103,7 @@ uint32_t to_ieee_bits(int64_t raw);
 
 // Truncation toward zero to an integer in [lo, hi], saturated and counted outside it.
 constexpr int64_t to_integer(const int64_t raw, const int64_t lo, const int64_t hi) {
-    const uint64_t whole = magnitude(raw) >> 32U;
+    const uint64_t whole = magnitude(raw) >> static_cast<uint32_t>(kFracBits64);
     const int64_t n = (raw < 0) ? -static_cast<int64_t>(whole) : static_cast<int64_t>(whole);
     if (n > hi) {
         note_saturation();
@@ -114,17 +118,17 @@ constexpr int64_t to_integer(const int64_t raw, const int64_t lo, const int64_t 
 
 // An integer times 2^32, saturated.
 constexpr int64_t from_integer(const int64_t n) {
-    constexpr int64_t kLimit = kRaw64Max >> 32U;
+    constexpr int64_t kLimit = kRaw64Max >> static_cast<uint32_t>(kFracBits64);
     if ((n > kLimit) || (n < -kLimit)) {
         return saturated(n < 0);
     }
-    return n * (static_cast<int64_t>(1) << 32U);
+    return n * (static_cast<int64_t>(1) << static_cast<uint32_t>(kFracBits64));
 }
 
 // A float (compile-time constant) times 2^32, rounded half away from zero. Beyond the range it folds to the
 // range end, uncounted (it is a constant: the firmware's clamp bounds of 1e10 become 2.1e9); NaN gives 0.
 constexpr int64_t from_float(const float x) {
-    const float scaled = x * 4294967296.0f;
+    const float scaled = x * static_cast<float>(static_cast<int64_t>(1) << static_cast<uint32_t>(kFracBits64));
     constexpr float kTop = 9223372036854775808.0f;
     if (scaled >= kTop) {
         return kRaw64Max;

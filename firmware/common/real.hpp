@@ -15,6 +15,7 @@ namespace bcu {
 #if defined(BCU_NUMERIC_FIXED)
 // BCU_NUMERIC=fixed: saturating Q31.32 in an int64_t (common/fixed_real.hpp, common/FIXED_POINT.md).
 using Real = fixed::Real64;
+constexpr bool kRealIsFixed = true;
 
 // The HAL and link carry IEEE binary32: converted by integer code only (no float operation at run time).
 inline Real real_from_hal(const float x) {
@@ -28,6 +29,7 @@ inline uint32_t real_saturation_count() { return fixed::saturation_count(); }
 inline void reset_real_saturation_count() { fixed::reset_saturation_count(); }
 #else
 using Real = float;
+constexpr bool kRealIsFixed = false;
 
 inline Real real_from_hal(const float x) { return x; }
 inline float real_to_hal(const Real x) { return x; }

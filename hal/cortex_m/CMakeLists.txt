@@ -2,11 +2,14 @@
 #   bcu_pil_<board>.elf       PIL mode, paced by host frames over semihosting FIFOs (fast, default)
 #   bcu_pil_uart_<board>.elf  PIL mode over the CMSDK UART0 driver (realistic, slow)
 #   bcu_rt_<board>.elf        real-time mode, paced by the 7 ms SysTick interrupt
-set(BCU_BOARD "an386" CACHE STRING "Target board: an386 (MPS2 Cortex-M4F) or an500 (MPS2 Cortex-M7)")
-set_property(CACHE BCU_BOARD PROPERTY STRINGS an386 an500)
+set(BCU_BOARD "an386" CACHE STRING "Target board: an386 (MPS2 Cortex-M4F), an500 (MPS2 Cortex-M7) or an385 (MPS2 Cortex-M3)")
+set_property(CACHE BCU_BOARD PROPERTY STRINGS an386 an500 an385)
 set(board_dir ${CMAKE_CURRENT_SOURCE_DIR}/mps2_${BCU_BOARD})
 if(NOT EXISTS ${board_dir}/board.hpp)
-  message(FATAL_ERROR "Unknown BCU_BOARD '${BCU_BOARD}' (expected an386 or an500)")
+  message(FATAL_ERROR "Unknown BCU_BOARD '${BCU_BOARD}' (expected an386, an500 or an385)")
+endif()
+if(BCU_BOARD STREQUAL "an385" AND NOT BCU_NUMERIC STREQUAL "fixed")
+  message(FATAL_ERROR "BCU_BOARD an385 (Cortex-M3, no FPU) runs the fixed-point build only: BCU_NUMERIC=fixed")
 endif()
 
 add_library(bcu_hal_cortex_m STATIC

@@ -84,6 +84,7 @@ struct RunResult {
     uint32_t alerts_seen = 0;           // OR of every tick's alerts
     uint32_t failure_alerts_seen = 0;   // the same without the status bits (autobrake disarm, protection release)
     uint8_t final_mode = 0;
+    uint32_t saturations = 0;           // fixed-point build: the firmware's clipped results since power-up
     LandingMetrics landing;             // landing.landing false unless is_landing_run()
 };
 

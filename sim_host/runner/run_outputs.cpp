@@ -105,6 +105,9 @@ std::string summary_json(const Scenario& sc, const RunResult& r, const std::map<
     o << "  \"final_faults\": " << r.final_faults << ",\n";
     o << "  \"final_alerts\": " << r.final_alerts << ",\n";
     o << "  \"final_mode\": " << static_cast<int>(r.final_mode) << ",\n";
+    if (bcu::kRealIsFixed) {
+        o << "  \"saturations\": " << r.saturations << ",\n";
+    }
     if (r.landing.landing) {
         write_landing_json(o, r.landing);
     }

@@ -87,6 +87,7 @@ void FaultResponse::add(const bcu::BcuOutput& out, double t_s, RunResult& r) con
     r.final_faults = out.faults;
     r.final_alerts = out.alerts;
     r.final_mode = out.mode;
+    r.saturations = bcu::real_saturation_count();   // in-process firmware only (0 in PIL and in the float build)
 }
 
 }  // namespace sim

@@ -96,6 +96,9 @@ std::vector<std::string> csv_header(const Spec& spec) {
         h.emplace_back(c);
     }
     h.insert(h.end(), landing_columns().begin(), landing_columns().end());
+    if (bcu::kRealIsFixed) {
+        h.emplace_back("saturations");   // the fixed-point build's clipped results (common/FIXED_POINT.md)
+    }
     return h;
 }
 
@@ -113,7 +116,8 @@ std::string RunEngine::failed_row(int64_t index, int rc, const std::string& erro
     for (size_t k = 2; k < sizeof kSummaryColumns / sizeof kSummaryColumns[0]; ++k) {
         s += ",";
     }
-    return s + landing_empty_fields();
+    s += landing_empty_fields();
+    return bcu::kRealIsFixed ? (s + ",") : s;
 }
 
 std::string RunEngine::crashed_row(int64_t index, const std::string& why) const {
@@ -163,7 +167,8 @@ std::string RunEngine::row(int64_t index) {
              fmt(r.min_distance_m > 0.0 ? uniform_distance_m / r.min_distance_m : 0.0) + "," +
              fmt(r.max_lock_s > 0.0 ? r.lock_after_step_s : -1.0);
         const double first_torque_s = r.landing.first_torque_s;
-        return s + landing_fields(sc, r, first_torque_s >= 0.0 ? sim::run_peak_hold_from(sc, first_torque_s) : 0.0);
+        s += landing_fields(sc, r, first_torque_s >= 0.0 ? sim::run_peak_hold_from(sc, first_torque_s) : 0.0);
+        return bcu::kRealIsFixed ? (s + "," + fmt(r.saturations)) : s;
     } catch (const std::exception& e) {
         return failed_row(index, kRcBadScenario, std::string("exception: ") + e.what());
     }

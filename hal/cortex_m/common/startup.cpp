@@ -59,10 +59,12 @@ extern "C" __attribute__((section(".isr_vector"), used)) const VectorTable g_vec
 extern "C" void Default_Handler() { hal::cm::stop(false); }
 
 extern "C" void Reset_Handler() {
+#if defined(__ARM_FP)
     // CP10/CP11 full access before the first floating-point instruction (the FPU is off out of reset).
     hal::cm::reg(hal::cm::kScbCpacr) |= (0xFU << 20U);
     hal::cm::dsb();
     hal::cm::isb();
+#endif  // an FPU-less core (Cortex-M3, fixed-point build) has no CPACR
 
     // Linker-defined bounds are distinct symbols by construction (CODING_RULES.md deviation D2).
     const uint32_t* src = &__data_load__;
