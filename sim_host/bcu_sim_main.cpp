@@ -181,8 +181,11 @@ bool timing_report(const std::string& out_dir, const sim::TickTiming& timing, st
         return false;
     }
     std::cout << std::flush;
-    const int rc = sim::run_child({python(), std::string(BCU_SOURCE_DIR) + "/tools/timing_report.py", csv,
-                                   "--budget", std::string(BCU_SOURCE_DIR) + "/tools/timing_budget.txt"},
+    // The budget at the board's own clock: tools/timing_budget_<board>.txt where one exists (an385, Cortex-M3).
+    const std::string board = sim::pil_board_of_image(sim::resolve_pil_options(sim::default_pil_options()).image_path);
+    const std::string tools_dir = std::string(BCU_SOURCE_DIR) + "/tools/";
+    const std::string budget = (board == "an385") ? tools_dir + "timing_budget_an385.txt" : tools_dir + "timing_budget.txt";
+    const int rc = sim::run_child({python(), tools_dir + "timing_report.py", csv, "--budget", budget},
                                   out_dir + "/timing_report.txt", error);
     if (rc < 0) {
         std::remove((out_dir + "/timing_report.txt").c_str());

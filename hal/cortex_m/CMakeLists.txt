@@ -48,9 +48,15 @@ bcu_add_image(bcu_rt_${BCU_BOARD} common/rt_main.cpp)
 # Embedded gates and QEMU smoke tests of this board's images: ctest --test-dir build/<preset>
 set(bcu_lib_ci_dirs ${PROJECT_BINARY_DIR}/firmware ${PROJECT_BINARY_DIR}/hal/CMakeFiles
     ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/bcu_hal_cortex_m.dir)
+# The FPU-less Cortex-M3 (fixed-point build): its own budgets (8-byte Real, 64-bit integer arithmetic) and the
+# gate that no soft-float routine at all is linked.
+set(bcu_gate_env "")
+if(BCU_BOARD STREQUAL "an385")
+  set(bcu_gate_env env BCU_GATE_BUDGETS=${PROJECT_SOURCE_DIR}/tools/gates/budgets_an385.txt BCU_GATE_NO_SOFT_FLOAT=1)
+endif()
 foreach(image bcu_pil_${BCU_BOARD} bcu_pil_uart_${BCU_BOARD} bcu_rt_${BCU_BOARD})
   add_test(NAME gate_${image}
-    COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/check_image.sh $<TARGET_FILE:${image}>
+    COMMAND ${bcu_gate_env} sh ${PROJECT_SOURCE_DIR}/tools/gates/check_image.sh $<TARGET_FILE:${image}>
             ${bcu_lib_ci_dirs} ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${image}.dir
             --isr Default_Handler --isr SysTick_Handler)
   set_tests_properties(gate_${image} PROPERTIES LABELS "gate")

@@ -77,7 +77,10 @@ struct PilOptions {
 
 // Defaults resolved from the build tree and the environment (BCU_QEMU, BCU_PIL_IMAGE, BCU_PIL_UART_IMAGE).
 PilOptions default_pil_options();
-// Empty paths replaced by the defaults (the UART image for the UART transport).
+// The board of a bcu_pil[_uart]_<board>.elf image name ("an385", "an386", "an500"), "" for another name.
+std::string pil_board_of_image(const std::string& image_path);
+// Empty paths replaced by the defaults (the UART image for the UART transport); the default machine replaced by
+// the image's board (mps2-<board>).
 PilOptions resolve_pil_options(const PilOptions& options);
 // Before a run writes anything: false (error set) when the image, QEMU or (with insn_report) the plugin is missing.
 bool pil_preflight(const PilOptions& options, std::string& error);

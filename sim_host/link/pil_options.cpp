@@ -35,6 +35,17 @@ bool executable_found(const std::string& name) {
 
 }  // namespace
 
+std::string pil_board_of_image(const std::string& image_path) {
+    const size_t slash = image_path.find_last_of('/');
+    const std::string name = image_path.substr(slash == std::string::npos ? 0U : slash + 1U);
+    for (const char* board : {"an385", "an386", "an500"}) {
+        if (name.find(std::string("_") + board + ".elf") != std::string::npos) {
+            return board;
+        }
+    }
+    return "";
+}
+
 PilOptions default_pil_options() {
     PilOptions o;
     o.qemu_path = env_value("BCU_QEMU", "qemu-system-arm");
@@ -56,6 +67,11 @@ PilOptions resolve_pil_options(const PilOptions& options) {
     }
     if (o.plugin_path.empty()) {
         o.plugin_path = d.plugin_path;
+    }
+    // The default machine follows a bcu_pil_<board>.elf image of another board (the cortex-m3 preset's an385).
+    const std::string board = pil_board_of_image(o.image_path);
+    if ((o.machine == PilOptions{}.machine) && !board.empty()) {
+        o.machine = "mps2-" + board;
     }
     return o;
 }

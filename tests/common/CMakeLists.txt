@@ -20,3 +20,8 @@ add_test(NAME fixed_q_m3_no_soft_float_selftest
                  ${CMAKE_CURRENT_BINARY_DIR}/fixed_q_m3_plant "${fixed_q_strict}")
 set_tests_properties(fixed_q_m3_no_soft_float fixed_q_m3_no_soft_float_selftest PROPERTIES LABELS "gate"
                      SKIP_RETURN_CODE 77)
+
+# The Q31.32 Real of the fixed-point build (common/fixed_real.hpp) against exact __int128 references.
+add_executable(fixed_real_tests test_fixed_real.cpp)
+target_link_libraries(fixed_real_tests PRIVATE bcu_common GTest::gtest_main)
+gtest_discover_tests(fixed_real_tests PROPERTIES LABELS firmware)

@@ -24,6 +24,19 @@ if [ -n "$bad" ]; then
   status=1
 fi
 
+# An FPU-less target running the fixed-point build (BCU_GATE_NO_SOFT_FLOAT=1, the cortex-m3 preset): no
+# single-precision soft-float routine either, so no floating-point operation runs on it at all.
+if [ "${BCU_GATE_NO_SOFT_FLOAT:-0}" = 1 ]; then
+  soft=$("$NM" "$elf" | awk '{print $NF}' | grep -E '^(__aeabi_f.*|__aeabi_[a-z0-9]*2f|__[a-z]*[sd]f[0-9]?)$' | sort -u || true)
+  if [ -n "$soft" ]; then
+    echo "$name: FAIL soft-float routines in an image that must run without floating point:"
+    echo "$soft" | sed 's/^/  /'
+    status=1
+  else
+    echo "$name: no soft-float routine (__aeabi_f*, __aeabi_d*, __*sf*/__*df*)"
+  fi
+fi
+
 # Section sizes (Berkeley format is not enough: read the section table).
 sections=$("$SIZE" -A "$elf")
 sec() { echo "$sections" | awk -v s="$1" '$1 == s {print $2; f=1} END {if (!f) print 0}'; }

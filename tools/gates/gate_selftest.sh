@@ -44,6 +44,17 @@ symbols)
   plant clean PASS "-fno-exceptions -fno-rtti" <<'SRC'
 float scale(float a, float b) { return a * b + 1.0f; }
 SRC
+  case "$cpu" in
+  *float-abi=soft*)
+    # The FPU-less target's gate (BCU_GATE_NO_SOFT_FLOAT=1) must name a single-precision soft-float call.
+    BCU_GATE_NO_SOFT_FLOAT=1
+    export BCU_GATE_NO_SOFT_FLOAT
+    plant soft_float '^  __aeabi_fmul$' "-fno-exceptions -fno-rtti" <<'SRC'
+float scale(float a, float b) { return a * b; }
+SRC
+    unset BCU_GATE_NO_SOFT_FLOAT
+    ;;
+  esac
   plant malloc '^  malloc$' "-fno-exceptions" <<'SRC'
 #include <cstdlib>
 void* grab() { return std::malloc(16); }
