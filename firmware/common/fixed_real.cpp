@@ -6,57 +6,6 @@ namespace bcu {
 namespace fixed {
 namespace wide {
 
-namespace {
-
-// The 32 fraction bits of r / d for r < d (r * 2^32 / d), and whether the rest is at least half of d.
-// One 64-bit division when r * 2^32 fits, else 32 restoring steps (d > 2^32 there, so 2r never wraps).
-uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_up) {
-    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
-    if ((r >> (64U - kF)) == 0U) {
-        const uint64_t n = r << kF;
-        const uint64_t rest = n % d;
-        round_up = rest >= (d - rest);
-        return n / d;
-    }
-    uint64_t rest = r;
-    uint64_t q = 0U;
-    for (uint32_t i = 0U; i < kF; ++i) {
-        const bool carry = (rest >> 63U) != 0U;
-        rest <<= 1U;
-        q <<= 1U;
-        if (carry || (rest >= d)) {
-            rest -= d;
-            q |= 1U;
-        }
-    }
-    round_up = (rest >= (d - rest));
-    return q;
-}
-
-}  // namespace
-
-int64_t div(const int64_t a, const int64_t b) {
-    const bool negative = (a < 0) != (b < 0);
-    if (b == 0) {
-        if (a == 0) {
-            note_saturation();
-            return 0;
-        }
-        return saturated(a < 0);
-    }
-    const uint64_t ua = magnitude(a);
-    const uint64_t ub = magnitude(b);
-    const uint64_t whole = ua / ub;
-    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
-    if ((whole >> (63U - kF)) != 0U) {
-        return saturated(negative);
-    }
-    bool round_up = false;
-    const uint64_t frac = fraction_of(ua % ub, ub, round_up);
-    const uint64_t q = (whole << kF) + frac + (round_up ? 1U : 0U);
-    return with_sign(q, negative);
-}
-
 // value = 1.m * 2^(e - 127) = M * 2^(e - 150); raw = M * 2^(e - 118). NaN gives 0, Inf the range end (counted);
 // subnormals (below 1.2e-38) are far below one LSB and give 0.
 int64_t from_ieee_bits(const uint32_t bits) {

@@ -94,8 +94,55 @@ constexpr int64_t mul(const int64_t a, const int64_t b) {
     return with_sign(q, negative);
 }
 
-// (a * 2^32) / b rounded half away from zero, saturated; b = 0 saturates by the sign of a (0 / 0 gives 0).
-int64_t div(int64_t a, int64_t b);
+// The F fraction bits of r / d for r < d (r * 2^F / d), and whether the rest is at least half of d.
+// One 64-bit division when r * 2^F fits, else F restoring steps (the carry keeps 2r exact).
+constexpr uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_up) {
+    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
+    if ((r >> (64U - kF)) == 0U) {
+        const uint64_t n = r << kF;
+        const uint64_t rest = n % d;
+        round_up = rest >= (d - rest);
+        return n / d;
+    }
+    uint64_t rest = r;
+    uint64_t q = 0U;
+    for (uint32_t i = 0U; i < kF; ++i) {
+        const bool carry = (rest >> 63U) != 0U;
+        rest <<= 1U;
+        q <<= 1U;
+        if (carry || (rest >= d)) {
+            rest -= d;
+            q |= 1U;
+        }
+    }
+    round_up = (rest >= (d - rest));
+    return q;
+}
+
+// (a * 2^F) / b rounded half away from zero, saturated; b = 0 saturates by the sign of a (0 / 0 gives 0).
+// Out of line where it runs (one copy in flash, not one per division of the firmware).
+__attribute__((noinline)) constexpr int64_t div(const int64_t a, const int64_t b) {
+    const bool negative = (a < 0) != (b < 0);
+    if (b == 0) {
+        if (a == 0) {
+            note_saturation();
+            return 0;
+        }
+        return saturated(a < 0);
+    }
+    const uint64_t ua = magnitude(a);
+    const uint64_t ub = magnitude(b);
+    const uint64_t whole = ua / ub;
+    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
+    if ((whole >> (63U - kF)) != 0U) {
+        return saturated(negative);
+    }
+    bool round_up = false;
+    const uint64_t frac = fraction_of(ua % ub, ub, round_up);
+    const uint64_t q = (whole << kF) + frac + (round_up ? 1U : 0U);
+    return with_sign(q, negative);
+}
+
 
 // IEEE binary32 bit pattern <-> raw, integer only (the HAL boundary).
 int64_t from_ieee_bits(uint32_t bits);
@@ -186,12 +233,12 @@ public:
     constexpr Real64& operator+=(const Real64 o) { raw_ = wide::add(raw_, o.raw_); return *this; }
     constexpr Real64& operator-=(const Real64 o) { raw_ = wide::add(raw_, -o.raw_); return *this; }
     constexpr Real64& operator*=(const Real64 o) { raw_ = wide::mul(raw_, o.raw_); return *this; }
-    Real64& operator/=(const Real64 o) { raw_ = wide::div(raw_, o.raw_); return *this; }
+    constexpr Real64& operator/=(const Real64 o) { raw_ = wide::div(raw_, o.raw_); return *this; }
 
     friend constexpr Real64 operator+(Real64 a, const Real64 b) { return a += b; }
     friend constexpr Real64 operator-(Real64 a, const Real64 b) { return a -= b; }
     friend constexpr Real64 operator*(Real64 a, const Real64 b) { return a *= b; }
-    friend Real64 operator/(Real64 a, const Real64 b) { return a /= b; }
+    friend constexpr Real64 operator/(Real64 a, const Real64 b) { return a /= b; }
     friend constexpr bool operator==(const Real64 a, const Real64 b) { return a.raw_ == b.raw_; }
     friend constexpr bool operator!=(const Real64 a, const Real64 b) { return a.raw_ != b.raw_; }
     friend constexpr bool operator<(const Real64 a, const Real64 b) { return a.raw_ < b.raw_; }

@@ -70,7 +70,7 @@ set_tests_properties(rt_smoke_${BCU_BOARD} PROPERTIES LABELS "qemu" SKIP_RETURN_
 add_test(NAME gate_selftest_symbols
   COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/gate_selftest.sh symbols ${CMAKE_CXX_COMPILER} "${BCU_CPU_FLAGS}")
 add_test(NAME gate_selftest_stack_${BCU_BOARD}
-  COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/gate_selftest.sh stack $<TARGET_FILE:bcu_pil_${BCU_BOARD}>
+  COMMAND ${bcu_gate_env} sh ${PROJECT_SOURCE_DIR}/tools/gates/gate_selftest.sh stack $<TARGET_FILE:bcu_pil_${BCU_BOARD}>
           ${bcu_lib_ci_dirs} ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/bcu_pil_${BCU_BOARD}.dir
           --isr Default_Handler --isr SysTick_Handler)
 set_tests_properties(gate_selftest_symbols gate_selftest_stack_${BCU_BOARD} PROPERTIES LABELS "gate")

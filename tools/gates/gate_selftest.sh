@@ -97,7 +97,7 @@ stack)
   else
     ok "stack: measured worst path $worst B passes the project budget"
     for b in "$worst" $((worst - 1)); do
-      sed "s/^stack_bytes *=.*/stack_bytes = $b/" "$here/budgets.txt" > "$work/budgets.txt"
+      sed "s/^stack_bytes *=.*/stack_bytes = $b/" "${BCU_GATE_BUDGETS:-$here/budgets.txt}" > "$work/budgets.txt"
       rc=0
       out=$(BCU_GATE_BUDGETS="$work/budgets.txt" sh "$gate" "$image" "$@") || rc=$?
       if [ "$b" -eq "$worst" ]; then

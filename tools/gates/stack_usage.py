@@ -16,7 +16,9 @@ import sys
 EXCEPTION_FRAME_FP = 104
 # newlib-nano leaves (thumb2, no frame beyond a few saved registers): conservative bounds in bytes.
 KNOWN_LEAVES = {"memcpy": 16, "memset": 16, "memmove": 16, "__aeabi_memcpy": 16, "__aeabi_memset": 16,
-                "__aeabi_memclr": 16, "__aeabi_memcpy4": 16, "__aeabi_memclr4": 16, "__aeabi_uldivmod": 32, "strlen": 16}
+                "__aeabi_memclr": 16, "__aeabi_memcpy4": 16, "__aeabi_memclr4": 16, "__aeabi_uldivmod": 32, "strlen": 16,
+                # signed 64-bit division (fixed-point build): a wrapper pushing 24 B around __udivmoddi4
+                "__aeabi_ldivmod": 64}
 
 NODE = re.compile(r'node: \{ title: "([^"]+)" label: "((?:[^"\\]|\\.)*)"')
 EDGE = re.compile(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"')
