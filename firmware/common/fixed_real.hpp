@@ -30,10 +30,8 @@ namespace fixed {
 
 constexpr int64_t kRaw64Max = 9223372036854775807LL;
 constexpr int64_t kRaw64Min = -kRaw64Max;
-#ifndef BCU_FIXED_FRAC_BITS
-#define BCU_FIXED_FRAC_BITS 32
-#endif
-constexpr int32_t kFracBits64 = BCU_FIXED_FRAC_BITS;
+// 32 fractional bits (Q31.32): FIXED_POINT.md gives the measurements behind the choice (28 and 36 bits tried).
+constexpr int32_t kFracBits64 = 32;
 
 namespace wide {
 
@@ -95,7 +93,9 @@ constexpr int64_t mul(const int64_t a, const int64_t b) {
 }
 
 // The F fraction bits of r / d for r < d (r * 2^F / d), and whether the rest is at least half of d.
-// One 64-bit division when r * 2^F fits, else F restoring steps (the carry keeps 2r exact).
+// One 64-bit division when r * 2^F fits; else (d >= 2^(64-F)) one step of Knuth's algorithm D with 32-bit
+// digits: d normalised (top bit set), the quotient digit estimated from the divisor's top digit (never low,
+// at most 2 high) and corrected against the exact 128-bit remainder.
 constexpr uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_up) {
     constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
     if ((r >> (64U - kF)) == 0U) {
@@ -104,18 +104,24 @@ constexpr uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_u
         round_up = rest >= (d - rest);
         return n / d;
     }
-    uint64_t rest = r;
-    uint64_t q = 0U;
-    for (uint32_t i = 0U; i < kF; ++i) {
-        const bool carry = (rest >> 63U) != 0U;
-        rest <<= 1U;
-        q <<= 1U;
-        if (carry || (rest >= d)) {
-            rest -= d;
-            q |= 1U;
-        }
+    const uint32_t norm = static_cast<uint32_t>(__builtin_clzll(d));
+    const uint64_t dn = d << norm;
+    const uint64_t rn = r << norm;   // < dn
+    // Numerator rn * 2^F as hi:lo; digit estimate rn * 2^(F-32) / top digit of dn.
+    const uint64_t n_hi = rn >> (64U - kF);
+    const uint64_t n_lo = rn << kF;
+    uint64_t q = rn / (dn >> 32U);
+    q = (q >> kF) != 0U ? ((static_cast<uint64_t>(1) << kF) - 1U) : q;
+    uint64_t p_lo = 0U;
+    uint64_t p_hi = product_hi(q, dn, p_lo);
+    // While q * dn exceeds the numerator, step q down (at most twice).
+    for (uint32_t i = 0U; (i < 3U) && ((p_hi > n_hi) || ((p_hi == n_hi) && (p_lo > n_lo))); ++i) {
+        --q;
+        p_hi -= (p_lo < dn) ? 1U : 0U;
+        p_lo -= dn;
     }
-    round_up = (rest >= (d - rest));
+    const uint64_t rest = n_lo - p_lo;   // < dn: the high words agree
+    round_up = rest >= (dn - rest);
     return q;
 }
 

@@ -80,7 +80,7 @@ TEST(FixedReal, MultiplyIsTheExactProductRoundedOnce) {
 }
 
 TEST(FixedReal, DivideIsTheExactQuotientRoundedOnce) {
-    for (int i = 0; i < 20000; ++i) {
+    for (int i = 0; i < 200000; ++i) {
         const int64_t a = sample();
         int64_t b = sample();
         b = (b == 0) ? 1 : b;
