@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+if(NOT BCU_NUMERIC STREQUAL "fixed")   # float-only: the unit tests compare Real with float literals (gtest)
 add_executable(firmware_tests
   common/test_mat2.cpp
   config/test_bcu_params.cpp
@@ -36,6 +37,7 @@ add_executable(firmware_tests
 )
 target_link_libraries(firmware_tests PRIVATE bcu_firmware GTest::gtest_main)
 gtest_discover_tests(firmware_tests PROPERTIES LABELS firmware)
+endif()
 # The application layer against a HAL whose inputs the test writes and whose commands it reads (the fuzzing HAL).
 add_executable(app_tests app/test_bcu_app.cpp fuzz/fuzz_hal.cpp)
 target_link_libraries(app_tests PRIVATE bcu_app GTest::gtest_main)
@@ -76,6 +78,7 @@ target_compile_definitions(sim_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DI
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(sim_tests PROPERTIES LABELS sim)
 
+if(NOT BCU_NUMERIC STREQUAL "fixed")   # float-only: sweeps the float parameter table by its float printing
 # Every numeric scenario key and firmware parameter at both ends of its documented range (tests/sim/test_range_sweep.cpp).
 add_executable(range_sweep_tests sim/test_range_sweep.cpp)
 target_link_libraries(range_sweep_tests PRIVATE sim_core GTest::gtest_main)
@@ -83,6 +86,7 @@ target_compile_definitions(range_sweep_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_S
 target_include_directories(range_sweep_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(range_sweep_tests PROPERTIES LABELS sim)
 
+endif()
 # Campaign tool: spec parser, draws, and the command line (jobs, shards, merge, resume, replay, Slurm, parallel).
 add_subdirectory(campaign)
 # The fixed-point foundation: unit tests and the Cortex-M3 soft-float evidence.
@@ -92,6 +96,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plant/CMakeLists.txt)
   add_subdirectory(plant)
 endif()
 
+if(NOT BCU_NUMERIC STREQUAL "fixed")   # float-only: the invariant checker reads Real as float
 # Fuzz entry point (R-01, R-02). Without libFuzzer: a fixed pseudo-random budget as a CTest entry.
 add_executable(fuzz_bcu_core_replay fuzz/fuzz_bcu_core.cpp fuzz/fuzz_invariants.cpp fuzz/fuzz_hal.cpp
                fuzz/fuzz_replay_main.cpp)
@@ -104,6 +109,7 @@ set_tests_properties(fuzz.bcu_core_fixed_budget PROPERTIES LABELS fuzz TIMEOUT 3
 add_executable(fuzz_invariants_tests fuzz/fuzz_invariants_test.cpp fuzz/fuzz_invariants.cpp fuzz/fuzz_hal.cpp)
 target_link_libraries(fuzz_invariants_tests PRIVATE bcu_app GTest::gtest_main)
 gtest_discover_tests(fuzz_invariants_tests PROPERTIES LABELS fuzz)
+endif()
 # Link codec and processor-in-the-loop tests (label pil).
 add_subdirectory(pil)
 
@@ -124,13 +130,21 @@ add_test(NAME firmware_headers_check_selftest
          COMMAND sh -c "d=$(mktemp -d) && mkdir $d/firmware && printf '#include <vector>\\n' > $d/firmware/x.cpp && ! sh ${CMAKE_CURRENT_SOURCE_DIR}/firmware_headers_check.sh $d >/dev/null; r=$?; rm -rf $d; exit $r")
 set_tests_properties(firmware_headers_check_selftest PROPERTIES LABELS "gate")
 
+# The float build's pins (trace sums, the simulator's instruction budget, the committed figures) are of the
+# float32 arithmetic: the fixed-point build (host-fixed) checks its own against them with tools/fixed_parity.py.
+set(bcu_float_pins ON)
+if(BCU_NUMERIC STREQUAL "fixed")
+  set(bcu_float_pins OFF)
+endif()
 # Behaviour pin: trace.csv of the paper RTOs, two fault runs and a family run are byte-identical to the
 # committed sums (refresh on purpose with tests/sim/trace_pins.sh ... --update).
-add_test(NAME trace_pins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/trace_pins.sh $<TARGET_FILE:bcu_sim>
-         ${PROJECT_SOURCE_DIR})
-set_tests_properties(trace_pins PROPERTIES LABELS "sim")
+if(bcu_float_pins)
+  add_test(NAME trace_pins COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/trace_pins.sh $<TARGET_FILE:bcu_sim>
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(trace_pins PROPERTIES LABELS "sim")
+endif()
 # Simulator speed by instruction count (valgrind), never by wall time: the optimised build only.
-if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BCU_SANITIZE AND NOT BCU_COVERAGE)
+if(bcu_float_pins AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BCU_SANITIZE AND NOT BCU_COVERAGE)
   add_test(NAME sim_speed_budget COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sim/speed_budget.sh $<TARGET_FILE:bcu_sim>
            ${PROJECT_SOURCE_DIR})
   set_tests_properties(sim_speed_budget PROPERTIES LABELS "sim" SKIP_RETURN_CODE 77)
@@ -188,7 +202,8 @@ set_tests_properties(campaign_compare PROPERTIES LABELS "unit")
 # The campaigns' tables are refreshed by the command only (tools/refresh_figures.py --long), not checked here.
 # The optimised build only: the committed figures are those of the host preset.
 find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BCU_SANITIZE AND NOT BCU_COVERAGE)
+if(bcu_float_pins AND Python3_Interpreter_FOUND AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BCU_SANITIZE
+   AND NOT BCU_COVERAGE)
   foreach(figure table1 image-sizes pil-tick)
     add_test(NAME figures_${figure}
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/refresh_figures.py --check --only ${figure}

@@ -20,11 +20,14 @@ add_executable(param_doc param_doc.cpp)
 target_link_libraries(param_doc PRIVATE param_text)
 add_custom_target(parameters_md COMMAND param_doc ${PROJECT_SOURCE_DIR}/firmware/config/PARAMETERS.md
                   COMMENT "Regenerating firmware/config/PARAMETERS.md from the parameter table")
-add_test(NAME parameters_md_fresh
-         COMMAND sh -c "$0 > \"$1\" && cmp -s \"$1\" \"$2\" || { echo 'firmware/config/PARAMETERS.md is stale: cmake --build --preset host --target parameters_md'; exit 1; }"
-                 $<TARGET_FILE:param_doc> ${CMAKE_CURRENT_BINARY_DIR}/PARAMETERS.md.now
-                 ${PROJECT_SOURCE_DIR}/firmware/config/PARAMETERS.md)
-set_tests_properties(parameters_md_fresh PROPERTIES LABELS "gate")
+# The float build writes the table (the fixed-point build prints its constants after the Q31.32 fold).
+if(NOT BCU_NUMERIC STREQUAL "fixed")
+  add_test(NAME parameters_md_fresh
+           COMMAND sh -c "$0 > \"$1\" && cmp -s \"$1\" \"$2\" || { echo 'firmware/config/PARAMETERS.md is stale: cmake --build --preset host --target parameters_md'; exit 1; }"
+                   $<TARGET_FILE:param_doc> ${CMAKE_CURRENT_BINARY_DIR}/PARAMETERS.md.now
+                   ${PROJECT_SOURCE_DIR}/firmware/config/PARAMETERS.md)
+  set_tests_properties(parameters_md_fresh PROPERTIES LABELS "gate")
+endif()
 # Campaigns: many runs over an envelope, on worker processes, sharded over machines (tools/campaign/).
 add_library(param_overrides STATIC param_overrides.cpp)
 target_include_directories(param_overrides PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

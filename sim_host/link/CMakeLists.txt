@@ -1,8 +1,17 @@
 # Firmware links of the simulator runner: in-process host link and the QEMU processor-in-the-loop link.
-set(BCU_PIL_IMAGE_DEFAULT "${PROJECT_SOURCE_DIR}/build/cortex-m4f/hal/cortex_m/bcu_pil_an386.elf"
-    CACHE FILEPATH "Cortex-M4F PIL image the PIL link starts by default (override at run time with BCU_PIL_IMAGE)")
-set(BCU_PIL_UART_IMAGE_DEFAULT "${PROJECT_SOURCE_DIR}/build/cortex-m4f/hal/cortex_m/bcu_pil_uart_an386.elf"
-    CACHE FILEPATH "Cortex-M4F PIL image using the UART transport")
+# The default PIL image runs the same arithmetic as this build: the cortex-m4f image for float32, the cortex-m3
+# image (mps2-an385) for the fixed-point build.
+if(BCU_NUMERIC STREQUAL "fixed")
+  set(bcu_pil_preset cortex-m3)
+  set(bcu_pil_board an385)
+else()
+  set(bcu_pil_preset cortex-m4f)
+  set(bcu_pil_board an386)
+endif()
+set(BCU_PIL_IMAGE_DEFAULT "${PROJECT_SOURCE_DIR}/build/${bcu_pil_preset}/hal/cortex_m/bcu_pil_${bcu_pil_board}.elf"
+    CACHE FILEPATH "PIL image the PIL link starts by default (override at run time with BCU_PIL_IMAGE)")
+set(BCU_PIL_UART_IMAGE_DEFAULT "${PROJECT_SOURCE_DIR}/build/${bcu_pil_preset}/hal/cortex_m/bcu_pil_uart_${bcu_pil_board}.elf"
+    CACHE FILEPATH "PIL image using the UART transport")
 
 # QEMU TCG plugin counting guest instructions between the tick markers (plain C, host compiler).
 add_library(bcu_insn_count MODULE qemu_plugin/bcu_insn_count.c)

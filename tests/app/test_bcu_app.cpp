@@ -57,7 +57,7 @@ TEST(BcuApp, EveryStepWritesEachValveOnceAndTheAlertItComputed) {
         ASSERT_EQ(fuzz_hal::bus().valve_writes, hal::kWheelChannels) << k;
         const bcu::BcuOutput& out = bcu::app_last_output();
         for (uint8_t i = 0U; i < hal::kWheelChannels; ++i) {
-            ASSERT_EQ(fuzz_hal::bus().valve_cmd_Pa[i], out.valve_cmd_Pa[i]) << k;
+            ASSERT_EQ(fuzz_hal::bus().valve_cmd_Pa[i], bcu::real_to_hal(out.valve_cmd_Pa[i])) << k;
         }
         ASSERT_EQ(fuzz_hal::bus().alerts, out.alerts) << k;
     }

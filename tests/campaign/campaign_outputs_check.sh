@@ -129,7 +129,8 @@ damage class runway_class tarmac;             expect_merge_refused class "${r}ru
 damage share ndi_share 1.5;                   expect_merge_refused share "${r}ndi_share = '1.5': expected a decimal in [0, 1]"
 damage sampled sample.maneuver.v0_mps 99;     expect_merge_refused sampled "${r}sample.maneuver.v0_mps = '99': expected '"
 damage index index 3;                         expect_merge_refused index "bad/runs.csv:3: run 3: index = '3': expected a run of shard 1/3"
-damage columns lock_after_step_s "-1,0";      expect_merge_refused columns "bad/runs.csv:3: expected 53 fields starting with a run index, got 54"
+ncol=$(head -n 1 "$work/s1/runs.csv" | tr ',' '\n' | wc -l)   # 53; 54 in the fixed-point build (saturations)
+damage columns lock_after_step_s "-1,0";      expect_merge_refused columns "bad/runs.csv:3: expected $ncol fields starting with a run index, got $((ncol + 1))"
 damage landing_column first_torque_s nan;     expect_merge_refused landing_column "${r}first_torque_s = 'nan': expected nothing (a ground start), a braking mode, or a finite decimal"
 rm -rf "$work/bad"; cp -r "$work/s1" "$work/bad"
 python3 -c "import sys; t=open(sys.argv[1]).read(); open(sys.argv[1],'w').write(t[:t.rstrip('\n').rindex('-') + 1])" "$work/bad/runs.csv"

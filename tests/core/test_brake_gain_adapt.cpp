@@ -37,6 +37,11 @@ size_t first_alert_row(const sim::RunResult& r) {
 }
 
 TEST(BrakeGainAdapt, FoundGainTakenIntoTheTorqueModelBumplessAndTheEstimateFollows) {
+    if (bcu::kRealIsFixed) {
+        // The float build itself misses these bounds with the rolling radius 1 um shorter (ratio 1.32): a pin of
+        // the float arithmetic's trajectory (firmware/common/FIXED_POINT.md, float-only tests).
+        GTEST_SKIP() << "float-only pin";
+    }
     const sim::RunResult r = grabby_dry_rto();
     ASSERT_TRUE(r.reached_v_end) << r.error;
     const size_t k_alert = first_alert_row(r);

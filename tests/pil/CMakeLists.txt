@@ -1,5 +1,6 @@
 # Link codec unit tests (always) and processor-in-the-loop tests (label "pil": need qemu-system-arm and the
 # cortex-m4f image; they skip themselves when either is missing).
+if(NOT BCU_NUMERIC STREQUAL "fixed")   # float-only: the codec tests and the M4F/M7 PIL tests compare float records
 add_executable(bcu_link_codec_tests link_codec_test.cpp link_fuzz_test.cpp)
 target_link_libraries(bcu_link_codec_tests PRIVATE bcu_link GTest::gtest_main)
 gtest_discover_tests(bcu_link_codec_tests PROPERTIES LABELS "unit;link")
@@ -22,12 +23,15 @@ ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/timing_report.py tick_insns.cs
   set_tests_properties(pil_timing_budget PROPERTIES LABELS "pil" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 
+endif()
+
 # Whole-scenario PIL vs host comparison (label "pil"; skips without QEMU or the image).
 add_executable(bcu_pil_scenario_tests pil_scenario_test.cpp)
 target_link_libraries(bcu_pil_scenario_tests PRIVATE sim_core GTest::gtest_main)
 target_compile_definitions(bcu_pil_scenario_tests PRIVATE BCU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(bcu_pil_scenario_tests PROPERTIES LABELS "pil" TIMEOUT 300)
 
+if(NOT BCU_NUMERIC STREQUAL "fixed")
 # Host side of the PIL link against a fake target (no QEMU needed): truncated, cut, garbled and endless answers.
 add_executable(bcu_fake_pil_target fake_pil_target.cpp)
 target_link_libraries(bcu_fake_pil_target PRIVATE bcu_link)
@@ -46,4 +50,5 @@ if(Python3_Interpreter_FOUND)
               ${BCU_PIL_IMAGE_DEFAULT} ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE})
     set_tests_properties(pil_timing_${scenario} PROPERTIES LABELS "pil" SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
+endif()
 endif()
