@@ -92,6 +92,61 @@ constexpr int64_t mul(const int64_t a, const int64_t b) {
     return with_sign(q, negative);
 }
 
+// (u1 * 2^32 + u0) / v for u1 < v, with the rest: two 16-bit digit steps on 32-bit divisions (the Cortex-M3's
+// UDIV), each digit estimate corrected at most twice (Hacker's Delight, divlu).
+constexpr uint32_t divlu(const uint32_t u1, const uint32_t u0, const uint32_t v_in, uint32_t& rest) {
+    constexpr uint32_t kB = 65536U;
+    const uint32_t s = static_cast<uint32_t>(__builtin_clz(v_in));
+    const uint32_t v = v_in << s;
+    const uint32_t vn1 = v >> 16U;
+    const uint32_t vn0 = v & 0xFFFFU;
+    const uint32_t un32 = (s == 0U) ? u1 : ((u1 << s) | (u0 >> (32U - s)));
+    const uint32_t un10 = u0 << s;
+    const uint32_t un[2] = {un10 >> 16U, un10 & 0xFFFFU};
+    uint32_t top = un32;
+    uint32_t q = 0U;
+    for (const uint32_t digit : un) {
+        uint32_t qd = top / vn1;
+        uint32_t rhat = top - (qd * vn1);
+        for (uint32_t k = 0U; (k < 2U) && (rhat < kB) && ((qd >= kB) || ((qd * vn0) > ((kB * rhat) + digit))); ++k) {
+            --qd;
+            rhat += vn1;
+        }
+        q = (q * kB) + qd;
+        top = ((top * kB) + digit) - (qd * v);
+    }
+    rest = top >> s;
+    return q;
+}
+
+// n / d and n % d of 64-bit values (d != 0) on 32-bit divisions: libgcc's __udivmoddi4 is a bit loop on the M3.
+constexpr uint64_t udivmod64(const uint64_t n, const uint64_t d, uint64_t& rest) {
+    if ((d >> 32U) == 0U) {
+        const uint32_t d32 = static_cast<uint32_t>(d);
+        const uint32_t n_hi = static_cast<uint32_t>(n >> 32U);
+        const uint32_t q_hi = n_hi / d32;
+        uint32_t r = 0U;
+        const uint32_t q_lo = divlu(n_hi - (q_hi * d32), static_cast<uint32_t>(n), d32, r);
+        rest = r;
+        return (static_cast<uint64_t>(q_hi) << 32U) | q_lo;
+    }
+    // d >= 2^32: the quotient has 32 bits; estimated from the normalised top digit of d, at most one low.
+    const uint32_t s = static_cast<uint32_t>(__builtin_clzll(d));
+    const uint32_t v1 = static_cast<uint32_t>((d << s) >> 32U);
+    const uint64_t half = n >> 1U;
+    uint32_t r = 0U;
+    const uint32_t q1 = divlu(static_cast<uint32_t>(half >> 32U), static_cast<uint32_t>(half), v1, r);
+    uint64_t q = (static_cast<uint64_t>(q1) << s) >> 31U;
+    q = (q != 0U) ? (q - 1U) : q;
+    uint64_t rem = n - (q * d);
+    if (rem >= d) {
+        ++q;
+        rem -= d;
+    }
+    rest = rem;
+    return q;
+}
+
 // The F fraction bits of r / d for r < d (r * 2^F / d), and whether the rest is at least half of d.
 // One 64-bit division when r * 2^F fits; else (d >= 2^(64-F)) one step of Knuth's algorithm D with 32-bit
 // digits: d normalised (top bit set), the quotient digit estimated from the divisor's top digit (never low,
@@ -99,10 +154,10 @@ constexpr int64_t mul(const int64_t a, const int64_t b) {
 constexpr uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_up) {
     constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
     if ((r >> (64U - kF)) == 0U) {
-        const uint64_t n = r << kF;
-        const uint64_t rest = n % d;
+        uint64_t rest = 0U;
+        const uint64_t q = udivmod64(r << kF, d, rest);
         round_up = rest >= (d - rest);
-        return n / d;
+        return q;
     }
     const uint32_t norm = static_cast<uint32_t>(__builtin_clzll(d));
     const uint64_t dn = d << norm;
@@ -110,7 +165,8 @@ constexpr uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_u
     // Numerator rn * 2^F as hi:lo; digit estimate rn * 2^(F-32) / top digit of dn.
     const uint64_t n_hi = rn >> (64U - kF);
     const uint64_t n_lo = rn << kF;
-    uint64_t q = rn / (dn >> 32U);
+    uint64_t unused = 0U;
+    uint64_t q = udivmod64(rn, dn >> 32U, unused);
     q = (q >> kF) != 0U ? ((static_cast<uint64_t>(1) << kF) - 1U) : q;
     uint64_t p_lo = 0U;
     uint64_t p_hi = product_hi(q, dn, p_lo);
@@ -138,13 +194,14 @@ __attribute__((noinline)) constexpr int64_t div(const int64_t a, const int64_t b
     }
     const uint64_t ua = magnitude(a);
     const uint64_t ub = magnitude(b);
-    const uint64_t whole = ua / ub;
+    uint64_t rest = 0U;
+    const uint64_t whole = udivmod64(ua, ub, rest);
     constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
     if ((whole >> (63U - kF)) != 0U) {
         return saturated(negative);
     }
     bool round_up = false;
-    const uint64_t frac = fraction_of(ua % ub, ub, round_up);
+    const uint64_t frac = fraction_of(rest, ub, round_up);
     const uint64_t q = (whole << kF) + frac + (round_up ? 1U : 0U);
     return with_sign(q, negative);
 }

@@ -95,6 +95,18 @@ TEST(FixedReal, DivideIsTheExactQuotientRoundedOnce) {
     EXPECT_EQ(bcu::fixed::saturation_count(), 3U);
 }
 
+TEST(FixedReal, WideDivisionOn32BitDivisionsIsExact) {
+    for (int i = 0; i < 200000; ++i) {
+        const uint64_t n = next_u64() >> (next_u64() % 64U);
+        uint64_t d = next_u64() >> (next_u64() % 64U);
+        d = (d == 0U) ? 1U : d;
+        uint64_t rest = 0U;
+        const uint64_t q = bcu::fixed::wide::udivmod64(n, d, rest);
+        ASSERT_EQ(q, n / d) << n << " / " << d;
+        ASSERT_EQ(rest, n % d) << n << " % " << d;
+    }
+}
+
 TEST(FixedReal, ConstantsFoldFromFloatLiterals) {
     constexpr Real64 half = 0.5f;
     static_assert(half.raw() == (static_cast<int64_t>(1) << (kFracBits64 - 1)), "0.5f is exact");
