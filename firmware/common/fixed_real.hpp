@@ -260,9 +260,9 @@ constexpr int64_t from_float(const float x) {
 class Real64 {
 public:
     constexpr Real64() = default;
-    // Not explicit: float literals in the firmware ("0.5f") become Real constants at compile time.
-    // NOLINTNEXTLINE(google-explicit-constructor, hicpp-explicit-conversions)
-    constexpr Real64(const float x) : raw_(wide::from_float(x)) {}
+    // Not explicit: float literals in the firmware ("0.5f") become Real constants at compile time (deviation D9).
+    // cppcheck-suppress noExplicitConstructor ; deviation D9 (CODING_RULES.md)
+    constexpr Real64(const float x) : raw_(wide::from_float(x)) {}  // NOLINT(google-explicit-constructor)
     template <typename T, typename std::enable_if<std::is_integral<T>::value, int>::type = 0>
     constexpr explicit Real64(const T n) : raw_(wide::from_integer(static_cast<int64_t>(n))) {}
 
