@@ -2,11 +2,14 @@
 #   bcu_pil_<board>.elf       PIL mode, paced by host frames over semihosting FIFOs (fast, default)
 #   bcu_pil_uart_<board>.elf  PIL mode over the CMSDK UART0 driver (realistic, slow)
 #   bcu_rt_<board>.elf        real-time mode, paced by the 7 ms SysTick interrupt
-set(BCU_BOARD "an386" CACHE STRING "Target board: an386 (MPS2 Cortex-M4F) or an500 (MPS2 Cortex-M7)")
-set_property(CACHE BCU_BOARD PROPERTY STRINGS an386 an500)
+set(BCU_BOARD "an386" CACHE STRING "Target board: an386 (MPS2 Cortex-M4F), an500 (MPS2 Cortex-M7) or an385 (MPS2 Cortex-M3)")
+set_property(CACHE BCU_BOARD PROPERTY STRINGS an386 an500 an385)
 set(board_dir ${CMAKE_CURRENT_SOURCE_DIR}/mps2_${BCU_BOARD})
 if(NOT EXISTS ${board_dir}/board.hpp)
-  message(FATAL_ERROR "Unknown BCU_BOARD '${BCU_BOARD}' (expected an386 or an500)")
+  message(FATAL_ERROR "Unknown BCU_BOARD '${BCU_BOARD}' (expected an386, an500 or an385)")
+endif()
+if(BCU_BOARD STREQUAL "an385" AND NOT BCU_NUMERIC STREQUAL "fixed")
+  message(FATAL_ERROR "BCU_BOARD an385 (Cortex-M3, no FPU) runs the fixed-point build only: BCU_NUMERIC=fixed")
 endif()
 
 add_library(bcu_hal_cortex_m STATIC
@@ -45,9 +48,15 @@ bcu_add_image(bcu_rt_${BCU_BOARD} common/rt_main.cpp)
 # Embedded gates and QEMU smoke tests of this board's images: ctest --test-dir build/<preset>
 set(bcu_lib_ci_dirs ${PROJECT_BINARY_DIR}/firmware ${PROJECT_BINARY_DIR}/hal/CMakeFiles
     ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/bcu_hal_cortex_m.dir)
+# The FPU-less Cortex-M3 (fixed-point build): its own budgets (8-byte Real, 64-bit integer arithmetic) and the
+# gate that no soft-float routine at all is linked.
+set(bcu_gate_env "")
+if(BCU_BOARD STREQUAL "an385")
+  set(bcu_gate_env env BCU_GATE_BUDGETS=${PROJECT_SOURCE_DIR}/tools/gates/budgets_an385.txt BCU_GATE_NO_SOFT_FLOAT=1)
+endif()
 foreach(image bcu_pil_${BCU_BOARD} bcu_pil_uart_${BCU_BOARD} bcu_rt_${BCU_BOARD})
   add_test(NAME gate_${image}
-    COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/check_image.sh $<TARGET_FILE:${image}>
+    COMMAND ${bcu_gate_env} sh ${PROJECT_SOURCE_DIR}/tools/gates/check_image.sh $<TARGET_FILE:${image}>
             ${bcu_lib_ci_dirs} ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${image}.dir
             --isr Default_Handler --isr SysTick_Handler)
   set_tests_properties(gate_${image} PROPERTIES LABELS "gate")
@@ -61,7 +70,7 @@ set_tests_properties(rt_smoke_${BCU_BOARD} PROPERTIES LABELS "qemu" SKIP_RETURN_
 add_test(NAME gate_selftest_symbols
   COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/gate_selftest.sh symbols ${CMAKE_CXX_COMPILER} "${BCU_CPU_FLAGS}")
 add_test(NAME gate_selftest_stack_${BCU_BOARD}
-  COMMAND sh ${PROJECT_SOURCE_DIR}/tools/gates/gate_selftest.sh stack $<TARGET_FILE:bcu_pil_${BCU_BOARD}>
+  COMMAND ${bcu_gate_env} sh ${PROJECT_SOURCE_DIR}/tools/gates/gate_selftest.sh stack $<TARGET_FILE:bcu_pil_${BCU_BOARD}>
           ${bcu_lib_ci_dirs} ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/bcu_pil_${BCU_BOARD}.dir
           --isr Default_Handler --isr SysTick_Handler)
 set_tests_properties(gate_selftest_symbols gate_selftest_stack_${BCU_BOARD} PROPERTIES LABELS "gate")
