@@ -32,7 +32,7 @@ bcu_layer(config SOURCES config/bcu_params.cpp DEPS bcu_common)
 bcu_layer(sensing SOURCES sensing/wheel_speed_estimator.cpp DEPS bcu_common bcu_config)
 bcu_layer(estimation
   SOURCES estimation/grip_observer.cpp estimation/grip_momentum.cpp estimation/reference_probe.cpp
-          estimation/aircraft_speed_estimator.cpp
+          estimation/aircraft_speed_estimator.cpp estimation/linear_tyre_anchor.cpp
   DEPS bcu_common bcu_config)
 bcu_layer(control SOURCES control/slip_pi.cpp control/ndi_release.cpp control/law_switch.cpp
           control/baseline_reference.cpp control/baseline_antiskid.cpp

@@ -60,6 +60,13 @@ struct BcuParams {
     Real landing_bias_drift_mps2;
     Real landing_bias_max_mps2;
     Real landing_bias_window_s;
+    Real linear_slip_stiffness;
+    Real linear_anchor_mu_max;
+    Real linear_anchor_tau_s;
+    Real main_load_share;
+    Real linear_anchor_slip_tol;
+    Real radius_share_per_kg;
+    Real radius_reference_mass_kg;
     // --- Inertial reference input (supervisor/inertial_monitor.hpp, estimation/aircraft_speed_estimator.hpp) ---
     Real inertial_accel_max_mps2;
     Real inertial_dropout_s;

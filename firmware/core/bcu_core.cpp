@@ -55,9 +55,12 @@ void BcuCore::apply_probe(const Real v_ref_mps, const bool autobrake_regulating,
     // the fastest-wheel bound keeps the reference within its slip: it is not probed (a release would dent the
     // regulated deceleration). Once the slip controller limits it (low friction), it is probed again.
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
-        const bool full_demand = autobrake_regulating && (wheel_[i].torque_cmd_Nm >= (p_.probe_autobrake_share * plan[i].demand_Nm));
+        const bool met = (plan[i].demand_Nm > 0.0f) && (wheel_[i].torque_cmd_Nm >= (p_.probe_autobrake_share * plan[i].demand_Nm));
         const bool antiskid_law = (wheel_[i].law == ActiveLaw::kPiLaw) || (wheel_[i].law == ActiveLaw::kBaseline);
-        eligible[i] = braking_ && (plan[i].mode == WheelMode::kAntiskid) && antiskid_law && !full_demand;
+        const bool slip_loop = braking_ && (plan[i].mode == WheelMode::kAntiskid) && antiskid_law;
+        eligible[i] = slip_loop && !(autobrake_regulating && met);
+        // Read by the next tick's speed estimate (estimation/linear_tyre_anchor.hpp).
+        wheel_[i].demand_met = slip_loop && met && !wheel_[i].probing && bit_set(trusted_now_, i);
     }
     const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free_rolling_, probe_wanted(v_ref_mps)) : static_cast<uint8_t>(0U);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {
@@ -243,7 +246,7 @@ void BcuCore::command(BcuOutput& out) {
         d.law = used ? w.law : ActiveLaw::kOff;
         d.mode = used ? static_cast<uint8_t>(w.mode) : 0U;
     }
-    out.v_hat_mps = speed_.speed_mps();
+    out.v_hat_mps = ground_speed_mps_;
     out.drag_over_mass_1_m = speed_.drag_over_mass_1_m();
     supervisor_.report(out);   // alerts, faults, unit mode, autobrake state, v_ref and the wheels' fault bits
     hydraulics_.note_faults(out.faults);

@@ -17,6 +17,7 @@
 #include "common/bcu_io.hpp"
 #include "estimation/aircraft_speed_estimator.hpp"
 #include "estimation/grip_momentum.hpp"
+#include "estimation/linear_tyre_anchor.hpp"
 #include "estimation/grip_observer.hpp"
 #include "estimation/reference_probe.hpp"
 #include "sensing/wheel_speed_estimator.hpp"
@@ -38,6 +39,7 @@ struct WheelChannel {
     Real grip_peak_Nm;        // largest grip moment recently transmitted (decaying), from the fit peak at onset
     Real grip_seen_Nm;        // the same, from zero at onset: what this wheel has shown itself
     bool probing;             // released by the reference probe this tick
+    bool demand_met;          // last tick's command was its whole demand under the slip loop (not limited by it)
     Real probe_resume_Nm;     // torque to resume from when the probe ends
     Real resume_lead_Nm;      // valve lead added to the command on the next slip-control tick (a probe's end)
     Real torque_cmd_Nm;
@@ -56,6 +58,7 @@ struct WheelChannel {
         grip_peak_Nm = 0.0f;
         grip_seen_Nm = 0.0f;
         probing = false;
+        demand_met = false;
         probe_resume_Nm = 0.0f;
         resume_lead_Nm = 0.0f;
         torque_cmd_Nm = 0.0f;
@@ -132,6 +135,7 @@ private:
     Real grip_peak_decay_{1.0f};   // set by configure()
     Real spinup_max_Nm_{0.0f};     // J a / r of free_spinup_max_mps2: set by configure()
     bool free_rolling_[kMaxWheels]{};
+    Real ground_speed_mps_{0.0f};   // v_hat taken out of the nominal-radius units (the reported speed)
     uint8_t trusted_mask_{0U};     // wheels whose grip moment fed the speed estimate last tick
     // This tick's trusted wheels, from the modes record: the wheel faults and the brake-gain monitor change only in
     // the sense and monitor stages, so free rolling, the grip sum and the estimate agree.

@@ -45,6 +45,7 @@ void AircraftSpeedEstimator::reset() {
     inertial_ok_ = false;
     inertial_bias_mps2_ = 0.0f;
     innovation_mps2_ = 0.0f;
+    linear_anchor_mps_ = -1.0f;
 }
 
 void AircraftSpeedEstimator::set_aircraft_motion(const AircraftMotion& m) {
@@ -64,8 +65,9 @@ void AircraftSpeedEstimator::set_aircraft_motion(const AircraftMotion& m) {
     accel_mps2_ = usable ? clamp(along_accel_mps2, -kDecelMax_mps2, kDecelMax_mps2) : 0.0f;
 }
 
-Real AircraftSpeedEstimator::inertial_drop_mps(const Real grip_drop_mps, const Real drag_drop_mps) {
-    const Real measured_mps2 = inertial_bias_mps2_ - accel_mps2_;   // deceleration, positive
+Real AircraftSpeedEstimator::inertial_drop_mps(const Real grip_drop_mps, const Real drag_drop_mps, const Real frame) {
+    // The word measures the aircraft; v_hat is in the wheels' nominal-radius units (frame: nominal per true).
+    const Real measured_mps2 = (inertial_bias_mps2_ - accel_mps2_) * frame;   // deceleration, positive
     if (landing_stop_) {
         // The residual eq. 43 lacks is what the word measures beyond the grip and drag terms: filtered at the
         // innovation's time constant, so the fallback inherits the reverse thrust and spoiler drag of the moment.
@@ -148,7 +150,9 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     const Real drag_drop_mps = kd_over_m_1_m_ * v * v * tick_s_;
     const Real max_drop_mps = kDecelMax_mps2 * tick_s_;
     const Real bias_drop_mps = (bias_mps2_ + reverse_mps2_) * tick_s_;   // 0 but on a landing
-    const Real drop_mps = inertial_ok_ ? inertial_drop_mps(grip_drop_mps, drag_drop_mps)
+    // The loaded tyres' radius against the nominal one: the wheels read 1 / ratio of the ground speed.
+    const Real frame = 2.0f - radius_ratio(m);   // 1 / ratio to first order (the ratio is within 1 +- 0.05)
+    const Real drop_mps = inertial_ok_ ? inertial_drop_mps(grip_drop_mps, drag_drop_mps, frame)
                                        : (grip_drop_mps + drag_drop_mps + bias_drop_mps);
     Real v_next = v - clamp(drop_mps, -max_drop_mps, max_drop_mps);
     if (landing_stop_ || inertial_ok_) {
@@ -160,6 +164,12 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     const Real fastest = clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps);
     Real anchor_error_mps = 0.0f;   // v_hat - free-rolling anchor: > 0 when the model under-predicted the deceleration
     bool free_anchor = false;
+    if ((free_wheel_speed_mps <= 0.0f) && (linear_anchor_mps_ > 0.0f) && !spinup_level_) {
+        // A slow pull, not an anchor: the wheel's modelled slip errs by up to half of itself, so the estimate
+        // settles within that of the wheel, and the comparison windows and learnt terms go on untouched.
+        const Real k = clamp(tick_s_ / a_.linear_tau_s, 0.0f, 1.0f);
+        v_next += k * (clamp(linear_anchor_mps_, 0.0f, kSpeedMax_mps) - v_next);
+    }
     if (v_next < fastest) {
         v_next = fastest;
     }
@@ -358,6 +368,15 @@ bool AircraftSpeedEstimator::anchor_wanted(const Real error_budget_mps) const {
                                        : ((scale_var_ * d * d) + (landing_stop_ ? (bias_var_ * t * t) : 0.0f));
     return anchor_requested_ || (window_corr_mps_ > error_budget_mps) ||
            (var_mps2 > (error_budget_mps * error_budget_mps));
+}
+
+Real AircraftSpeedEstimator::radius_ratio(const Real mass_kg) const {
+    const Real share = a_.radius_share_per_kg * (finite_or(mass_kg, a_.radius_reference_mass_kg) - a_.radius_reference_mass_kg);
+    return 1.0f - clamp(share, -limits::kRadiusShareMax, limits::kRadiusShareMax);
+}
+
+Real AircraftSpeedEstimator::ground_speed_mps(const Real mass_kg) const {
+    return clamp(v_hat_mps_ * radius_ratio(mass_kg), 0.0f, kSpeedMax_mps);
 }
 
 Real slip_estimate(const Real wheel_speed_mps, const Real v_hat_mps, const Real speed_min_mps) {

@@ -40,6 +40,9 @@ struct SpeedAnchorConfig {
     Real inertial_bias_max_mps2;  // inertial: bound of the bias estimate
     Real inertial_drift_sigma_mps2;  // inertial: likely error rate of the integrated word (probe schedule)
     Real inertial_gate_sigmas;  // inertial: the anchor gate (gate_sigmas) while the word is used
+    Real linear_tau_s;          // time constant of the pull towards a wheel below its peak (linear_tyre_anchor.hpp)
+    Real radius_share_per_kg;   // fall of the loaded rolling radius per kg above radius_reference_mass_kg
+    Real radius_reference_mass_kg;
 };
 
 constexpr SpeedAnchorConfig speed_anchor_config(const BcuParams& p) {
@@ -49,7 +52,8 @@ constexpr SpeedAnchorConfig speed_anchor_config(const BcuParams& p) {
                              p.anchor_radius_share_per_N, p.anchor_gate_sigmas, p.landing_bias_sigma_mps2,
                              p.landing_bias_drift_mps2, p.landing_bias_max_mps2, p.landing_bias_window_s,
                              p.inertial_residual_tau_s, p.inertial_window_s, p.inertial_bias_gain, p.inertial_bias_max_mps2,
-                             p.inertial_drift_sigma_mps2, p.inertial_gate_sigmas};
+                             p.inertial_drift_sigma_mps2, p.inertial_gate_sigmas, p.linear_anchor_tau_s,
+                             p.radius_share_per_kg, p.radius_reference_mass_kg};
 }
 
 class AircraftSpeedEstimator {
@@ -94,9 +98,18 @@ public:
     void set_aircraft_motion(const AircraftMotion& m);
     // What the last judged anchor found the integrated word off by [m/s^2] (its correction over its window).
     Real inertial_innovation_mps2() const { return innovation_mps2_; }
+    // The speed a braked wheel below its friction peak gives (estimation/linear_tyre_anchor.hpp), -1 for none,
+    // given before update_braking each tick. Without a free-rolling anchor v_hat is pulled towards it at
+    // linear_tau_s, then held at or above the fastest wheel as before.
+    void set_linear_anchor(Real speed_mps) { linear_anchor_mps_ = speed_mps; }
 
 
     Real speed_mps() const { return v_hat_mps_; }
+    // v_hat is in units of the nominal radius, the wheels' own (the slip of eq. 45 compares like with like); the
+    // aircraft's ground speed is that times the loaded radius over the nominal one at this bus weight.
+    Real ground_speed_mps(Real mass_kg) const;
+    // Loaded over nominal rolling radius at this bus weight (1 at radius_reference_mass_kg).
+    Real radius_ratio(Real mass_kg) const;
     Real drag_over_mass_1_m() const { return kd_over_m_1_m_; }
     Real residual_decel_mps2() const { return bias_mps2_; }   // landing: b (0 in an RTO)
     // The learnt scale c of the grip term (brake-gain and bus-weight errors together).
@@ -161,8 +174,9 @@ private:
     Real reverse_mps2_{0.0f};      // the reversers' deceleration
     Real inertial_bias_mps2_{0.0f};   // its bias estimate
     Real innovation_mps2_{0.0f};
+    Real linear_anchor_mps_{-1.0f};   // the wheels below their peak (set_linear_anchor)
     // One tick with the word: the drop it measures, and the residual b learnt against it (landing).
-    Real inertial_drop_mps(Real grip_drop_mps, Real drag_drop_mps);
+    Real inertial_drop_mps(Real grip_drop_mps, Real drag_drop_mps, Real frame);
     void judge_word(Real correction_mps, Real window_s);
     Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far (read while episode_)
     void learn_scale(Real drop_mps, Real correction_mps);
