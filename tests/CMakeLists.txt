@@ -11,6 +11,7 @@ add_executable(firmware_tests
   estimation/test_grip_momentum.cpp
   estimation/test_aircraft_speed_estimator.cpp
   estimation/test_reference_probe.cpp
+  estimation/test_linear_tyre_anchor.cpp
   control/test_slip_pi.cpp
   control/test_ndi_release.cpp
   control/test_law_switch.cpp

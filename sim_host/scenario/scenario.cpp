@@ -191,6 +191,13 @@ bool check_cross_keys(Ctx& c, const IniFile& ini, const std::map<std::string, in
           << "gear and tyres are the A320 class'), got " << s.plant.mass_kg;
         return c.fail(line_of(seen, "aircraft.mass_kg"), m.str());
     }
+    if (s.plant.model == PlantConfig::Model::kSingleWheel && s.plant.mass_kg > kSingleWheelMassMax_kg) {
+        std::ostringstream m;
+        m << "expected aircraft.mass_kg in [" << find_scenario_key("aircraft", "mass_kg")->min << ", "
+          << kSingleWheelMassMax_kg << "] for the single-wheel model (its brake holds the dry peak grip only up to "
+          << "that equivalent mass), got " << s.plant.mass_kg;
+        return c.fail(line_of(seen, "aircraft.mass_kg"), m.str());
+    }
     int fault_line = 0;
     std::string what;
     if (!check_faults(s, fault_line, what)) {

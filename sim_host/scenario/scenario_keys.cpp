@@ -122,8 +122,8 @@ void maneuver_section(std::vector<ScenarioKey>& t) {
 void aircraft_section(std::vector<ScenarioKey>& t) {
     t.push_back(derived_default(
         number_key("aircraft", "mass_kg", 1000.0, 100000.0, "kg", "",
-                   "single wheel: equivalent mass m of eq. 1; aircraft: gross mass, at least " +
-                       num(kAircraftMassMin_kg),
+                   "single wheel: equivalent mass m of eq. 1, at most " + num(kSingleWheelMassMax_kg) +
+                       "; aircraft: gross mass, at least " + num(kAircraftMassMin_kg),
                    [](Scenario& s, double v) { s.plant.mass_kg = v; }),
         num(params::kSingleWheelMass_kg) + " single_wheel / " + num(params::kDesignMass_kg) + " aircraft"));
     t.push_back(derived_default(number_key("aircraft", "bus_weight_kg", 0.0, 200000.0, "kg", "",

@@ -46,6 +46,9 @@ constexpr double kTouchdownV0Max_mps = 90.0;
 // The aircraft model's gear air springs and tyres are sized for the A320 class: below this mass its struts stay
 // topped out and the model is outside what it was built and checked for.
 constexpr double kAircraftMassMin_kg = 30000.0;
+// The single-wheel model's brake (90 kNm at 20 MPa) exceeds the dry peak grip (82 kNm at the paper's 16.3 t) up to
+// this equivalent mass; above it the stop is capped by the brake's capacity, not by the control (ratio 3.3 at 100 t).
+constexpr double kSingleWheelMassMax_kg = 17900.0;
 // maneuver.v_end_mps: the smallest speed drop of a run. The stop must take braking ticks to measure: closer to
 // v0_mps, v_end is reached in the free roll or within a few ticks of brake onset and the figures mean nothing.
 constexpr double kStopSpeedDropMin_mps = 1.0;
