@@ -59,8 +59,9 @@ void BcuCore::apply_probe(const Real v_ref_mps, const bool autobrake_regulating,
         const bool antiskid_law = (wheel_[i].law == ActiveLaw::kPiLaw) || (wheel_[i].law == ActiveLaw::kBaseline);
         const bool slip_loop = braking_ && (plan[i].mode == WheelMode::kAntiskid) && antiskid_law;
         eligible[i] = slip_loop && !(autobrake_regulating && met);
-        // Read by the next tick's speed estimate (estimation/linear_tyre_anchor.hpp).
-        wheel_[i].demand_met = slip_loop && met && !wheel_[i].probing && bit_set(trusted_now_, i);
+        // Such a wheel is not probed, so the speed estimate has no free-rolling anchor: it takes the wheel's linear
+        // start instead (estimation/linear_tyre_anchor.hpp, next tick). Elsewhere the probes anchor it.
+        wheel_[i].demand_met = autobrake_regulating && slip_loop && met && !wheel_[i].probing && bit_set(trusted_now_, i);
     }
     const uint8_t mask = braking_ ? probe_.update(v_ref_mps, eligible, free_rolling_, probe_wanted(v_ref_mps)) : static_cast<uint8_t>(0U);
     for (uint8_t i = 0U; i < n_wheels_; ++i) {

@@ -39,7 +39,7 @@ struct WheelChannel {
     Real grip_peak_Nm;        // largest grip moment recently transmitted (decaying), from the fit peak at onset
     Real grip_seen_Nm;        // the same, from zero at onset: what this wheel has shown itself
     bool probing;             // released by the reference probe this tick
-    bool demand_met;          // last tick's command was its whole demand under the slip loop (not limited by it)
+    bool demand_met;          // last tick's command was its whole regulated autobrake demand (the slip loop not limiting)
     Real probe_resume_Nm;     // torque to resume from when the probe ends
     Real resume_lead_Nm;      // valve lead added to the command on the next slip-control tick (a probe's end)
     Real torque_cmd_Nm;
