@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "config/bcu_params.hpp"
 #include "estimation/aircraft_speed_estimator.hpp"
 
 namespace {
@@ -36,6 +37,47 @@ TEST(AircraftSpeedEstimator, IntegratesEquation43FromV0) {
         e.update_braking(4.0f * 36000.0f, 64500.0f, 0.0f, -1.0f);
     }
     EXPECT_NEAR(e.speed_mps(), 70.0 - 4.0 * 36000.0 / (kR * 64500.0) * 286 * kDt, 0.01);
+}
+
+TEST(AircraftSpeedEstimator, PullsTowardsTheLinearTyreAnchorAtItsTimeConstant) {
+    // No grip, no drag: v_hat holds 70 m/s; an anchor at 69 m/s pulls it by 1 - exp(-t / tau) of the 1 m/s gap
+    // (tau = linear_anchor_tau_s, 2 s), and the fastest-wheel bound still holds it above a wheel at 69.5 m/s.
+    bcu::AircraftSpeedEstimator e;
+    e.configure(kDt, kR, 0.07f, 1.0f);
+    for (int k = 0; k < 20; ++k) {
+        e.update_free_rolling(70.0f);
+    }
+    e.start_braking();
+    const int ticks = 286;   // 2.0 s
+    for (int k = 0; k < ticks; ++k) {
+        e.set_linear_anchor(69.0f);
+        e.update_braking(0.0f, 64500.0f, 0.0f, -1.0f);
+    }
+    const double tau_s = bcu::kDefaultParams.linear_anchor_tau_s;
+    EXPECT_NEAR(e.speed_mps(), 69.0 + std::pow(1.0 - kDt / tau_s, ticks), 0.01);
+    for (int k = 0; k < 2000; ++k) {
+        e.set_linear_anchor(69.0f);
+        e.update_braking(0.0f, 64500.0f, 69.5f, -1.0f);
+    }
+    EXPECT_FLOAT_EQ(e.speed_mps(), 69.5f);
+    e.set_linear_anchor(-1.0f);   // none: the estimate holds
+    e.update_braking(0.0f, 64500.0f, 0.0f, -1.0f);
+    EXPECT_FLOAT_EQ(e.speed_mps(), 69.5f);
+}
+
+TEST(AircraftSpeedEstimator, GroundSpeedIsVHatOnTheLoadedRadius) {
+    // v_hat is in the wheels' nominal-radius units; at the reference mass the ratio is 1, heavier tyres roll on a
+    // smaller radius: the ground speed is v_hat (1 - radius_share_per_kg (m - m_ref)), bounded to 5 %.
+    bcu::AircraftSpeedEstimator e;
+    e.configure(kDt, kR, 0.07f, 1.0f);
+    e.update_free_rolling(60.0f);
+    const float m_ref = bcu::kDefaultParams.radius_reference_mass_kg;
+    const double share = bcu::kDefaultParams.radius_share_per_kg;
+    EXPECT_FLOAT_EQ(e.ground_speed_mps(m_ref), 60.0f);
+    EXPECT_NEAR(e.ground_speed_mps(m_ref + 30000.0f), 60.0 * (1.0 - share * 30000.0), 1e-3);
+    EXPECT_NEAR(e.ground_speed_mps(m_ref - 30000.0f), 60.0 * (1.0 + share * 30000.0), 1e-3);
+    EXPECT_NEAR(e.ground_speed_mps(1.0e6f), 60.0 * 0.95, 1e-3);
+    EXPECT_TRUE(std::isfinite(e.ground_speed_mps(std::nanf(""))));
 }
 
 TEST(AircraftSpeedEstimator, DecelerationIsBoundedByWhatFrictionCanGive) {

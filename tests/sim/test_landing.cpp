@@ -66,6 +66,18 @@ INSTANTIATE_TEST_SUITE_P(LandingDryAndWet, LandingAutobrake,
                                            AutobrakeCase{"autobrake_med_dry.ini", 3.0, 15.0},
                                            AutobrakeCase{"autobrake_med_wet.ini", 3.0, 4.0}));
 
+// An overweight LO landing on dry (89 t): every wheel gets its whole regulated demand, so none is probed. The
+// linear start of the tyre curve anchors the estimate (estimation/linear_tyre_anchor.hpp) and the loaded radius takes
+// it out of the wheels' units: within 1 % to the cut-out (it drifted to 13.6 %, and the slip loop, reading 10 %
+// slip, took the brakes off a dry runway), and the runway gives the target throughout.
+TEST(Landing, OverweightLoOnDryHoldsItsSpeedEstimateWithoutProbes) {
+    const sim::RunResult r = run("cases/lo_overweight_dry.ini");
+    EXPECT_LE(r.max_speed_error_pct, 1.0);   // measured 0.61 %
+    EXPECT_FALSE(r.landing.antiskid_takeover);
+    EXPECT_NEAR(r.landing.decel_mean_mps2, 1.7, 0.02 * 1.7);
+    EXPECT_LE(r.max_lock_s, 0.1);
+}
+
 TEST(Landing, OnIceTheAutobrakeHandsOverToTheAntiskidWithoutALockAndSaysSo) {
     sim::Scenario sc;
     const sim::RunResult r = run("autobrake_med_ice.ini", &sc);

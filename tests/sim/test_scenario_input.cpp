@@ -115,6 +115,15 @@ TEST(ScenarioRanges, AircraftMassBelowWhatTheModelSupportsIsRefused) {
     EXPECT_DOUBLE_EQ(parsed(ac + "[aircraft]\nmass_kg = 30000\n").plant.mass_kg, 30000.0);
 }
 
+TEST(ScenarioRanges, SingleWheelMassBeyondWhatItsBrakeCanHoldIsRefused) {
+    // Above 17.9 t the single wheel's 90 kNm brake cannot reach the dry peak grip: the stop would be capped by the
+    // brake's capacity (ratio 3.3 at 100 t), not by the control.
+    const std::string e = error_of(kHead + "[aircraft]\nmass_kg = 20000\n");
+    EXPECT_EQ(e.rfind("x.ini:8: expected aircraft.mass_kg in [1000, 17900] for the single-wheel model", 0), 0U) << e;
+    EXPECT_NE(e.find("got 20000"), std::string::npos) << e;
+    EXPECT_DOUBLE_EQ(parsed(kHead + "[aircraft]\nmass_kg = 17900\n").plant.mass_kg, 17900.0);
+}
+
 TEST(ScenarioFile, ADirectoryIsAClearError) {
     sim::Scenario s;
     std::string err;
