@@ -65,8 +65,10 @@ void AircraftSpeedEstimator::set_aircraft_motion(const AircraftMotion& m) {
     accel_mps2_ = usable ? clamp(along_accel_mps2, -kDecelMax_mps2, kDecelMax_mps2) : 0.0f;
 }
 
-Real AircraftSpeedEstimator::inertial_drop_mps(const Real grip_drop_mps, const Real drag_drop_mps, const Real frame) {
-    // The word measures the aircraft; v_hat is in the wheels' nominal-radius units (frame: nominal per true).
+Real AircraftSpeedEstimator::inertial_drop_mps(const Real grip_drop_mps, const Real drag_drop_mps, const Real mass_kg) {
+    // The word measures the aircraft; v_hat is in the wheels' nominal-radius units: the wheels read 1 / ratio of
+    // the ground speed, the loaded radius over the nominal (1 / ratio to first order: the ratio is within 1 +- 0.05).
+    const Real frame = 2.0f - radius_ratio(mass_kg);
     const Real measured_mps2 = (inertial_bias_mps2_ - accel_mps2_) * frame;   // deceleration, positive
     if (landing_stop_) {
         // The residual eq. 43 lacks is what the word measures beyond the grip and drag terms: filtered at the
@@ -144,17 +146,14 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
                                             const Real fastest_wheel_speed_mps, const Real free_wheel_speed_mps) {
     const Real m = clamp(mass_kg, limits::kMassMin_kg, limits::kMassMax_kg);
     const Real psi = clamp(sum_psi_Nm, -kSumPsiLimit_Nm, kSumPsiLimit_Nm);
-    const Real v = v_hat_mps_;
     // Eq. 43: v_dot = -(k_d/m) v^2 - c sum(Psi_i) / (r m), one explicit step per tick (eq. 44).
     const Real grip_drop_mps = (grip_scale_ * psi * tick_s_) / (radius_m_ * m);
-    const Real drag_drop_mps = kd_over_m_1_m_ * v * v * tick_s_;
+    const Real drag_drop_mps = kd_over_m_1_m_ * v_hat_mps_ * v_hat_mps_ * tick_s_;
     const Real max_drop_mps = kDecelMax_mps2 * tick_s_;
     const Real bias_drop_mps = (bias_mps2_ + reverse_mps2_) * tick_s_;   // 0 but on a landing
-    // The loaded tyres' radius against the nominal one: the wheels read 1 / ratio of the ground speed.
-    const Real frame = 2.0f - radius_ratio(m);   // 1 / ratio to first order (the ratio is within 1 +- 0.05)
-    const Real drop_mps = inertial_ok_ ? inertial_drop_mps(grip_drop_mps, drag_drop_mps, frame)
+    const Real drop_mps = inertial_ok_ ? inertial_drop_mps(grip_drop_mps, drag_drop_mps, m)
                                        : (grip_drop_mps + drag_drop_mps + bias_drop_mps);
-    Real v_next = v - clamp(drop_mps, -max_drop_mps, max_drop_mps);
+    Real v_next = v_hat_mps_ - clamp(drop_mps, -max_drop_mps, max_drop_mps);
     if (landing_stop_ || inertial_ok_) {
         grow_bias_spread();
     }
@@ -164,15 +163,7 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     const Real fastest = clamp(fastest_wheel_speed_mps, 0.0f, kSpeedMax_mps);
     Real anchor_error_mps = 0.0f;   // v_hat - free-rolling anchor: > 0 when the model under-predicted the deceleration
     bool free_anchor = false;
-    if ((free_wheel_speed_mps <= 0.0f) && (linear_anchor_mps_ > 0.0f) && !spinup_level_) {
-        // A slow pull, not an anchor: the wheel's modelled slip errs by up to half of itself, so the estimate
-        // settles within that of the wheel, and the comparison windows and learnt terms go on untouched.
-        const Real k = clamp(tick_s_ / a_.linear_tau_s, 0.0f, 1.0f);
-        v_next += k * (clamp(linear_anchor_mps_, 0.0f, kSpeedMax_mps) - v_next);
-    }
-    if (v_next < fastest) {
-        v_next = fastest;
-    }
+    v_next = max_of((free_wheel_speed_mps <= 0.0f) ? pulled_to_linear_anchor(v_next) : v_next, fastest);
     if (free_wheel_speed_mps > 0.0f) {
         // The braking force m a moves load to the nose gear: the main tyres deflect less and roll on a larger
         // radius, so the probed wheel's r omega (nominal r) reads low by that share.
@@ -209,6 +200,17 @@ void AircraftSpeedEstimator::update_braking(const Real sum_psi_Nm, const Real ma
     }
     v_hat_mps_ = clamp(v_next, 0.0f, kSpeedMax_mps);
     scale_var_ = min_of(scale_var_ + ((a_.scale_drift_sigma * a_.scale_drift_sigma) * tick_s_), (a_.scale_prior_sigma * a_.scale_prior_sigma));
+}
+
+Real AircraftSpeedEstimator::pulled_to_linear_anchor(const Real v_mps) const {
+    // A slow pull, not an anchor: the wheel's modelled slip errs by up to half of itself, so the estimate settles
+    // within that of the wheel, and the comparison windows and learnt terms go on untouched. Not while v_hat rides
+    // the spin-up.
+    if ((linear_anchor_mps_ <= 0.0f) || spinup_level_) {
+        return v_mps;
+    }
+    const Real k = clamp(tick_s_ / a_.linear_tau_s, 0.0f, 1.0f);
+    return v_mps + (k * (clamp(linear_anchor_mps_, 0.0f, kSpeedMax_mps) - v_mps));
 }
 
 void AircraftSpeedEstimator::grow_bias_spread() {

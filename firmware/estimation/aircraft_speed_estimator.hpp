@@ -176,7 +176,8 @@ private:
     Real innovation_mps2_{0.0f};
     Real linear_anchor_mps_{-1.0f};   // the wheels below their peak (set_linear_anchor)
     // One tick with the word: the drop it measures, and the residual b learnt against it (landing).
-    Real inertial_drop_mps(Real grip_drop_mps, Real drag_drop_mps, Real frame);
+    Real inertial_drop_mps(Real grip_drop_mps, Real drag_drop_mps, Real mass_kg);
+    Real pulled_to_linear_anchor(Real v_mps) const;
     void judge_word(Real correction_mps, Real window_s);
     Real episode_corr_mps_{0.0f};  // what the episode's anchors have moved v_hat by so far (read while episode_)
     void learn_scale(Real drop_mps, Real correction_mps);
