@@ -115,12 +115,17 @@ SpeedRecord BcuCore::estimate(const ModeRecord& modes) {
     }
     speed_.set_aircraft_motion(modes.motion);
     // The tyre models (linear start, loaded radius) are the installation's: the single-wheel design model has none.
+    // The linear start is read only under a regulated autobrake, the one stop whose wheels are not probed.
     const uint8_t gear_wheels = (n_wheels_ >= 2U) ? n_wheels_ : static_cast<uint8_t>(0U);
-    LinearTyreWheel linear[kMaxWheels]{};
-    for (uint8_t i = 0U; i < gear_wheels; ++i) {
-        linear[i] = LinearTyreWheel{wheel_[i].omega_rad_s, wheel_[i].observer.psi_hat_Nm(), wheel_[i].demand_met && bit_set(trusted_now_, i)};
+    Real linear_mps = -1.0f;
+    if (modes.autobrake_regulating) {
+        LinearTyreWheel linear[kMaxWheels]{};
+        for (uint8_t i = 0U; i < gear_wheels; ++i) {
+            linear[i] = LinearTyreWheel{wheel_[i].omega_rad_s, wheel_[i].observer.psi_hat_Nm(), wheel_[i].demand_met && bit_set(trusted_now_, i)};
+        }
+        linear_mps = linear_tyre_anchor_mps(linear, gear_wheels, modes.mass_kg, speed_.speed_mps(), linear_tyre_config(p_));
     }
-    speed_.set_linear_anchor(linear_tyre_anchor_mps(linear, gear_wheels, modes.mass_kg, speed_.speed_mps(), linear_tyre_config(p_)));
+    speed_.set_linear_anchor(linear_mps);
     estimate_speed(modes, grip_sum_Nm());
     ground_speed_mps_ = speed_.ground_speed_mps((gear_wheels > 0U) ? modes.mass_kg : p_.radius_reference_mass_kg);
     if (baseline_selected(p_)) {

@@ -9,8 +9,13 @@ constexpr Real kMassMax_kg = 1.0e6f;
 
 Real linear_tyre_anchor_mps(const LinearTyreWheel (&wheel)[kMaxWheels], const uint8_t n_wheels,
                             const Real mass_kg, const Real v_hat_mps, const LinearTyreConfig& c) {
+    // Most ticks no wheel qualifies (every RTO, every pedal stop): nothing is divided then.
+    bool any_met = false;
+    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
+        any_met = any_met || ((i < n_wheels) && wheel[i].demand_met);
+    }
     const Real v_hat = clamp(finite_or(v_hat_mps, 0.0f), 0.0f, kSpeedPlausibleMax_mps);
-    if (v_hat < 1.0f) {
+    if (!any_met || (v_hat < 1.0f)) {
         return -1.0f;
     }
     const Real inv_v_hat = 1.0f / v_hat;
