@@ -45,7 +45,7 @@ uint32_t to_ieee_bits(const int64_t raw) {
         return 0U;
     }
     uint32_t top = 63U - static_cast<uint32_t>(__builtin_clzll(mag));
-    // Keep 24 significant bits, round to nearest, ties to even (the conversion a float build would make).
+    // Keep 24 significant bits, rounding to nearest, ties to even (the conversion a float build would make).
     if (top > 23U) {
         const uint32_t s = top - 23U;
         const uint64_t rest = mag & ((static_cast<uint64_t>(1) << s) - 1U);

@@ -14,7 +14,7 @@
 //    Integers convert explicitly (static_cast<Real>(n) and static_cast<uint32_t>(x): truncation toward zero,
 //    as float; saturated to the target range and counted).
 //  - The HAL and link carry IEEE binary32: from_ieee_bits()/ieee_bits() convert with integer code only
-//    (round to nearest even), so the host-fixed build and the Cortex-M3 give the same bits.
+//    (rounding to nearest, ties to even), so the host-fixed build and the Cortex-M3 give the same bits.
 #ifndef BCU_COMMON_FIXED_REAL_HPP
 #define BCU_COMMON_FIXED_REAL_HPP
 
