@@ -19,6 +19,7 @@ the others. Figures:
          image-sizes  flash and RAM of the Cortex-M4F and M7 images (tools/gates/check_image.sh)  needs the images
          pil-tick     worst and mean M4F tick in PIL (bcu_sim --pil, timing report)              ~1 min, needs QEMU
   long   campaign-<name> for each campaign INI (bcu_campaign, campaign.json)                      minutes each
+         fixed        the fixed-point build beside the float one (tools/figures_fixed.py)        ~4 min, needs both
 
 --cheap runs the cheap ones, --long the campaigns, neither both. --campaigns lists the campaign INIs (default: the
 envelope, faults, paper, landing, landing_wheel_only and system_faults campaigns of sim_host/campaigns/); a missing one is skipped with
@@ -35,6 +36,7 @@ import subprocess
 import sys
 import tempfile
 
+import figures_fixed     # tools/figures_fixed.py, beside this script
 import figures_landing   # tools/figures_landing.py, beside this script
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -319,6 +321,14 @@ def refresh(figures, check):
     return sorted(set(stale))
 
 
+def fig_fixed(opt, tmp):
+    try:
+        rows, commands = figures_fixed.fixed_rows(ROOT, opt.build, opt.cross_root, opt.jobs, tmp, run)
+    except FileNotFoundError as why:
+        raise Skip(str(why)) from why
+    return Figure(" ; ".join(commands), table(["Figure", "float32", "Q31.32"], [list(r) for r in rows]), [])
+
+
 def parse_args(argv):
     ap = argparse.ArgumentParser(prog="refresh_figures.py", description=__doc__.split("\n")[0])
     ap.add_argument("--cheap", action="store_true", help="only Table 1, the image sizes and the PIL tick")
@@ -344,7 +354,7 @@ def wanted(opt):
     makers = {"table1": fig_table1, "image-sizes": fig_image_sizes, "pil-tick": fig_pil_tick}
     only = [n for n in opt.only.split(",") if n]
     todo = [] if opt.long else [(n, makers[n]) for n in CHEAP]
-    no_campaigns = opt.cheap or (only and not any(n.startswith("campaign-") for n in only))
+    no_campaigns = opt.cheap or bool(only and not any(n.startswith("campaign-") for n in only))
     for ini in ([] if no_campaigns else inis):
         ini = os.path.abspath(ini)
         if not os.path.exists(ini):
@@ -352,7 +362,9 @@ def wanted(opt):
             continue
         name = "campaign-" + os.path.splitext(os.path.basename(ini))[0]
         todo.append((name, lambda o, t, ini=ini: fig_campaign(o, t, ini)))
-    unknown = [n for n in only if n not in CHEAP and not n.startswith("campaign-")]
+    if not opt.cheap and (not only or "fixed" in only):
+        todo.append(("fixed", fig_fixed))
+    unknown = [n for n in only if n not in CHEAP and n != "fixed" and not n.startswith("campaign-")]
     if unknown:
         die(f"unknown figure {unknown[0]} (table1, image-sizes, pil-tick, campaign-<name>)")
     return [(n, m) for n, m in todo if not only or n in only]
