@@ -31,6 +31,7 @@ with tempfile.TemporaryDirectory(prefix="bcu_refresh_test_") as tree:
     os.makedirs(os.path.join(tree, "tools", "gates"))
     shutil.copy(os.path.join(SRC, "tools", "refresh_figures.py"), os.path.join(tree, "tools"))
     shutil.copy(os.path.join(SRC, "tools", "figures_landing.py"), os.path.join(tree, "tools"))
+    shutil.copy(os.path.join(SRC, "tools", "figures_fixed.py"), os.path.join(tree, "tools"))
     os.symlink(os.path.join(SRC, "sim_host"), os.path.join(tree, "sim_host"))
     doc = os.path.join(tree, "NOTES.md")
     with open(doc, "w", encoding="utf-8") as f:
