@@ -1,11 +1,8 @@
 #include "estimation/linear_tyre_anchor.hpp"
 
-namespace bcu {
+#include "config/limits.hpp"
 
-namespace {
-constexpr Real kMassMin_kg = 100.0f;    // a mass below any aircraft's: the per-wheel load stays positive
-constexpr Real kMassMax_kg = 1.0e6f;
-}  // namespace
+namespace bcu {
 
 Real linear_tyre_anchor_mps(const LinearTyreWheel (&wheel)[kMaxWheels], const uint8_t n_wheels,
                             const Real mass_kg, const Real v_hat_mps, const LinearTyreConfig& c) {
@@ -19,9 +16,9 @@ Real linear_tyre_anchor_mps(const LinearTyreWheel (&wheel)[kMaxWheels], const ui
         return -1.0f;
     }
     const Real inv_v_hat = 1.0f / v_hat;
-    // The braked wheels sharing the load: at least one (none gives nothing through the loop below).
-    const Real wheels = static_cast<Real>((n_wheels < kMaxWheels) ? ((n_wheels > 0U) ? n_wheels : 1U) : kMaxWheels);
-    const Real m = clamp(finite_or(mass_kg, kMassMin_kg), kMassMin_kg, kMassMax_kg);
+    // The braked wheels sharing the load: at least one, since a wheel below n_wheels met its demand.
+    const Real wheels = static_cast<Real>((n_wheels < kMaxWheels) ? n_wheels : kMaxWheels);
+    const Real m = clamp(finite_or(mass_kg, limits::kMassMin_kg), limits::kMassMin_kg, limits::kMassMax_kg);
     // The configuration comes from the parameter table (params_valid bounds r, the share and C away from zero);
     // the floors below keep the function total whatever it is given. Two divisions a tick:
     // mu = Psi / (r Fz), Fz = m g share / n per braked wheel.

@@ -184,18 +184,17 @@ bool check_cross_keys(Ctx& c, const IniFile& ini, const std::map<std::string, in
           << ", " << kTouchdownV0Max_mps << "]";
         return c.fail(line_of(seen, "maneuver.start"), m.str());
     }
-    if (s.plant.model == PlantConfig::Model::kAircraft && s.plant.mass_kg < kAircraftMassMin_kg) {
+    // The key's range covers both models; each model holds a narrower one.
+    const ScenarioKey* mass_key = find_scenario_key("aircraft", "mass_kg");
+    const bool aircraft = s.plant.model == PlantConfig::Model::kAircraft;
+    const double mass_min_kg = aircraft ? kAircraftMassMin_kg : mass_key->min;
+    const double mass_max_kg = aircraft ? mass_key->max : kSingleWheelMassMax_kg;
+    if (s.plant.mass_kg < mass_min_kg || s.plant.mass_kg > mass_max_kg) {
         std::ostringstream m;
-        m << "expected aircraft.mass_kg in [" << kAircraftMassMin_kg << ", "
-          << find_scenario_key("aircraft", "mass_kg")->max << "] for the aircraft model (its "
-          << "gear and tyres are the A320 class'), got " << s.plant.mass_kg;
-        return c.fail(line_of(seen, "aircraft.mass_kg"), m.str());
-    }
-    if (s.plant.model == PlantConfig::Model::kSingleWheel && s.plant.mass_kg > kSingleWheelMassMax_kg) {
-        std::ostringstream m;
-        m << "expected aircraft.mass_kg in [" << find_scenario_key("aircraft", "mass_kg")->min << ", "
-          << kSingleWheelMassMax_kg << "] for the single-wheel model (its brake holds the dry peak grip only up to "
-          << "that equivalent mass), got " << s.plant.mass_kg;
+        m << "expected aircraft.mass_kg in [" << mass_min_kg << ", " << mass_max_kg << "] for the "
+          << (aircraft ? "aircraft model (its gear and tyres are the A320 class')"
+                       : "single-wheel model (its brake holds the dry peak grip only up to that equivalent mass)")
+          << ", got " << s.plant.mass_kg;
         return c.fail(line_of(seen, "aircraft.mass_kg"), m.str());
     }
     int fault_line = 0;
