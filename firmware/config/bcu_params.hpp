@@ -274,6 +274,11 @@ struct BcuParams {
     Real decel_high_scale;
     uint32_t decel_high_settle_ticks;
     Real decel_high_min_mps;
+    Real decel_word_tau_s;
+    Real decel_word_ratio;
+    Real decel_word_excess_min_mps2;
+    Real decel_word_landing_excess_mps2;
+    Real decel_word_expected_min_mps2;
     Real silent_slip;
     Real silent_time_s;
     Real silent_spin_up_rad_s;

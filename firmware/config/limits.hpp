@@ -128,6 +128,9 @@ constexpr Real kStepUpRatioMax = param_max(&BcuParams::setpoint_step_up_ratio);
 // One anchor's grip-scale step, and the brake-gain monitor's partner ratio: a factor of ten either way at most.
 constexpr Real kRatioStepMin = 0.1f;
 constexpr Real kRatioStepMax = 10.0f;
+// Brakes too strong with the inertial word: once a multiple is latched, a measured ratio this share above it
+// raises it (the tyre-force balance is a measurement; 10 % is above the healthy spread of the bus weight).
+constexpr Real kGainRefineShare = 0.1f;
 // The anchors' radius share (load transfer): 5 % of r is more than any tyre's deflection.
 constexpr Real kRadiusShareMax = 0.05f;
 

@@ -38,6 +38,10 @@ void DecelMonitor::restart_windows(const BcuParams& p) {
     suspect_ = false;
     high_ticks_ = 0U;
     settle_ = p.decel_settle_ticks;
+    word_f_mps2_ = 0.0f;
+    word_exp_f_mps2_ = 0.0f;
+    word_window_ = 0U;
+    word_ticks_ = 0U;
 }
 
 void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const BcuParams& p) {
@@ -51,6 +55,7 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
     Real force_N = 0.0f;
     Real wheel_drop_rad_s = 0.0f;   // sum over the wheels of omega_prev - omega
     bool steady = true;
+    bool all_known = true;
     for (uint8_t i = 0U; (i < in.wheels) && (i < kMaxWheels); ++i) {
         const DecelWheel& w = in.wheel[i];
         const Real omega = finite_or(w.omega_rad_s, 0.0f);
@@ -60,8 +65,11 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
         // Eq. 1 of the wheel: J dw/dt = r F_x - T, so the tyre force is (T + J dw/dt) / r.
         const Real dw = (omega - omega_prev_rad_s_[i]) / p.tick_s;
         force_N += (torque + (p.wheel_inertia_kgm2 * dw)) / r;
+        all_known = all_known && w.speed_valid && w.torque_known;
         wheel_drop_rad_s += omega_prev_rad_s_[i] - omega;
     }
+    const Real expected = force_N / max_of(finite_or(in.mass_kg, 0.0f), kMassMin_kg);
+    update_word(expected, all_known, in, p);
     // A skid, a release or a probe moves the reference by re-anchoring, not by deceleration: the window is frozen
     // through it and for decel_settle_ticks after.
     settle_ = steady ? ((settle_ > 0U) ? (settle_ - 1U) : 0U) : p.decel_settle_ticks;
@@ -70,7 +78,6 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
         high_settle_ = p.decel_high_settle_ticks;
         return;
     }
-    const Real expected = force_N / max_of(finite_or(in.mass_kg, 0.0f), kMassMin_kg);
     const Real achieved = (v_prev_mps_ - v) / p.tick_s;
     const Real k = clamp(p.tick_s / p.decel_window_s, 0.0f, 1.0f);
     // A braking aircraft does not speed up: a rise of the reference is a re-anchoring of the estimate (probe, free
@@ -113,6 +120,37 @@ void DecelMonitor::update_high(const Real expected_mps2, const Real wheel_decel_
     high_ticks_ = high ? ((high_ticks_ < kCountMax) ? (high_ticks_ + 1U) : kCountMax) : 0U;
     suspect_ = high_ticks_ >= p.decel_high_ticks;
     high_ticks_ = suspect_ ? 0U : high_ticks_;
+}
+
+void DecelMonitor::update_word(const Real expected_mps2, const bool all_known, const DecelInputs& in,
+                               const BcuParams& p) {
+    if (!(in.word_ok && all_known)) {
+        word_f_mps2_ = 0.0f;
+        word_exp_f_mps2_ = 0.0f;
+        word_window_ = 0U;
+        word_ticks_ = 0U;
+        return;
+    }
+    const Real lim = limits::kDecelFilteredMax_mps2;
+    const Real drag = clamp(finite_or(in.drag_mps2, 0.0f), 0.0f, limits::kDragDecelMax_mps2);
+    const Real k = clamp(p.tick_s / p.decel_word_tau_s, 0.0f, 1.0f);
+    word_f_mps2_ += k * (clamp(finite_or(in.word_decel_mps2, 0.0f) - drag, -lim, lim) - word_f_mps2_);
+    word_exp_f_mps2_ += k * (clamp(expected_mps2, -lim, lim) - word_exp_f_mps2_);
+    word_window_ = (word_window_ < kCountMax) ? (word_window_ + 1U) : kCountMax;
+    const Real gain = max_of(high_gain_, 1.0f);
+    const Real explained = gain * word_exp_f_mps2_;
+    const Real share = (high_gain_ > 0.0f) ? limits::kGainRefineShare : (p.decel_word_ratio - 1.0f);
+    // After a touchdown the wing still lifts until derotation and the spoilers: its induced drag, which eq. 43
+    // does not model, is up to lift over L/D (70 % of the weight at L/D 10: 0.7 m/s^2).
+    const Real excess_min = in.landed ? p.decel_word_landing_excess_mps2 : p.decel_word_excess_min_mps2;
+    const bool judged = (word_exp_f_mps2_ >= p.decel_word_expected_min_mps2) &&
+                        ((static_cast<Real>(word_window_) * p.tick_s) >= p.decel_word_tau_s);
+    const bool high = judged && ((word_f_mps2_ - explained) >= max_of(share * explained, excess_min));
+    word_ticks_ = high ? ((word_ticks_ < kCountMax) ? (word_ticks_ + 1U) : kCountMax) : 0U;
+    if (word_ticks_ >= p.decel_high_ticks) {
+        raise_high(word_f_mps2_ / word_exp_f_mps2_, p);
+        word_ticks_ = 0U;
+    }
 }
 
 void DecelMonitor::raise_high(const Real multiple, const BcuParams& p) {

@@ -21,6 +21,14 @@
 //    decel_high_ticks. That window alone is no finding: the wheels' slip changes (onset, friction steps, PI/NDI
 //    cycles) carry it past the ratio in healthy runs (11 % of the envelope campaign when it latched). The core
 //    takes the anchors' finding only while every wheel is trusted and after such a request.
+//    With the inertial word the deceleration is measured, not inferred, and the finding needs no anchor: the
+//    word's deceleration (less the reversers' share and eq. 43's drag) over the same tyre forces, each leaky over
+//    decel_word_tau_s, above decel_word_ratio times the multiple found so far and by decel_word_excess_min_mps2
+//    (after a touchdown decel_word_landing_excess_mps2: the wing's induced drag), for decel_high_ticks, latches
+//    that ratio. Tyre force and aircraft deceleration are one balance at every
+//    instant, so this window runs through skids and NDI cycles; it needs every wheel's torque and speed known.
+//    Once latched, a ratio above the multiple by limits::kGainRefineShare raises it (the first latch, taken
+//    while the controller is still backing off, under-states it).
 //  - silent wheel: a wheel that reads stopped, far below the reference, while its brake has held no torque for
 //    silent_time_s cannot be a locked wheel (with no brake torque the tyre's grip spins it up on every runway,
 //    ice included): its speed sensor has gone open. At low speed the tooth estimate only decays towards zero,
@@ -57,6 +65,10 @@ struct DecelInputs {
     Real mass_kg;         // bus gross weight (or the default)
     Real drag_mps2;       // the drag deceleration the speed estimate assumes at this speed (k_d/m v^2, eq. 43)
     bool all_pi;          // every braked wheel is under the PI law (none in the NDI, probed or released)
+    bool word_ok;         // the inertial word and the reversers' words are usable (inertial_monitor.hpp,
+                          // reverser_monitor.hpp: without the thrust, reverse thrust passes for grabby brakes) ...
+    Real word_decel_mps2; // ... and the deceleration it measures less the reversers' share (0 when not usable)
+    bool landed;          // the unit came to the ground through a touchdown (a landing, not an RTO)
     uint8_t wheels;
     DecelWheel wheel[kMaxWheels];
 };
@@ -90,6 +102,7 @@ private:
     void update_decel(const DecelInputs& in, bool fresh, const BcuParams& p);
     void restart_windows(const BcuParams& p);
     void update_high(Real expected_mps2, Real wheel_decel_mps2, const DecelInputs& in, const BcuParams& p);
+    void update_word(Real expected_mps2, bool all_known, const DecelInputs& in, const BcuParams& p);
     void update_silent(const DecelInputs& in, bool fresh, const BcuParams& p);
     // One released-wheel window (silent or under-reading): restarts after restart_ticks in a row not watched or
     // spinning up; true once it has run time_s.
@@ -113,6 +126,10 @@ private:
     uint32_t high_settle_{0U};
     uint32_t high_ticks_{0U};
     Real high_gain_{0.0f};        // 0 until the brakes-too-strong rule latches
+    Real word_f_mps2_{0.0f};      // filtered deceleration of the inertial word (less reverse and drag) ...
+    Real word_exp_f_mps2_{0.0f};  // ... and the expected deceleration over the same ticks
+    uint32_t word_window_{0U};    // ticks that window has run
+    uint32_t word_ticks_{0U};
     bool suspect_{false};
     uint32_t settle_{0U};
     bool decel_low_{false};

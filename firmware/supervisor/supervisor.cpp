@@ -165,8 +165,11 @@ void Supervisor::update_decel_monitor(const Real v_ref_mps, const bool all_pi, c
                                       const BcuParams& p) {
     const BrakeMode m = modes_.mode();
     const Real drag_mps2 = drag_over_mass_1_m_ * v_ref_mps * v_ref_mps;
+    // The word's deceleration less the reversers' share: what the tyres and eq. 43's drag must explain.
+    const bool word_ok = motion_.inertial_usable && aircraft_.reverser.usable();
+    const Real word_decel_mps2 = word_ok ? (-motion_.along_accel_mps2 - motion_.reverse_decel_mps2) : 0.0f;
     DecelInputs d{braking_ && ((m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed)), v_ref_mps, mass_kg_,
-                  drag_mps2, all_pi, wheels_, {}};
+                  drag_mps2, all_pi, word_ok, word_decel_mps2, modes_.landed(), wheels_, {}};
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         const bool known = (monitor_[i].faults() & (fault::kTransducer | fault::kBrakeChain)) == 0U;
         d.wheel[i] = DecelWheel{wheel[i].omega_rad_s, pressure_Pa_[i] * p.brake_gain_Nm_per_Pa,

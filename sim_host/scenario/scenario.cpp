@@ -197,6 +197,14 @@ bool check_cross_keys(Ctx& c, const IniFile& ini, const std::map<std::string, in
           << ", got " << s.plant.mass_kg;
         return c.fail(line_of(seen, "aircraft.mass_kg"), m.str());
     }
+    const double gain_max = aircraft ? kGainFactorMaxWheelOnly : kSingleWheelGainFactorMaxWheelOnly;
+    if (!s.plant.inertial.installed && s.plant.brake_gain_factor > gain_max) {
+        std::ostringstream m;
+        m << "expected brake.gain_factor at most " << gain_max << " on the " << (aircraft ? "aircraft" : "single-wheel")
+          << " model without aircraft.inertial = true (the unit learns a stronger brake only from its free-rolling "
+          << "anchors, too slowly beyond that), got " << s.plant.brake_gain_factor;
+        return c.fail(line_of(seen, "brake.gain_factor"), m.str());
+    }
     int fault_line = 0;
     std::string what;
     if (!check_faults(s, fault_line, what)) {

@@ -173,8 +173,11 @@ void runway_brake_sections(std::vector<ScenarioKey>& t) {
                   "when given (split friction; repeatable, increasing start_m; the first starts at 0)",
                   parse_segment_key),
         "0 dry")));
-    t.push_back(number_key("brake", "gain_factor", 0.3, 2.0, "", "1.0",
-                           "brake gain / nominal (carbon brake variation)",
+    t.push_back(number_key("brake", "gain_factor", 0.5, 2.0, "", "1.0",
+                           "brake gain / nominal (carbon brake variation); without aircraft.inertial at most " +
+                               num(kGainFactorMaxWheelOnly) + " (single wheel " + num(kSingleWheelGainFactorMaxWheelOnly) +
+                               "); below 0.5 the brake cannot reach the dry peak grip (a loss-of-braking fault: "
+                               "[faults] inject brake_gain)",
                            [](Scenario& s, double v) { s.plant.brake_gain_factor = v; }));
 }
 

@@ -49,6 +49,13 @@ constexpr double kAircraftMassMin_kg = 30000.0;
 // The single-wheel model's brake (90 kNm at 20 MPa) exceeds the dry peak grip (82 kNm at the paper's 16.3 t) up to
 // this equivalent mass; above it the stop is capped by the brake's capacity, not by the control (ratio 3.3 at 100 t).
 constexpr double kSingleWheelMassMax_kg = 17900.0;
+// [brake] gain_factor (0.5-2.0) without the inertial input: above these the unit brakes the paper RTOs beyond
+// 1.10 of the minimum distance. It learns a stronger brake only from its free-rolling anchors (eq. 43's grip
+// scale), which the aircraft's probes give too slowly above 1.8 (1.10-1.11 at 1.9-2.0) and the single wheel,
+// with no second wheel to probe, never (1.15-1.22 at 1.1); with the inertial word the measured deceleration
+// finds it (supervisor/decel_monitor.hpp).
+constexpr double kGainFactorMaxWheelOnly = 1.8;
+constexpr double kSingleWheelGainFactorMaxWheelOnly = 1.05;
 // maneuver.v_end_mps: the smallest speed drop of a run. The stop must take braking ticks to measure: closer to
 // v0_mps, v_end is reached in the free roll or within a few ticks of brake onset and the figures mean nothing.
 constexpr double kStopSpeedDropMin_mps = 1.0;

@@ -96,10 +96,10 @@ TEST(CampaignSpec, SyntaxAndSchemaErrorsNameFileAndLine) {
 }
 
 TEST(CampaignSpec, EveryBoundIsCheckedAgainstTheScenarioSchema) {
-    // gain_factor's scenario range is [0.3, 2]: the low bound 0.1 is reported on its spec line.
+    // gain_factor's scenario range is [0.5, 2]: the low bound 0.1 is reported on its spec line.
     std::string body = kBody;
     body.replace(body.find("uniform 0.7 1.3"), 15, "uniform 0.1 1.3");
-    expect_prefix(kHead + body, "c.ini:10: with brake.gain_factor = 0.1: expected brake.gain_factor in [0.3, 2]");
+    expect_prefix(kHead + body, "c.ini:10: with brake.gain_factor = 0.1: expected brake.gain_factor in [0.5, 2]");
     // A fixed key that the schema rejects is reported on its own line.
     expect_prefix("[campaign]\nname = t\nruns = 2\n[maneuver]\nv_end_mps = 10\nv0_mps = 500\n",
                   "c.ini:6: expected maneuver.v0_mps in [1, 120]");

@@ -28,7 +28,7 @@ DecelMonitor configured() {
 }
 
 DecelInputs rolling(float v_mps, float torque_Nm) {
-    DecelInputs in{true, v_mps, kMass_kg, 0.0f, true, 4U, {}};
+    DecelInputs in{true, v_mps, kMass_kg, 0.0f, true, false, 0.0f, false, 4U, {}};
     for (auto& w : in.wheel) w = DecelWheel{v_mps / kRadius_m, torque_Nm, true, true};
     return in;
 }
@@ -301,4 +301,80 @@ TEST(DecelMonitorHigh, TheFindingLatchesOnlyRisesAndMovesTheWindowsReference) {
     DecelMonitor u = configured();
     u.raise_high(2.2f, bcu::kDefaultParams);
     EXPECT_GE(run_high(u, 15000.0f, 5.0f, 600).suspect_tick, 0);
+}
+
+// Brakes too strong, with the inertial word: every wheel at torque_Nm while the aircraft decelerates at
+// factor x what the torques give, plus extra_mps2 that eq. 43 does not model; the word reads that deceleration.
+struct WordRun {
+    int latch_tick;   // the tick the multiple latched, or -1
+    float multiple;
+};
+
+WordRun run_word(float torque_Nm, float factor, float extra_mps2, int ticks, bool word_ok = true, bool landed = false) {
+    DecelMonitor m = configured();
+    const float decel = (factor * expected_mps2(torque_Nm)) + extra_mps2;
+    float v = 60.0f;
+    for (int k = 0; k < ticks; ++k) {
+        DecelInputs in = rolling(v, torque_Nm);
+        in.word_ok = word_ok;
+        in.word_decel_mps2 = word_ok ? decel : 0.0f;
+        in.landed = landed;
+        in.all_pi = (k % 3) != 0;   // PI/NDI cycling: the word's window runs through it
+        m.update(in, bcu::kDefaultParams);
+        if (m.decel_high()) return WordRun{k, m.high_gain()};
+        v -= decel * kTick_s;
+    }
+    return WordRun{-1, 0.0f};
+}
+
+TEST(DecelMonitorWord, ThreeTimesTheTorquesDecelerationLatchesThreeWithinASecond) {
+    const WordRun r = run_word(30000.0f, 3.0f, 0.0f, 600);
+    ASSERT_GE(r.latch_tick, 0);
+    // The window must have run decel_word_tau_s, then decel_high_ticks: 0.5 s + 0.3 s.
+    EXPECT_GE(r.latch_tick * kTick_s, 0.75f);
+    EXPECT_LE(r.latch_tick * kTick_s, 1.0f);
+    // The wheels decelerate with the aircraft: J dw/dt takes 2.5 % off eq. 1's force, the ratio reads 3.08.
+    EXPECT_NEAR(r.multiple, 3.0f, 0.1f);
+}
+
+TEST(DecelMonitorWord, OnIceTheSmallTorquesStillShowTheMultiple) {
+    // 0.13 m/s^2 of brake deceleration at three times: 0.26 m/s^2 of excess, above decel_word_excess_min_mps2.
+    const float t = 0.13f * kRadius_m * kMass_kg / 4.0f;
+    const WordRun r = run_word(t, 3.0f, 0.0f, 600);
+    ASSERT_GE(r.latch_tick, 0);
+    EXPECT_NEAR(r.multiple, 3.0f, 0.1f);
+}
+
+TEST(DecelMonitorWord, HealthySpreadAndUnmodelledForcesDoNotLatch) {
+    // The healthy envelope's brake gain x bus-weight error (1.43) ...
+    EXPECT_EQ(run_word(30000.0f, 1.43f, 0.0f, 1500).latch_tick, -1);
+    // ... an unmodelled 0.15 m/s^2 (rolling resistance, slope) over small torques ...
+    EXPECT_EQ(run_word(1500.0f, 1.0f, 0.15f, 1500).latch_tick, -1);
+    // ... and after a touchdown the wing's induced drag (0.7 m/s^2) over the torques of ice.
+    const float ice_Nm = 0.13f * kRadius_m * kMass_kg / 4.0f;
+    EXPECT_EQ(run_word(ice_Nm, 1.0f, 0.7f, 1500, true, true).latch_tick, -1);
+    EXPECT_GE(run_word(ice_Nm, 1.0f, 0.7f, 1500, true, false).latch_tick, 0);   // the same in an RTO is a finding
+}
+
+TEST(DecelMonitorWord, WithoutAUsableWordOrBelowTheTorqueFloorNothingIsJudged) {
+    EXPECT_EQ(run_word(30000.0f, 3.0f, 0.0f, 1500, false).latch_tick, -1);
+    // Torques giving less than decel_word_expected_min_mps2 (0.1 m/s^2): their ratio is noise.
+    const float t = 0.05f * kRadius_m * kMass_kg / 4.0f;
+    EXPECT_EQ(run_word(t, 5.0f, 0.0f, 1500).latch_tick, -1);
+}
+
+TEST(DecelMonitorWord, OnceLatchedAHigherRatioRaisesTheMultiple) {
+    DecelMonitor m = configured();
+    m.raise_high(2.0f, bcu::kDefaultParams);
+    const float t = 30000.0f;
+    const float decel = 3.0f * expected_mps2(t);
+    float v = 60.0f;
+    for (int k = 0; k < 600; ++k) {
+        DecelInputs in = rolling(v, t);
+        in.word_ok = true;
+        in.word_decel_mps2 = decel;
+        m.update(in, bcu::kDefaultParams);
+        v -= decel * kTick_s;
+    }
+    EXPECT_NEAR(m.high_gain(), 3.0f, 0.1f);
 }
