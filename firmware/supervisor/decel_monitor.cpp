@@ -91,6 +91,12 @@ void DecelMonitor::update_decel(const DecelInputs& in, const bool fresh, const B
         decel_low_ = true;
     }
     const Real n_ticks = ((in.wheels > 0U) ? static_cast<Real>(in.wheels) : 1.0f) * p.tick_s;
+    // With the words the deceleration is measured (update_word): the wheels' window, which only asks the speed
+    // estimate for an anchor, is the wheel-only unit's.
+    if (in.word_ok && all_known) {
+        suspect_ = false;
+        return;
+    }
     update_high(expected, (wheel_drop_rad_s * r) / n_ticks, in, p);
 }
 
@@ -131,11 +137,12 @@ void DecelMonitor::update_word(const Real expected_mps2, const bool all_known, c
         word_ticks_ = 0U;
         return;
     }
-    const Real lim = limits::kDecelFilteredMax_mps2;
-    const Real drag = clamp(finite_or(in.drag_mps2, 0.0f), 0.0f, limits::kDragDecelMax_mps2);
-    const Real k = clamp(p.tick_s / p.decel_word_tau_s, 0.0f, 1.0f);
-    word_f_mps2_ += k * (clamp(finite_or(in.word_decel_mps2, 0.0f) - drag, -lim, lim) - word_f_mps2_);
-    word_exp_f_mps2_ += k * (clamp(expected_mps2, -lim, lim) - word_exp_f_mps2_);
+    // Every input is bounded already: the word by its monitor (inertial_accel_max_mps2), the reversers' share by
+    // theirs, the drag by k_d/m's bound and the tyre forces by the clamped torques and validated speeds; the
+    // filters are convex combinations of them.
+    const Real k = p.tick_s / p.decel_word_tau_s;   // <= 0.16: tick_s <= 7.8 ms, decel_word_tau_s >= 0.05 s
+    word_f_mps2_ += k * ((in.word_decel_mps2 - in.drag_mps2) - word_f_mps2_);
+    word_exp_f_mps2_ += k * (expected_mps2 - word_exp_f_mps2_);
     word_window_ = (word_window_ < kCountMax) ? (word_window_ + 1U) : kCountMax;
     const Real gain = max_of(high_gain_, 1.0f);
     const Real explained = gain * word_exp_f_mps2_;
@@ -146,7 +153,7 @@ void DecelMonitor::update_word(const Real expected_mps2, const bool all_known, c
     const bool judged = (word_exp_f_mps2_ >= p.decel_word_expected_min_mps2) &&
                         ((static_cast<Real>(word_window_) * p.tick_s) >= p.decel_word_tau_s);
     const bool high = judged && ((word_f_mps2_ - explained) >= max_of(share * explained, excess_min));
-    word_ticks_ = high ? ((word_ticks_ < kCountMax) ? (word_ticks_ + 1U) : kCountMax) : 0U;
+    word_ticks_ = high ? (word_ticks_ + 1U) : 0U;   // reset at decel_high_ticks (<= 10 000) below
     if (word_ticks_ >= p.decel_high_ticks) {
         raise_high(word_f_mps2_ / word_exp_f_mps2_, p);
         word_ticks_ = 0U;

@@ -33,15 +33,12 @@ constexpr double kSpeedErrorMax_pct = 25.0;
 const char* const kBases[] = {"rto_dry.ini", "rto_single_wheel_dry.ini"};
 
 // Ends known to fail for a reason that another monitor is to cover; reported, not failed, until it lands.
-// [brake] gain_factor = 2 (brakes twice as strong as the firmware believes) is the grabby-brake case of the
-// brake-gain monitor (supervisor/brake_gain_monitor.hpp), whose alert and slip-loop gain adaptation cover it.
-// The firmware's brake_gain_Nm_per_Pa off the installed brake's by the same factors is the same case seen from the
-// other side (a K_b set at half the brake's is a brake twice as strong as believed).
+// A grabby brake on the single wheel (one brake three times the model's) is not learnt without the inertial word:
+// the only wheel is never probed, so no anchor shows it (supervisor/FAULTS.md, brakes too strong). The ranges of
+// [brake] gain_factor and brake_gain_Nm_per_Pa say what is met (refused beyond), and pass.
 const std::set<std::string> kKnownPending = {
     "faults.inject=3s 0 brake_gain 3@rto_single_wheel_dry.ini",   // grabby brake on the single wheel
-    "brake.gain_factor=2@rto_dry.ini", "brake.gain_factor=2@rto_single_wheel_dry.ini",
-    "brake_gain_Nm_per_Pa=0.0022499999@rto_dry.ini", "brake_gain_Nm_per_Pa=0.0022499999@rto_single_wheel_dry.ini",
-    "brake_gain_Nm_per_Pa=0.0149999997@rto_dry.ini", "brake_gain_Nm_per_Pa=0.0149999997@rto_single_wheel_dry.ini"};
+};
 
 std::string read_base(const std::string& name) {
     std::ifstream f(std::string(BCU_SOURCE_DIR) + "/sim_host/scenarios/" + name);
