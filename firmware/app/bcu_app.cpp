@@ -8,9 +8,10 @@
 namespace bcu {
 
 namespace {
-// All firmware state lives in these two statically allocated objects.
+// All firmware state lives in these statically allocated objects (the input record is rewritten every tick).
 BcuCore g_core{};
 BcuOutput g_output{};
+BcuInput g_input{};
 uint32_t g_prev_cycles = 0U;
 
 AutobrakeSelect to_autobrake(const hal::AutobrakeSelector s) {
@@ -46,7 +47,9 @@ bool app_init_board(const uint32_t tick_budget_cycles) { return init_with(kDefau
 
 void app_step() {
     const uint32_t cycles_now = hal::cycle_counter();
-    BcuInput in{};
+    // Every field is written below on every tick: the record lives in static storage (zeroed once at start-up)
+    // rather than being zero-filled on the stack each tick.
+    BcuInput& in = g_input;
     in.time_us = hal::timer_us();
     in.tick = hal::tick_count();
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {

@@ -216,8 +216,9 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     const WheelSpeeds sensed = sense_wheels(in);                                  // sense
     const ModeRecord modes = supervisor_.update_modes(in, sensed, n_wheels_, p_);  // modes and demand
     const SpeedRecord speed = estimate(modes);                                     // estimate ...
-    WheelState state[kMaxWheels]{};
-    wheel_states(state);
+    // Each record built in place: a zero fill of the whole array first would cost the tick a memset.
+    static_assert(kMaxWheels == 4U, "one state per wheel below");
+    const WheelState state[kMaxWheels]{wheel_state(0U), wheel_state(1U), wheel_state(2U), wheel_state(3U)};
     const ReferenceRecord ref = reference(speed.v_hat_mps, state);                // ... reference and slip
     const BrakeMonitorRecord monitors = supervisor_.monitor_brakes(speed, ref.v_ref_mps, state, p_);   // monitor
     WheelPlan wheel_plan[kMaxWheels]{};

@@ -105,8 +105,10 @@ private:
     void update_baseline_references(Real mass_kg);
     // The stages of a tick after sense_wheels() and the supervisor's modes (see tick()).
     SpeedRecord estimate(const ModeRecord& modes);
-    void wheel_states(WheelState (&state)[kMaxWheels]) const;
+    WheelState wheel_state(uint8_t i) const;
     ReferenceRecord reference(Real v_hat_mps, const WheelState (&state)[kMaxWheels]);
+    Real slip_of(uint8_t i, Real v_div_mps) const;
+    LinearTyreWheel linear_wheel(uint8_t i, uint8_t gear_wheels) const;
     void plan(const ModeRecord& modes, const ReferenceRecord& ref, const BrakeMonitorRecord& monitors,
               const WheelState (&state)[kMaxWheels], WheelPlan (&plan)[kMaxWheels]);
     void control(const WheelPlan (&plan)[kMaxWheels], const ReferenceRecord& ref);

@@ -119,10 +119,9 @@ SpeedRecord BcuCore::estimate(const ModeRecord& modes) {
     const uint8_t gear_wheels = (n_wheels_ >= 2U) ? n_wheels_ : static_cast<uint8_t>(0U);
     Real linear_mps = -1.0f;
     if (modes.autobrake_regulating) {
-        LinearTyreWheel linear[kMaxWheels]{};
-        for (uint8_t i = 0U; i < gear_wheels; ++i) {
-            linear[i] = LinearTyreWheel{wheel_[i].omega_rad_s, wheel_[i].observer.psi_hat_Nm(), wheel_[i].demand_met && bit_set(trusted_now_, i)};
-        }
+        static_assert(kMaxWheels == 4U, "one entry per wheel below");
+        const LinearTyreWheel linear[kMaxWheels]{linear_wheel(0U, gear_wheels), linear_wheel(1U, gear_wheels),
+                                                 linear_wheel(2U, gear_wheels), linear_wheel(3U, gear_wheels)};
         linear_mps = linear_tyre_anchor_mps(linear, gear_wheels, modes.mass_kg, speed_.speed_mps(), linear_tyre_config(p_));
     }
     speed_.set_linear_anchor(linear_mps);
@@ -146,28 +145,35 @@ void BcuCore::update_baseline_references(const Real mass_kg) {
     }
 }
 
-void BcuCore::wheel_states(WheelState (&state)[kMaxWheels]) const {
-    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        const WheelChannel& w = wheel_[i];
-        const bool antiskid = (w.mode == WheelMode::kAntiskid) && !w.probing;
-        state[i] = WheelState{w.omega_rad_s, w.torque_cmd_Nm, antiskid && (w.law == ActiveLaw::kPiLaw),
-                              antiskid && ((w.law == ActiveLaw::kPiLaw) || (w.law == ActiveLaw::kNdiLaw))};
-    }
+WheelState BcuCore::wheel_state(const uint8_t i) const {
+    const WheelChannel& w = wheel_[i];
+    const bool antiskid = (w.mode == WheelMode::kAntiskid) && !w.probing;
+    return WheelState{w.omega_rad_s, w.torque_cmd_Nm, antiskid && (w.law == ActiveLaw::kPiLaw),
+                      antiskid && ((w.law == ActiveLaw::kPiLaw) || (w.law == ActiveLaw::kNdiLaw))};
+}
+
+// Built in place, not zero-filled first (the tick's worst path pays for every memset).
+LinearTyreWheel BcuCore::linear_wheel(const uint8_t i, const uint8_t gear_wheels) const {
+    const WheelChannel& w = wheel_[i];
+    return (i < gear_wheels) ? LinearTyreWheel{w.omega_rad_s, w.observer.psi_hat_Nm(), w.demand_met && bit_set(trusted_now_, i)}
+                             : LinearTyreWheel{0.0f, 0.0f, false};
+}
+
+Real BcuCore::slip_of(const uint8_t i, const Real v_div_mps) const {
+    const Real wheel_mps = finite_or(wheel_[i].omega_rad_s * p_.rolling_radius_m, 0.0f);
+    return clamp(1.0f - (wheel_mps / v_div_mps), 0.0f, 1.0f);
 }
 
 ReferenceRecord BcuCore::reference(const Real v_hat_mps, const WheelState (&state)[kMaxWheels]) {
     // The guard's reference speed, and each wheel's slip against it (eq. 45), once: the protections take it as it
     // is, the slip controller only where the reference is above the estimate's minimum speed (slip_estimate()).
-    ReferenceRecord ref{};
-    ref.v_ref_mps = supervisor_.reference(v_hat_mps, state, p_);
-    const Real v_mps = finite_or(ref.v_ref_mps, 0.0f);
+    const Real v_ref_mps = supervisor_.reference(v_hat_mps, state, p_);
+    const Real v_mps = finite_or(v_ref_mps, 0.0f);
     const Real v_div_mps = max_of(v_mps, p_.speed_est_min_mps);
-    ref.slip_defined = v_mps >= p_.speed_est_min_mps;
-    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        const Real wheel_mps = finite_or(wheel_[i].omega_rad_s * p_.rolling_radius_m, 0.0f);
-        ref.slip[i] = clamp(1.0f - (wheel_mps / v_div_mps), 0.0f, 1.0f);
-    }
-    return ref;
+    static_assert(kMaxWheels == 4U, "one slip per wheel below");
+    return ReferenceRecord{v_ref_mps, v_mps >= p_.speed_est_min_mps,
+                           {slip_of(0U, v_div_mps), slip_of(1U, v_div_mps), slip_of(2U, v_div_mps),
+                            slip_of(3U, v_div_mps)}};
 }
 
 }  // namespace bcu

@@ -161,6 +161,11 @@ void Supervisor::plan_wheels(const ReferenceRecord& ref, const WheelState wheel[
     }
 }
 
+DecelWheel Supervisor::decel_wheel(const uint8_t i, const WheelState wheel[kMaxWheels], const BcuParams& p) const {
+    const bool known = (monitor_[i].faults() & (fault::kTransducer | fault::kBrakeChain)) == 0U;
+    return DecelWheel{wheel[i].omega_rad_s, pressure_Pa_[i] * p.brake_gain_Nm_per_Pa, monitor_[i].speed_valid(), known};
+}
+
 void Supervisor::update_decel_monitor(const Real v_ref_mps, const bool all_pi, const WheelState wheel[kMaxWheels],
                                       const BcuParams& p) {
     const BrakeMode m = modes_.mode();
@@ -168,13 +173,12 @@ void Supervisor::update_decel_monitor(const Real v_ref_mps, const bool all_pi, c
     // The word's deceleration less the reversers' share: what the tyres and eq. 43's drag must explain.
     const bool word_ok = motion_.inertial_usable && aircraft_.reverser.usable();
     const Real word_decel_mps2 = word_ok ? (-motion_.along_accel_mps2 - motion_.reverse_decel_mps2) : 0.0f;
-    DecelInputs d{braking_ && ((m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed)), v_ref_mps, mass_kg_,
-                  drag_mps2, all_pi, word_ok, word_decel_mps2, modes_.landed(), wheels_, {}};
-    for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        const bool known = (monitor_[i].faults() & (fault::kTransducer | fault::kBrakeChain)) == 0U;
-        d.wheel[i] = DecelWheel{wheel[i].omega_rad_s, pressure_Pa_[i] * p.brake_gain_Nm_per_Pa,
-                                monitor_[i].speed_valid(), known};
-    }
+    // Each wheel's entry built in place (no zero fill of the whole record first: it is on the tick's worst path).
+    static_assert(kMaxWheels == 4U, "one entry per wheel below");
+    const DecelInputs d{braking_ && ((m == BrakeMode::kGround) || (m == BrakeMode::kLowSpeed)), v_ref_mps, mass_kg_,
+                        drag_mps2, all_pi, word_ok, word_decel_mps2, modes_.landed(), wheels_,
+                        {decel_wheel(0U, wheel, p), decel_wheel(1U, wheel, p), decel_wheel(2U, wheel, p),
+                         decel_wheel(3U, wheel, p)}};
     decel_.update(d, p);
     // A wheel that reads stopped with its brake released has lost its speed sensor (decel_monitor.hpp).
     for (uint8_t i = 0U; i < wheels_; ++i) {

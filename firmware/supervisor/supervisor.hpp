@@ -83,6 +83,8 @@ private:
     Real pedal_demand(const BcuInput& in, const BcuParams& p, Real (&pedal)[kMaxWheels]);
     void update_demand(const BcuInput& in, BrakeMode unit_mode, const BcuParams& p);
     void limit_yaw(const WheelState wheel[kMaxWheels], Real v_ref_mps, WheelPlan plan[kMaxWheels], const BcuParams& p);
+    // Wheel i's entry of the decel monitor's inputs.
+    DecelWheel decel_wheel(uint8_t i, const WheelState wheel[kMaxWheels], const BcuParams& p) const;
     void update_decel_monitor(Real v_ref_mps, bool all_pi, const WheelState wheel[kMaxWheels], const BcuParams& p);
 
     Real torque_max_Nm_{0.0f};   // set by configure()

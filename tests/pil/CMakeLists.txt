@@ -41,14 +41,20 @@ target_compile_definitions(bcu_pil_fake_target_tests PRIVATE BCU_FAKE_TARGET="$<
 add_dependencies(bcu_pil_fake_target_tests bcu_fake_pil_target)
 gtest_discover_tests(bcu_pil_fake_target_tests PROPERTIES LABELS "link" TIMEOUT 30)
 
-# Tick-timing budget on whole scenarios in PIL (bcu_sim --pil; label "pil", skips without QEMU or the image).
+# Tick-timing budget on whole scenarios in PIL (bcu_sim --pil; label "pil", skips without QEMU or the image): the
+# paper RTOs and every shipped landing, whose inputs (inertial and reverser words, autobrake regulation, the
+# linear-tyre anchor) make the heaviest ticks.
 if(Python3_Interpreter_FOUND)
-  foreach(scenario rto_dry rto_dry_to_very_wet)
-    add_test(NAME pil_timing_${scenario}
+  file(GLOB timing_landings RELATIVE ${PROJECT_SOURCE_DIR}/sim_host/scenarios
+       ${PROJECT_SOURCE_DIR}/sim_host/scenarios/landing/*.ini ${PROJECT_SOURCE_DIR}/sim_host/scenarios/landing/cases/*.ini)
+  foreach(scenario rto_dry.ini rto_dry_to_very_wet.ini ${timing_landings})
+    string(REGEX REPLACE "\\.ini$" "" name ${scenario})
+    string(REPLACE "/" "_" name ${name})
+    add_test(NAME pil_timing_${name}
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pil_scenario_timing.sh $<TARGET_FILE:bcu_sim>
-              ${PROJECT_SOURCE_DIR}/sim_host/scenarios/${scenario}.ini ${CMAKE_CURRENT_BINARY_DIR}/timing_${scenario}
+              ${PROJECT_SOURCE_DIR}/sim_host/scenarios/${scenario} ${CMAKE_CURRENT_BINARY_DIR}/timing_${name}
               ${BCU_PIL_IMAGE_DEFAULT} ${PROJECT_SOURCE_DIR} ${Python3_EXECUTABLE})
-    set_tests_properties(pil_timing_${scenario} PROPERTIES LABELS "pil" SKIP_RETURN_CODE 77 TIMEOUT 300)
+    set_tests_properties(pil_timing_${name} PROPERTIES LABELS "pil" SKIP_RETURN_CODE 77 TIMEOUT 300)
   endforeach()
 endif()
 endif()
