@@ -14,6 +14,7 @@ bool BcuCore::configure(const BcuParams& p, const uint32_t tick_budget_cycles) {
     torque_per_pa_ = p_.brake_gain_Nm_per_Pa;   // the nominal gain until the brakes-too-strong rule finds another
     gain_ratio_ = 1.0f;
     gain_suspected_ = false;
+    path_settle_ticks_ = 0U;
     trusted_mask_ = 0U;
     trusted_now_ = 0U;
     SlipPi pi{};
@@ -211,6 +212,7 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     // -> monitor -> plan -> control -> command.
     if (hydraulics_.update(in.hydraulics, p_)) {
         supervisor_.change_path(p_);
+        path_settle_ticks_ = p_.hyd_changeover_blank_ticks + 1U;   // the transfer, as the pressure checks blank it
     }
     supervisor_.set_source_limit_Nm(hydraulics_.pressure_limit_Pa(p_) * torque_per_pa_);
     const WheelSpeeds sensed = sense_wheels(in);                                  // sense

@@ -65,6 +65,11 @@ void BcuCore::estimate_speed(const ModeRecord& modes, const Real sum_psi_Nm) {
     if (trusted_now_ != trusted_mask_) {
         speed_.trusted_wheels_changed();
     }
+    // Through a changeover of the hydraulic path nothing is learnt from the grip sum (its torques are neither path's).
+    if (path_settle_ticks_ > 0U) {
+        speed_.torque_model_in_transfer();
+    }
+    path_settle_ticks_ = (path_settle_ticks_ > 0U) ? (path_settle_ticks_ - 1U) : 0U;
     trusted_mask_ = trusted_now_;
     if (braking_) {
         speed_.update_braking(sum_psi_Nm, modes.mass_kg, fastest_mps, free_wheel_speed_mps());

@@ -123,6 +123,10 @@ public:
     // fastest-wheel bound, a corrupt grip moment drags it), and nothing in the scale's spread says so: an anchor
     // is wanted until a free-rolling wheel has given one.
     void trusted_wheels_changed();
+    // The hydraulic path is changing over (the normal pistons venting, the alternate ones filling): each wheel's
+    // torque is neither path's reading, so the grip sum of the window is not eq. 43's and is not judged (the window
+    // restarts, nothing learnt). The model itself is not in doubt after the transfer: no anchor is asked for.
+    void torque_model_in_transfer() { discard_window(); }
     // The brake-torque model's gain was multiplied by ratio (core/brake_gain_model.hpp): the grip moments of the
     // same pressures are that much larger from now on.
     void brake_gain_rescaled(Real ratio);
