@@ -15,6 +15,7 @@ bool BcuCore::configure(const BcuParams& p, const uint32_t tick_budget_cycles) {
     gain_ratio_ = 1.0f;
     gain_suspected_ = false;
     path_settle_ticks_ = 0U;
+    held_grip_Nm_ = 0.0f;
     trusted_mask_ = 0U;
     trusted_now_ = 0U;
     SlipPi pi{};
@@ -223,7 +224,9 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     const WheelState state[kMaxWheels]{wheel_state(0U), wheel_state(1U), wheel_state(2U), wheel_state(3U)};
     const ReferenceRecord ref = reference(speed.v_hat_mps, state);                // ... reference and slip
     const BrakeMonitorRecord monitors = supervisor_.monitor_brakes(speed, ref.v_ref_mps, state, p_);   // monitor
-    WheelPlan wheel_plan[kMaxWheels]{};
+    // The plan stage writes every wheel's entry (Supervisor::plan_wheels): it lives in the core's static storage,
+    // not zero-filled on the stack each tick.
+    WheelPlan (&wheel_plan)[kMaxWheels] = plan_;
     plan(modes, ref, monitors, state, wheel_plan);                                 // plan
     control(wheel_plan, ref);                                                      // control
     command(out);                                                                  // command

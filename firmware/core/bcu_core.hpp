@@ -133,7 +133,9 @@ private:
     // (eqs. 23, 27: torque per unit slip, which reaches the wheel through this gain) all see the brake the unit has.
     Real torque_per_pa_{0.0f};
     Real gain_ratio_{1.0f};   // torque_per_pa_ over the nominal gain
+    WheelPlan plan_[kMaxWheels]{};     // this tick's plan (rewritten whole by the plan stage every tick)
     uint32_t path_settle_ticks_{0U};   // ticks of the hydraulic transfer left after a changeover
+    Real held_grip_Nm_{0.0f};          // eq. 43's grip sum, held through that transfer
     bool gain_suspected_{false};   // the wheels' window asked for an anchor since the last brake-gain step
     Real grip_peak_decay_{1.0f};   // set by configure()
     Real spinup_max_Nm_{0.0f};     // J a / r of free_spinup_max_mps2: set by configure()

@@ -115,8 +115,11 @@ bool BcuCore::probe_wanted(const Real v_ref_mps) const {
 SpeedRecord BcuCore::estimate(const ModeRecord& modes) {
     trusted_now_ = modes.trusted_mask;
     // Which wheels roll free this tick: read by the speed estimate's anchor and by the reference probe.
+    // Through a changeover's transfer none does: a wheel whose alternate pistons have not filled yet reads free while
+    // its normal pistons still brake it (a 0.09 slip taken for the aircraft's speed sets v_hat 9 % low).
+    const bool transfer = path_settle_ticks_ > 0U;
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
-        free_rolling_[i] = (i < n_wheels_) && wheel_free(i);
+        free_rolling_[i] = (i < n_wheels_) && !transfer && wheel_free(i);
     }
     speed_.set_aircraft_motion(modes.motion);
     // The tyre models (linear start, loaded radius) are the installation's: the single-wheel design model has none.
@@ -130,7 +133,12 @@ SpeedRecord BcuCore::estimate(const ModeRecord& modes) {
         linear_mps = linear_tyre_anchor_mps(linear, gear_wheels, modes.mass_kg, speed_.speed_mps(), linear_tyre_config(p_));
     }
     speed_.set_linear_anchor(linear_mps);
-    estimate_speed(modes, grip_sum_Nm());
+    // Through a changeover's transfer no transducer reads the torque a wheel has (the normal pistons venting, the
+    // alternate ones filling): the grip moments of eq. 41 are wrong by the torque model's error, up to several
+    // times the grip on ice. Eq. 43 is driven by the grip sum of the tick before the transfer until it is over.
+    const Real grip_now_Nm = grip_sum_Nm();
+    held_grip_Nm_ = transfer ? held_grip_Nm_ : grip_now_Nm;
+    estimate_speed(modes, held_grip_Nm_);
     ground_speed_mps_ = speed_.ground_speed_mps((gear_wheels > 0U) ? modes.mass_kg : p_.radius_reference_mass_kg);
     if (baseline_selected(p_)) {
         update_baseline_references(modes.mass_kg);

@@ -11,8 +11,12 @@ command -v "${BCU_QEMU:-qemu-system-arm}" >/dev/null || { echo "skip: qemu-syste
 rm -rf "$out"
 "$sim" "$scenario" --pil --out "$out" --no-plots --no-trace
 [ -s "$out/tick_timing.csv" ] || { echo "FAIL: no $out/tick_timing.csv"; exit 1; }
+# The report's own exit status decides (through a pipe into tee it would be lost).
+rc=0
 "$py" "$src/tools/timing_report.py" "$out/tick_timing.csv" --budget "$src/tools/timing_budget.txt" \
-  --json "$out/tick_timing.json" | tee "$out/timing_check.txt"
+  --json "$out/tick_timing.json" > "$out/timing_check.txt" || rc=$?
+cat "$out/timing_check.txt"
+[ "$rc" -eq 0 ] || { echo "FAIL: $scenario over the tick budget (timing_report.py exit $rc)"; exit 1; }
 # Budget self-test: a budget just below the measured worst tick must fail the check.
 worst=$(sed -n 's/.*"worst_tick_cycles": \([0-9]*\).*/\1/p' "$out/tick_timing.json")
 "$py" - "$src/tools/timing_budget.txt" "$worst" > "$out/tight_budget.txt" <<'PY'
