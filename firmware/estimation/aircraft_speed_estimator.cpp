@@ -137,7 +137,10 @@ void AircraftSpeedEstimator::start_braking(const Real landing_window_s, const Re
     word_levelled_ = false;
     discard_window();
     anchor_requested_ = false;   // a change before braking: the stop's first probe anchors anyway
-    gate_armed_ = false;         // nor is the level known yet (a touchdown's spin-up)
+    // Nor is the level known yet (a touchdown's spin-up), unless the inertial word carries it: the spin-up gave it,
+    // the word's drift bounds its error since, and a wheel braked then released in a bounce, rolling in the air at
+    // its slipping speed, passes every free-rolling test but the gate (it set v_hat 30 % low).
+    gate_armed_ = after_touchdown && inertial_ok_;
     refused_ = false;
     last_error_mps_ = 0.0f;
 }
