@@ -22,7 +22,7 @@ the others. Figures:
          fixed        the fixed-point build beside the float one (tools/figures_fixed.py)        ~4 min, needs both
 
 --cheap runs the cheap ones, --long the campaigns, neither both. --campaigns lists the campaign INIs (default: the
-envelope, faults, paper, landing, landing_wheel_only and system_faults campaigns of sim_host/campaigns/); a missing one is skipped with
+envelope, envelope_inertial, faults, paper, landing, landing_wheel_only and system_faults campaigns of sim_host/campaigns/); a missing one is skipped with
 a message. --check writes nothing: it exits 1 when a committed table differs from a fresh run (and prints both),
 77 when every figure asked for had to be skipped (an image or QEMU missing), 0 otherwise. Exit 2 on a bad command
 line or a marker without its end.
@@ -41,7 +41,7 @@ import figures_landing   # tools/figures_landing.py, beside this script
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CHEAP = ["table1", "image-sizes", "pil-tick"]
-DEFAULT_CAMPAIGNS = ["envelope", "faults", "paper", "landing", "landing_wheel_only", "system_faults"]
+DEFAULT_CAMPAIGNS = ["envelope", "envelope_inertial", "faults", "paper", "landing", "landing_wheel_only", "system_faults"]
 MARKER = re.compile(r"<!-- figures:([A-Za-z0-9_.-]+) (begin|end) -->")
 GLANCE = "glance"
 # The paper's Table 1 (70 -> 10 m/s, A320-class aircraft): e%, realised and minimum distance.
