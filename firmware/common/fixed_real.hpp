@@ -92,18 +92,18 @@ constexpr int64_t mul(const int64_t a, const int64_t b) {
     return with_sign(q, negative);
 }
 
-// (u1 * 2^32 + u0) / v for u1 < v, with the rest: two 16-bit digit steps on 32-bit divisions (the Cortex-M3's
-// UDIV), each digit estimate corrected at most twice (Hacker's Delight, divlu).
-constexpr uint32_t divlu(const uint32_t u1, const uint32_t u0, const uint32_t v_in, uint32_t& rest) {
+// Division: the quotient (a * 2^F) / b of the magnitudes in 32-bit digits (Knuth, TAOCP 4.3.1, algorithm D):
+// the divisor normalised once (top bit set), each quotient digit from 32/32 divisions (the Cortex-M3's UDIV),
+// corrected against the divisor's next digit, the rest kept normalised for the rounding.
+
+// (u1 * 2^32 + u0) / v for a normalised v (top bit set) and u1 < v, with the rest: two 16-bit digit steps on
+// 32-bit divisions, each digit estimate corrected at most twice (Hacker's Delight, divlu).
+constexpr uint32_t div_2by1(const uint32_t u1, const uint32_t u0, const uint32_t v, uint32_t& rest) {
     constexpr uint32_t kB = 65536U;
-    const uint32_t s = static_cast<uint32_t>(__builtin_clz(v_in));
-    const uint32_t v = v_in << s;
     const uint32_t vn1 = v >> 16U;
     const uint32_t vn0 = v & 0xFFFFU;
-    const uint32_t un32 = (s == 0U) ? u1 : ((u1 << s) | (u0 >> (32U - s)));
-    const uint32_t un10 = u0 << s;
-    const uint32_t un[2] = {un10 >> 16U, un10 & 0xFFFFU};
-    uint32_t top = un32;
+    const uint32_t un[2] = {u0 >> 16U, u0 & 0xFFFFU};
+    uint32_t top = u1;
     uint32_t q = 0U;
     for (const uint32_t digit : un) {
         uint32_t qd = top / vn1;
@@ -115,76 +115,76 @@ constexpr uint32_t divlu(const uint32_t u1, const uint32_t u0, const uint32_t v_
         q = (q * kB) + qd;
         top = ((top * kB) + digit) - (qd * v);
     }
-    rest = top >> s;
+    rest = top;
     return q;
 }
 
-// n / d and n % d of 64-bit values (d != 0) on 32-bit divisions: libgcc's __udivmoddi4 is a bit loop on the M3.
-constexpr uint64_t udivmod64(const uint64_t n, const uint64_t d, uint64_t& rest) {
-    if ((d >> 32U) == 0U) {
-        const uint32_t d32 = static_cast<uint32_t>(d);
-        const uint32_t n_hi = static_cast<uint32_t>(n >> 32U);
-        const uint32_t q_hi = n_hi / d32;
-        uint32_t r = 0U;
-        const uint32_t q_lo = divlu(n_hi - (q_hi * d32), static_cast<uint32_t>(n), d32, r);
-        rest = r;
-        return (static_cast<uint64_t>(q_hi) << 32U) | q_lo;
+// (x2 * 2^64 + x1 * 2^32 + x0) / dn for a normalised two-digit dn with x2:x1 < dn: the one quotient digit and
+// the rest (< dn). The estimate from the top digit is never low and at most two high; the test against the
+// second digit makes it exact (a two-digit divisor has no further digit).
+constexpr uint32_t div_3by2(const uint64_t x21, const uint32_t x0, const uint64_t dn, uint64_t& rest) {
+    const uint32_t x2 = static_cast<uint32_t>(x21 >> 32U);
+    const uint32_t d1 = static_cast<uint32_t>(dn >> 32U);
+    const uint64_t d0 = dn & kLow32;
+    uint32_t q = 0xFFFFFFFFU;
+    uint64_t rhat = x21 - (static_cast<uint64_t>(q) * d1);   // x2 == d1: the estimate B - 1
+    if (x2 < d1) {
+        uint32_t r32 = 0U;
+        q = div_2by1(x2, static_cast<uint32_t>(x21), d1, r32);
+        rhat = r32;
     }
-    // d >= 2^32: the quotient has 32 bits; estimated from the normalised top digit of d, at most one low.
-    const uint32_t s = static_cast<uint32_t>(__builtin_clzll(d));
-    const uint32_t v1 = static_cast<uint32_t>((d << s) >> 32U);
-    const uint64_t half = n >> 1U;
-    uint32_t r = 0U;
-    const uint32_t q1 = divlu(static_cast<uint32_t>(half >> 32U), static_cast<uint32_t>(half), v1, r);
-    uint64_t q = (static_cast<uint64_t>(q1) << s) >> 31U;
-    q = (q != 0U) ? (q - 1U) : q;
-    uint64_t rem = n - (q * d);
-    if (rem >= d) {
-        ++q;
-        rem -= d;
-    }
-    rest = rem;
-    return q;
-}
-
-// The F fraction bits of r / d for r < d (r * 2^F / d), and whether the rest is at least half of d.
-// One 64-bit division when r * 2^F fits; else (d >= 2^(64-F)) one step of Knuth's algorithm D with 32-bit
-// digits: d normalised (top bit set), the quotient digit estimated from the divisor's top digit (never low,
-// at most 2 high) and corrected against the exact 128-bit remainder.
-constexpr uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_up) {
-    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
-    if ((r >> (64U - kF)) == 0U) {
-        uint64_t rest = 0U;
-        const uint64_t q = udivmod64(r << kF, d, rest);
-        round_up = rest >= (d - rest);
-        return q;
-    }
-    const uint32_t norm = static_cast<uint32_t>(__builtin_clzll(d));
-    const uint64_t dn = d << norm;
-    const uint64_t rn = r << norm;   // < dn
-    // Numerator rn * 2^F as hi:lo; digit estimate rn * 2^(F-32) / top digit of dn.
-    const uint64_t n_hi = rn >> (64U - kF);
-    const uint64_t n_lo = rn << kF;
-    uint64_t unused = 0U;
-    uint64_t q = udivmod64(rn, dn >> 32U, unused);
-    q = (q >> kF) != 0U ? ((static_cast<uint64_t>(1) << kF) - 1U) : q;
-    uint64_t p_lo = 0U;
-    uint64_t p_hi = product_hi(q, dn, p_lo);
-    // While q * dn exceeds the numerator, step q down (at most twice).
-    for (uint32_t i = 0U; (i < 3U) && ((p_hi > n_hi) || ((p_hi == n_hi) && (p_lo > n_lo))); ++i) {
+    for (uint32_t k = 0U; (k < 2U) && ((rhat >> 32U) == 0U) && ((q * d0) > ((rhat << 32U) | x0)); ++k) {
         --q;
-        p_hi -= (p_lo < dn) ? 1U : 0U;
-        p_lo -= dn;
+        rhat += d1;
     }
-    const uint64_t rest = n_lo - p_lo;   // < dn: the high words agree
-    round_up = rest >= (dn - rest);
+    rest = ((rhat << 32U) | x0) - (q * d0);   // exact modulo 2^64, and the rest is below dn
     return q;
+}
+
+// The quotient of n2:n1:0 (a magnitude times 2^32) by a divisor d below 2^32, rounded half away from zero;
+// 2^63 when the quotient is at least that (the caller saturates).
+constexpr uint64_t quotient_by_digit(const uint32_t n2, const uint32_t n1, const uint32_t d) {
+    if (n2 >= d) {
+        return static_cast<uint64_t>(1) << 63U;
+    }
+    const uint32_t s = static_cast<uint32_t>(__builtin_clz(d));
+    const uint32_t v = d << s;
+    const uint32_t w2 = (s == 0U) ? n2 : ((n2 << s) | (n1 >> (32U - s)));
+    uint32_t r = 0U;
+    const uint32_t q1 = div_2by1(w2, n1 << s, v, r);
+    if ((q1 >> 31U) != 0U) {
+        return static_cast<uint64_t>(1) << 63U;
+    }
+    const uint32_t q0 = div_2by1(r, 0U, v, r);
+    const uint64_t q = (static_cast<uint64_t>(q1) << 32U) | q0;
+    return q + ((r >= (v - r)) ? 1U : 0U);
+}
+
+// The same for a divisor of two digits (d >= 2^32): the numerator shifted by the divisor's normalisation
+// into u3:u2:u1:0, two digit steps.
+constexpr uint64_t quotient_by_two_digits(const uint64_t ua, const uint64_t d) {
+    const uint32_t s = static_cast<uint32_t>(__builtin_clzll(d));
+    const uint64_t dn = d << s;
+    const uint64_t u3 = (s == 0U) ? 0U : (ua >> (64U - s));
+    const uint64_t u21 = ua << s;
+    const uint64_t top = (u3 << 32U) | (u21 >> 32U);
+    if (top >= dn) {
+        return static_cast<uint64_t>(1) << 63U;
+    }
+    uint64_t r = 0U;
+    const uint32_t q1 = div_3by2(top, static_cast<uint32_t>(u21), dn, r);
+    if ((q1 >> 31U) != 0U) {
+        return static_cast<uint64_t>(1) << 63U;
+    }
+    const uint32_t q0 = div_3by2(r, 0U, dn, r);
+    const uint64_t q = (static_cast<uint64_t>(q1) << 32U) | q0;
+    return q + ((r >= (dn - r)) ? 1U : 0U);
 }
 
 // (a * 2^F) / b rounded half away from zero, saturated; b = 0 saturates by the sign of a (0 / 0 gives 0).
 // Out of line where it runs (one copy in flash, not one per division of the firmware).
 __attribute__((noinline)) constexpr int64_t div(const int64_t a, const int64_t b) {
-    const bool negative = (a < 0) != (b < 0);
+    static_assert(kFracBits64 == 32, "the digit steps place the numerator's fraction one 32-bit digit up");
     if (b == 0) {
         if (a == 0) {
             note_saturation();
@@ -192,17 +192,13 @@ __attribute__((noinline)) constexpr int64_t div(const int64_t a, const int64_t b
         }
         return saturated(a < 0);
     }
+    const bool negative = (a < 0) != (b < 0);
     const uint64_t ua = magnitude(a);
     const uint64_t ub = magnitude(b);
-    uint64_t rest = 0U;
-    const uint64_t whole = udivmod64(ua, ub, rest);
-    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
-    if ((whole >> (63U - kF)) != 0U) {
-        return saturated(negative);
-    }
-    bool round_up = false;
-    const uint64_t frac = fraction_of(rest, ub, round_up);
-    const uint64_t q = (whole << kF) + frac + (round_up ? 1U : 0U);
+    const uint64_t q = ((ub >> 32U) == 0U)
+                           ? quotient_by_digit(static_cast<uint32_t>(ua >> 32U), static_cast<uint32_t>(ua),
+                                               static_cast<uint32_t>(ub))
+                           : quotient_by_two_digits(ua, ub);
     return with_sign(q, negative);
 }
 

@@ -48,6 +48,143 @@ I128 saturate(const I128 v) {
 
 constexpr I128 kOne = static_cast<I128>(1) << kFracBits64;
 
+// The division as it was before the digit-step algorithm (three 64/32 divisions, each normalising again): the
+// new one must give the same bits and the same saturation counts.
+namespace previous {
+
+using bcu::fixed::wide::kLow32;
+using bcu::fixed::wide::magnitude;
+using bcu::fixed::wide::saturated;
+using bcu::fixed::wide::with_sign;
+using bcu::fixed::note_saturation;
+using bcu::fixed::kFracBits64;
+
+uint64_t product_hi(const uint64_t a, const uint64_t b, uint64_t& lo) {
+    const uint64_t ll = (a & kLow32) * (b & kLow32);
+    const uint64_t lh = (a & kLow32) * (b >> 32U);
+    const uint64_t hl = (a >> 32U) * (b & kLow32);
+    const uint64_t mid = (ll >> 32U) + (lh & kLow32) + (hl & kLow32);
+    lo = (mid << 32U) | (ll & kLow32);
+    return ((a >> 32U) * (b >> 32U)) + (lh >> 32U) + (hl >> 32U) + (mid >> 32U);
+}
+
+// (u1 * 2^32 + u0) / v for u1 < v, with the rest: two 16-bit digit steps on 32-bit divisions (the Cortex-M3's
+// UDIV), each digit estimate corrected at most twice (Hacker's Delight, divlu).
+uint32_t divlu(const uint32_t u1, const uint32_t u0, const uint32_t v_in, uint32_t& rest) {
+    uint32_t kB = 65536U;
+    const uint32_t s = static_cast<uint32_t>(__builtin_clz(v_in));
+    const uint32_t v = v_in << s;
+    const uint32_t vn1 = v >> 16U;
+    const uint32_t vn0 = v & 0xFFFFU;
+    const uint32_t un32 = (s == 0U) ? u1 : ((u1 << s) | (u0 >> (32U - s)));
+    const uint32_t un10 = u0 << s;
+    const uint32_t un[2] = {un10 >> 16U, un10 & 0xFFFFU};
+    uint32_t top = un32;
+    uint32_t q = 0U;
+    for (const uint32_t digit : un) {
+        uint32_t qd = top / vn1;
+        uint32_t rhat = top - (qd * vn1);
+        for (uint32_t k = 0U; (k < 2U) && (rhat < kB) && ((qd >= kB) || ((qd * vn0) > ((kB * rhat) + digit))); ++k) {
+            --qd;
+            rhat += vn1;
+        }
+        q = (q * kB) + qd;
+        top = ((top * kB) + digit) - (qd * v);
+    }
+    rest = top >> s;
+    return q;
+}
+
+// n / d and n % d of 64-bit values (d != 0) on 32-bit divisions: libgcc's __udivmoddi4 is a bit loop on the M3.
+uint64_t udivmod64(const uint64_t n, const uint64_t d, uint64_t& rest) {
+    if ((d >> 32U) == 0U) {
+        const uint32_t d32 = static_cast<uint32_t>(d);
+        const uint32_t n_hi = static_cast<uint32_t>(n >> 32U);
+        const uint32_t q_hi = n_hi / d32;
+        uint32_t r = 0U;
+        const uint32_t q_lo = divlu(n_hi - (q_hi * d32), static_cast<uint32_t>(n), d32, r);
+        rest = r;
+        return (static_cast<uint64_t>(q_hi) << 32U) | q_lo;
+    }
+    // d >= 2^32: the quotient has 32 bits; estimated from the normalised top digit of d, at most one low.
+    const uint32_t s = static_cast<uint32_t>(__builtin_clzll(d));
+    const uint32_t v1 = static_cast<uint32_t>((d << s) >> 32U);
+    const uint64_t half = n >> 1U;
+    uint32_t r = 0U;
+    const uint32_t q1 = divlu(static_cast<uint32_t>(half >> 32U), static_cast<uint32_t>(half), v1, r);
+    uint64_t q = (static_cast<uint64_t>(q1) << s) >> 31U;
+    q = (q != 0U) ? (q - 1U) : q;
+    uint64_t rem = n - (q * d);
+    if (rem >= d) {
+        ++q;
+        rem -= d;
+    }
+    rest = rem;
+    return q;
+}
+
+// The F fraction bits of r / d for r < d (r * 2^F / d), and whether the rest is at least half of d.
+// One 64-bit division when r * 2^F fits; else (d >= 2^(64-F)) one step of Knuth's algorithm D with 32-bit
+// digits: d normalised (top bit set), the quotient digit estimated from the divisor's top digit (never low,
+// at most 2 high) and corrected against the exact 128-bit remainder.
+uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_up) {
+    uint32_t kF = static_cast<uint32_t>(kFracBits64);
+    if ((r >> (64U - kF)) == 0U) {
+        uint64_t rest = 0U;
+        const uint64_t q = udivmod64(r << kF, d, rest);
+        round_up = rest >= (d - rest);
+        return q;
+    }
+    const uint32_t norm = static_cast<uint32_t>(__builtin_clzll(d));
+    const uint64_t dn = d << norm;
+    const uint64_t rn = r << norm;   // < dn
+    // Numerator rn * 2^F as hi:lo; digit estimate rn * 2^(F-32) / top digit of dn.
+    const uint64_t n_hi = rn >> (64U - kF);
+    const uint64_t n_lo = rn << kF;
+    uint64_t unused = 0U;
+    uint64_t q = udivmod64(rn, dn >> 32U, unused);
+    q = (q >> kF) != 0U ? ((static_cast<uint64_t>(1) << kF) - 1U) : q;
+    uint64_t p_lo = 0U;
+    uint64_t p_hi = product_hi(q, dn, p_lo);
+    // While q * dn exceeds the numerator, step q down (at most twice).
+    for (uint32_t i = 0U; (i < 3U) && ((p_hi > n_hi) || ((p_hi == n_hi) && (p_lo > n_lo))); ++i) {
+        --q;
+        p_hi -= (p_lo < dn) ? 1U : 0U;
+        p_lo -= dn;
+    }
+    const uint64_t rest = n_lo - p_lo;   // < dn: the high words agree
+    round_up = rest >= (dn - rest);
+    return q;
+}
+
+// (a * 2^F) / b rounded half away from zero, saturated; b = 0 saturates by the sign of a (0 / 0 gives 0).
+// Out of line where it runs (one copy in flash, not one per division of the firmware).
+int64_t div(const int64_t a, const int64_t b) {
+    const bool negative = (a < 0) != (b < 0);
+    if (b == 0) {
+        if (a == 0) {
+            note_saturation();
+            return 0;
+        }
+        return saturated(a < 0);
+    }
+    const uint64_t ua = magnitude(a);
+    const uint64_t ub = magnitude(b);
+    uint64_t rest = 0U;
+    const uint64_t whole = udivmod64(ua, ub, rest);
+    uint32_t kF = static_cast<uint32_t>(kFracBits64);
+    if ((whole >> (63U - kF)) != 0U) {
+        return saturated(negative);
+    }
+    bool round_up = false;
+    const uint64_t frac = fraction_of(rest, ub, round_up);
+    const uint64_t q = (whole << kF) + frac + (round_up ? 1U : 0U);
+    return with_sign(q, negative);
+}
+
+}  // namespace previous
+
+
 TEST(FixedReal, AddSubExactOrSaturatedAndCounted) {
     for (int i = 0; i < 20000; ++i) {
         const int64_t a = sample();
@@ -95,15 +232,76 @@ TEST(FixedReal, DivideIsTheExactQuotientRoundedOnce) {
     EXPECT_EQ(bcu::fixed::saturation_count(), 3U);
 }
 
-TEST(FixedReal, WideDivisionOn32BitDivisionsIsExact) {
+// A value of the firmware's scales: a 1- to 63-bit magnitude with a random sign.
+int64_t scaled_sample() {
+    const uint32_t bits = 1U + static_cast<uint32_t>(next_u64() % 63U);
+    const int64_t m = static_cast<int64_t>(next_u64() >> (64U - bits));
+    return ((next_u64() & 1U) != 0U) ? -m : m;
+}
+
+void expect_same_division(const int64_t a, const int64_t b) {
+    bcu::fixed::reset_saturation_count();
+    const int64_t was = previous::div(a, b);
+    const uint32_t was_count = bcu::fixed::saturation_count();
+    bcu::fixed::reset_saturation_count();
+    const int64_t now = (Real64::from_raw(a) / Real64::from_raw(b)).raw();
+    ASSERT_EQ(now, was) << a << " / " << b;
+    ASSERT_EQ(bcu::fixed::saturation_count(), was_count) << a << " / " << b;
+}
+
+TEST(FixedReal, DigitStepDivisionGivesThePreviousBitsAndCounts) {
+    for (int i = 0; i < 400000; ++i) {
+        expect_same_division(scaled_sample(), scaled_sample());
+        expect_same_division(sample(), sample());
+    }
+    // The edges of the digit steps: divisors at the digit boundary and at 2^k - 1, numerators whose quotient
+    // lies at the saturation threshold or rounds up across it, zero and the range ends.
+    const int64_t edges[] = {0, 1, 2, 3, 0x7FFFFFFFLL, 0x80000000LL, 0xFFFFFFFFLL, 0x100000000LL, 0x100000001LL,
+                             0x180000000LL, 0xFFFFFFFFFFFFLL, 0x7FFFFFFF00000000LL, 0x7FFFFFFF80000000LL,
+                             0x7FFFFFFFFFFFFFFFLL, 0x4000000000000000LL, 0x3FFFFFFFFFFFFFFFLL};
+    for (const int64_t a : edges) {
+        for (const int64_t b : edges) {
+            for (const int64_t sa : {int64_t{1}, int64_t{-1}}) {
+                for (const int64_t db : {int64_t{-1}, int64_t{0}, int64_t{1}}) {
+                    const int64_t bd = (b == kRaw64Max) ? (b - (db * db)) : (b + db);   // within the range
+                    expect_same_division(sa * a, bd);
+                    expect_same_division(sa * (a - 1), -bd);
+                }
+            }
+        }
+    }
+    // Quotients at the saturation threshold 2^63 and half an LSB below it: b * 2^31 (+- a few) over b.
+    for (int i = 0; i < 100000; ++i) {
+        const int64_t b = (scaled_sample() >> 31) | 1;
+        const int64_t a = (b * (int64_t{1} << 31)) + static_cast<int64_t>(next_u64() % 5U) - 2;
+        expect_same_division(a, b);
+        expect_same_division(-a, b);
+    }
+}
+
+// The digit steps alone against __int128, including the estimate's clamp at B - 1 (top digits equal), which a
+// division reaches only when a rest lies within 2^-32 of the divisor.
+TEST(FixedReal, DigitStepsAreExact) {
+    using U128 = unsigned __int128;
     for (int i = 0; i < 200000; ++i) {
-        const uint64_t n = next_u64() >> (next_u64() % 64U);
-        uint64_t d = next_u64() >> (next_u64() % 64U);
-        d = (d == 0U) ? 1U : d;
+        const uint32_t v = static_cast<uint32_t>(next_u64()) | 0x80000000U;
+        const uint32_t u1 = static_cast<uint32_t>(next_u64() % v);
+        const uint32_t u0 = ((i & 1) != 0) ? static_cast<uint32_t>(next_u64()) : 0U;
+        uint32_t r32 = 0U;
+        const uint64_t n = (static_cast<uint64_t>(u1) << 32U) | u0;
+        ASSERT_EQ(bcu::fixed::wide::div_2by1(u1, u0, v, r32), n / v) << n << " / " << v;
+        ASSERT_EQ(r32, n % v);
+        const uint64_t dn = next_u64() | (static_cast<uint64_t>(1) << 63U);
+        uint64_t x21 = next_u64() % dn;
+        if ((i % 4) < 2) {   // top digits equal, x21 < dn
+            x21 = (dn & ~0xFFFFFFFFULL) | (next_u64() % ((dn & 0xFFFFFFFFULL) + 1U));
+            x21 = (x21 >= dn) ? (dn - 1U) : x21;
+        }
+        const uint32_t x0 = ((i & 1) != 0) ? static_cast<uint32_t>(next_u64()) : 0U;
+        const U128 x = (static_cast<U128>(x21) << 32U) | x0;
         uint64_t rest = 0U;
-        const uint64_t q = bcu::fixed::wide::udivmod64(n, d, rest);
-        ASSERT_EQ(q, n / d) << n << " / " << d;
-        ASSERT_EQ(rest, n % d) << n << " % " << d;
+        ASSERT_EQ(bcu::fixed::wide::div_3by2(x21, x0, dn, rest), static_cast<uint64_t>(x / dn)) << x21 << " " << dn;
+        ASSERT_EQ(rest, static_cast<uint64_t>(x % dn));
     }
 }
 
