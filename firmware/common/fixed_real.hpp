@@ -40,13 +40,12 @@ inline int64_t saturated(const bool negative) {
     return negative ? kRaw64Min : kRaw64Max;
 }
 
-// a + b saturated: the wrapped unsigned sum overflowed when both inputs share a sign the sum lacks.
+// a + b saturated: the wrapped sum overflowed when it differs in sign from both inputs; -2^63 is the one
+// in-range sum that is not a value.
 constexpr int64_t add(const int64_t a, const int64_t b) {
     const uint64_t s = static_cast<uint64_t>(a) + static_cast<uint64_t>(b);
-    const bool a_neg = a < 0;
-    const bool s_neg = (s >> 63U) != 0U;
-    if ((a_neg == (b < 0)) && (a_neg != s_neg)) {
-        return saturated(a_neg);
+    if ((((static_cast<uint64_t>(a) ^ s) & (static_cast<uint64_t>(b) ^ s)) >> 63U) != 0U) {
+        return saturated(a < 0);
     }
     if (s == (static_cast<uint64_t>(1) << 63U)) {
         return saturated(true);
@@ -66,6 +65,9 @@ constexpr int64_t with_sign(const uint64_t mag, const bool negative) {
     return negative ? -m : m;
 }
 
+// The 32 x 32 -> 64 multiply (the Cortex-M3's UMULL).
+constexpr uint64_t umul32(const uint32_t x, const uint32_t y) { return static_cast<uint64_t>(x) * y; }
+
 // The 128-bit product hi:lo of two magnitudes from four 32x32 -> 64 partial products (no __int128 on the M3).
 constexpr uint64_t kLow32 = 0xFFFFFFFFULL;
 constexpr uint64_t product_hi(const uint64_t a, const uint64_t b, uint64_t& lo) {
@@ -77,12 +79,25 @@ constexpr uint64_t product_hi(const uint64_t a, const uint64_t b, uint64_t& lo) 
     return ((a >> 32U) * (b >> 32U)) + (lh >> 32U) + (hl >> 32U) + (mid >> 32U);
 }
 
-// (a * b) / 2^F rounded half away from zero (on the magnitudes), saturated.
+// (a * b) / 2^F rounded half away from zero (on the magnitudes), saturated. A magnitude below 2^32 (|x| < 1:
+// three products in four of the firmware's) is one digit: two partial products, and a result below
+// (2^32 * 2^63) / 2^32 = 2^63 that needs no saturation test.
 constexpr int64_t mul(const int64_t a, const int64_t b) {
-    const bool negative = (a < 0) != (b < 0);
-    uint64_t lo = 0U;
-    uint64_t hi = product_hi(magnitude(a), magnitude(b), lo);
+    static_assert(kFracBits64 == 32, "the one-digit product drops exactly the low digit");
     constexpr uint64_t kHalf = static_cast<uint64_t>(1) << static_cast<uint32_t>(kFracBits64 - 1);
+    const bool negative = (a < 0) != (b < 0);
+    const uint64_t ua = magnitude(a);
+    const uint64_t ub = magnitude(b);
+    if (((ua >> 32U) == 0U) || ((ub >> 32U) == 0U)) {
+        const bool a_digit = (ua >> 32U) == 0U;
+        const uint32_t digit = static_cast<uint32_t>(a_digit ? ua : ub);
+        const uint64_t other = a_digit ? ub : ua;
+        const uint64_t low = umul32(digit, static_cast<uint32_t>(other)) + kHalf;
+        const int64_t m = static_cast<int64_t>(umul32(digit, static_cast<uint32_t>(other >> 32U)) + (low >> 32U));
+        return negative ? -m : m;
+    }
+    uint64_t lo = 0U;
+    uint64_t hi = product_hi(ua, ub, lo);
     const uint64_t lo_r = lo + kHalf;
     hi += (lo_r < lo) ? 1U : 0U;
     if ((hi >> static_cast<uint32_t>(kFracBits64 - 1)) != 0U) {
