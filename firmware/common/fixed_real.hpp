@@ -157,18 +157,23 @@ constexpr uint32_t div_3by2(const uint64_t x21, const uint32_t x0, const uint64_
 }
 
 // The quotient of n2:n1:0 (a magnitude times 2^32) by a divisor d below 2^32, rounded half away from zero;
-// 2^63 when the quotient is at least that (the caller saturates).
+// 2^63 when the quotient is at least that (the caller saturates). A numerator below 2^32 (n2 = 0) has its
+// top quotient digit from one 32-bit division.
 constexpr uint64_t quotient_by_digit(const uint32_t n2, const uint32_t n1, const uint32_t d) {
+    constexpr uint64_t kOver = static_cast<uint64_t>(1) << 63U;
     if (n2 >= d) {
-        return static_cast<uint64_t>(1) << 63U;
+        return kOver;
     }
     const uint32_t s = static_cast<uint32_t>(__builtin_clz(d));
     const uint32_t v = d << s;
-    const uint32_t w2 = (s == 0U) ? n2 : ((n2 << s) | (n1 >> (32U - s)));
-    uint32_t r = 0U;
-    const uint32_t q1 = div_2by1(w2, n1 << s, v, r);
+    uint32_t q1 = n1 / d;
+    uint32_t r = (n1 - (q1 * d)) << s;
+    if (n2 != 0U) {
+        const uint32_t w2 = (s == 0U) ? n2 : ((n2 << s) | (n1 >> (32U - s)));
+        q1 = div_2by1(w2, n1 << s, v, r);
+    }
     if ((q1 >> 31U) != 0U) {
-        return static_cast<uint64_t>(1) << 63U;
+        return kOver;
     }
     const uint32_t q0 = div_2by1(r, 0U, v, r);
     const uint64_t q = (static_cast<uint64_t>(q1) << 32U) | q0;
@@ -176,20 +181,23 @@ constexpr uint64_t quotient_by_digit(const uint32_t n2, const uint32_t n1, const
 }
 
 // The same for a divisor of two digits (d >= 2^32): the numerator shifted by the divisor's normalisation
-// into u3:u2:u1:0, two digit steps.
+// into u3:u2:u1:0, two digit steps; a numerator below the divisor has the top digit 0 and needs one.
 constexpr uint64_t quotient_by_two_digits(const uint64_t ua, const uint64_t d) {
+    constexpr uint64_t kOver = static_cast<uint64_t>(1) << 63U;
     const uint32_t s = static_cast<uint32_t>(__builtin_clzll(d));
     const uint64_t dn = d << s;
-    const uint64_t u3 = (s == 0U) ? 0U : (ua >> (64U - s));
-    const uint64_t u21 = ua << s;
-    const uint64_t top = (u3 << 32U) | (u21 >> 32U);
-    if (top >= dn) {
-        return static_cast<uint64_t>(1) << 63U;
-    }
-    uint64_t r = 0U;
-    const uint32_t q1 = div_3by2(top, static_cast<uint32_t>(u21), dn, r);
-    if ((q1 >> 31U) != 0U) {
-        return static_cast<uint64_t>(1) << 63U;
+    uint64_t r = ua << s;
+    uint32_t q1 = 0U;
+    if (ua >= d) {
+        const uint64_t u3 = (s == 0U) ? 0U : (ua >> (64U - s));
+        const uint64_t top = (u3 << 32U) | (r >> 32U);
+        if (top >= dn) {
+            return kOver;
+        }
+        q1 = div_3by2(top, static_cast<uint32_t>(r), dn, r);
+        if ((q1 >> 31U) != 0U) {
+            return kOver;
+        }
     }
     const uint32_t q0 = div_3by2(r, 0U, dn, r);
     const uint64_t q = (static_cast<uint64_t>(q1) << 32U) | q0;
