@@ -68,23 +68,31 @@ constexpr int64_t with_sign(const uint64_t mag, const bool negative) {
 // The 32 x 32 -> 64 multiply (the Cortex-M3's UMULL).
 constexpr uint64_t umul32(const uint32_t x, const uint32_t y) { return static_cast<uint64_t>(x) * y; }
 
-// The 128-bit product hi:lo of two magnitudes from four 32x32 -> 64 partial products (no __int128 on the M3).
 constexpr uint64_t kLow32 = 0xFFFFFFFFULL;
-constexpr uint64_t product_hi(const uint64_t a, const uint64_t b, uint64_t& lo) {
-    const uint64_t ll = (a & kLow32) * (b & kLow32);
-    const uint64_t lh = (a & kLow32) * (b >> 32U);
-    const uint64_t hl = (a >> 32U) * (b & kLow32);
-    const uint64_t mid = (ll >> 32U) + (lh & kLow32) + (hl & kLow32);
-    lo = (mid << 32U) | (ll & kLow32);
-    return ((a >> 32U) * (b >> 32U)) + (lh >> 32U) + (hl >> 32U) + (mid >> 32U);
+constexpr uint64_t kHalf = static_cast<uint64_t>(1) << static_cast<uint32_t>(kFracBits64 - 1);
+
+// (ua * ub + 2^31) / 2^32 for two magnitudes of two digits, accumulated from the four 32 x 32 -> 64 partial
+// products low to high (each sum fits its 64 bits: UMLAL on the M3); 2^63 or more means the result saturates.
+constexpr uint64_t product_rounded(const uint64_t ua, const uint64_t ub) {
+    const uint32_t al = static_cast<uint32_t>(ua);
+    const uint32_t ah = static_cast<uint32_t>(ua >> 32U);
+    const uint32_t bl = static_cast<uint32_t>(ub);
+    const uint32_t bh = static_cast<uint32_t>(ub >> 32U);
+    const uint64_t low = umul32(al, bl) + kHalf;
+    const uint64_t mid = umul32(al, bh) + (low >> 32U);
+    const uint64_t mid2 = umul32(ah, bl) + (mid & kLow32);
+    const uint64_t high = umul32(ah, bh) + (mid >> 32U) + (mid2 >> 32U);
+    if ((high >> 31U) != 0U) {
+        return static_cast<uint64_t>(1) << 63U;
+    }
+    return (high << 32U) | (mid2 & kLow32);
 }
 
 // (a * b) / 2^F rounded half away from zero (on the magnitudes), saturated. A magnitude below 2^32 (|x| < 1:
 // three products in four of the firmware's) is one digit: two partial products, and a result below
 // (2^32 * 2^63) / 2^32 = 2^63 that needs no saturation test.
 constexpr int64_t mul(const int64_t a, const int64_t b) {
-    static_assert(kFracBits64 == 32, "the one-digit product drops exactly the low digit");
-    constexpr uint64_t kHalf = static_cast<uint64_t>(1) << static_cast<uint32_t>(kFracBits64 - 1);
+    static_assert(kFracBits64 == 32, "the partial products drop exactly the low digit");
     const bool negative = (a < 0) != (b < 0);
     const uint64_t ua = magnitude(a);
     const uint64_t ub = magnitude(b);
@@ -96,15 +104,7 @@ constexpr int64_t mul(const int64_t a, const int64_t b) {
         const int64_t m = static_cast<int64_t>(umul32(digit, static_cast<uint32_t>(other >> 32U)) + (low >> 32U));
         return negative ? -m : m;
     }
-    uint64_t lo = 0U;
-    uint64_t hi = product_hi(ua, ub, lo);
-    const uint64_t lo_r = lo + kHalf;
-    hi += (lo_r < lo) ? 1U : 0U;
-    if ((hi >> static_cast<uint32_t>(kFracBits64 - 1)) != 0U) {
-        return saturated(negative);
-    }
-    const uint64_t q = (hi << static_cast<uint32_t>(64 - kFracBits64)) | (lo_r >> static_cast<uint32_t>(kFracBits64));
-    return with_sign(q, negative);
+    return with_sign(product_rounded(ua, ub), negative);
 }
 
 // Division: the quotient (a * 2^F) / b of the magnitudes in 32-bit digits (Knuth, TAOCP 4.3.1, algorithm D):

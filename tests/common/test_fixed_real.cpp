@@ -48,7 +48,7 @@ I128 saturate(const I128 v) {
 
 constexpr I128 kOne = static_cast<I128>(1) << kFracBits64;
 
-// The division as it was before the digit-step algorithm (three 64/32 divisions, each normalising again): the
+// The division and the product as they were before the digit-step algorithms (three 64/32 divisions, each normalising again): the
 // new one must give the same bits and the same saturation counts.
 namespace previous {
 
@@ -182,6 +182,21 @@ int64_t div(const int64_t a, const int64_t b) {
     return with_sign(q, negative);
 }
 
+// The product as it was before the one-digit path and the low-to-high accumulation.
+int64_t mul(const int64_t a, const int64_t b) {
+    const bool negative = (a < 0) != (b < 0);
+    uint64_t lo = 0U;
+    uint64_t hi = product_hi(magnitude(a), magnitude(b), lo);
+    constexpr uint64_t kHalf = static_cast<uint64_t>(1) << static_cast<uint32_t>(kFracBits64 - 1);
+    const uint64_t lo_r = lo + kHalf;
+    hi += (lo_r < lo) ? 1U : 0U;
+    if ((hi >> static_cast<uint32_t>(kFracBits64 - 1)) != 0U) {
+        return saturated(negative);
+    }
+    const uint64_t q = (hi << static_cast<uint32_t>(64 - kFracBits64)) | (lo_r >> static_cast<uint32_t>(kFracBits64));
+    return with_sign(q, negative);
+}
+
 }  // namespace previous
 
 
@@ -276,6 +291,39 @@ TEST(FixedReal, DigitStepDivisionGivesThePreviousBitsAndCounts) {
         const int64_t a = (b * (int64_t{1} << 31)) + static_cast<int64_t>(next_u64() % 5U) - 2;
         expect_same_division(a, b);
         expect_same_division(-a, b);
+    }
+}
+
+void expect_same_product(const int64_t a, const int64_t b) {
+    bcu::fixed::reset_saturation_count();
+    const int64_t was = previous::mul(a, b);
+    const uint32_t was_count = bcu::fixed::saturation_count();
+    bcu::fixed::reset_saturation_count();
+    const int64_t now = (Real64::from_raw(a) * Real64::from_raw(b)).raw();
+    ASSERT_EQ(now, was) << a << " * " << b;
+    ASSERT_EQ(bcu::fixed::saturation_count(), was_count) << a << " * " << b;
+}
+
+// Both paths (a factor below 1 is one digit), products at the saturation threshold and the range ends.
+TEST(FixedReal, DigitProductGivesThePreviousBitsAndCounts) {
+    for (int i = 0; i < 400000; ++i) {
+        expect_same_product(scaled_sample(), scaled_sample());
+        expect_same_product(sample(), sample());
+        const int64_t b = (scaled_sample() >> 1) | 1;   // a * b near 2^63 * 2^32: a = 2^94 / b (+- a few)
+        const int64_t a = static_cast<int64_t>((static_cast<I128>(1) << 94) / b) + (static_cast<int64_t>(next_u64() % 5U) - 2);
+        if ((a > 0) && (a <= kRaw64Max)) {
+            expect_same_product(a, b);
+            expect_same_product(-a, b);
+        }
+    }
+    const int64_t edges[] = {0, 1, 0x7FFFFFFFLL, 0x80000000LL, 0xFFFFFFFFLL, 0x100000000LL, 0x100000001LL,
+                             0xB504F333F9DE6484LL >> 1, 0x7FFFFFFFFFFFFFFFLL};
+    for (const int64_t a : edges) {
+        for (const int64_t b : edges) {
+            expect_same_product(a, b);
+            expect_same_product(-a, b);
+            expect_same_product(a, -b);
+        }
     }
 }
 
