@@ -40,15 +40,25 @@ inline int64_t saturated(const bool negative) {
     return negative ? kRaw64Min : kRaw64Max;
 }
 
-// a + b saturated: the wrapped sum overflowed when it differs in sign from both inputs; -2^63 is the one
-// in-range sum that is not a value.
-constexpr int64_t add(const int64_t a, const int64_t b) {
-    const uint64_t s = static_cast<uint64_t>(a) + static_cast<uint64_t>(b);
-    if ((((static_cast<uint64_t>(a) ^ s) & (static_cast<uint64_t>(b) ^ s)) >> 63U) != 0U) {
+// The rare sums of add(): an overflow saturates by the inputs' sign, -2^63 (in range, but not a value) to the
+// negative end; the other sums within 2^32 of -2^63 are values.
+constexpr int64_t add_edge(const int64_t a, const uint64_t s, const bool overflow) {
+    if (overflow) {
         return saturated(a < 0);
     }
     if (s == (static_cast<uint64_t>(1) << 63U)) {
         return saturated(true);
+    }
+    return static_cast<int64_t>(s);
+}
+
+// a + b saturated: the wrapped sum overflowed when it differs in sign from both inputs. One test of the top
+// word sends the overflows and the sums near -2^63 to add_edge().
+constexpr int64_t add(const int64_t a, const int64_t b) {
+    const uint64_t s = static_cast<uint64_t>(a) + static_cast<uint64_t>(b);
+    const bool overflow = (((static_cast<uint64_t>(a) ^ s) & (static_cast<uint64_t>(b) ^ s)) >> 63U) != 0U;
+    if (overflow || ((s >> 32U) == 0x80000000U)) {
+        return add_edge(a, s, overflow);
     }
     return static_cast<int64_t>(s);
 }

@@ -201,9 +201,10 @@ int64_t mul(const int64_t a, const int64_t b) {
 
 
 TEST(FixedReal, AddSubExactOrSaturatedAndCounted) {
-    for (int i = 0; i < 20000; ++i) {
-        const int64_t a = sample();
-        const int64_t b = sample();
+    for (int i = 0; i < 400000; ++i) {
+        const int64_t near = static_cast<int64_t>(next_u64() % (1ULL << 34U)) - (int64_t{1} << 33);   // sums by -2^63
+        const int64_t a = ((i & 1) != 0) ? sample() : (-(int64_t{1} << 62) + near);
+        const int64_t b = ((i & 1) != 0) ? sample() : (-(int64_t{1} << 62) - (next_u64() % (1ULL << 33U)));
         const I128 exact = static_cast<I128>(a) + b;
         bcu::fixed::reset_saturation_count();
         const Real64 s = Real64::from_raw(a) + Real64::from_raw(b);
@@ -212,6 +213,9 @@ TEST(FixedReal, AddSubExactOrSaturatedAndCounted) {
         const Real64 d = Real64::from_raw(a) - Real64::from_raw(b);
         ASSERT_EQ(static_cast<I128>(d.raw()), saturate(static_cast<I128>(a) - b));
     }
+    bcu::fixed::reset_saturation_count();   // -2^63 exactly: in the wrapped range, not a value
+    EXPECT_EQ((Real64::from_raw(-(int64_t{1} << 62)) + Real64::from_raw(-(int64_t{1} << 62))).raw(), -kRaw64Max);
+    EXPECT_EQ(bcu::fixed::saturation_count(), 1U);
 }
 
 TEST(FixedReal, MultiplyIsTheExactProductRoundedOnce) {
