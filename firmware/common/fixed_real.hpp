@@ -98,20 +98,26 @@ constexpr uint64_t product_rounded(const uint64_t ua, const uint64_t ub) {
     return (high << 32U) | (mid2 & kLow32);
 }
 
+// (digit * other + 2^31) / 2^32 for a one-digit magnitude: two partial products, below 2^63 (no saturation).
+constexpr uint64_t product_by_digit(const uint32_t digit, const uint64_t other) {
+    const uint64_t low = umul32(digit, static_cast<uint32_t>(other)) + kHalf;
+    return umul32(digit, static_cast<uint32_t>(other >> 32U)) + (low >> 32U);
+}
+
 // (a * b) / 2^F rounded half away from zero (on the magnitudes), saturated. A magnitude below 2^32 (|x| < 1:
-// three products in four of the firmware's) is one digit: two partial products, and a result below
-// (2^32 * 2^63) / 2^32 = 2^63 that needs no saturation test.
+// three products in four of the firmware's) is one digit (product_by_digit); each order has its own branch,
+// so the inlined code moves no operand.
 constexpr int64_t mul(const int64_t a, const int64_t b) {
     static_assert(kFracBits64 == 32, "the partial products drop exactly the low digit");
     const bool negative = (a < 0) != (b < 0);
     const uint64_t ua = magnitude(a);
     const uint64_t ub = magnitude(b);
-    if (((ua >> 32U) == 0U) || ((ub >> 32U) == 0U)) {
-        const bool a_digit = (ua >> 32U) == 0U;
-        const uint32_t digit = static_cast<uint32_t>(a_digit ? ua : ub);
-        const uint64_t other = a_digit ? ub : ua;
-        const uint64_t low = umul32(digit, static_cast<uint32_t>(other)) + kHalf;
-        const int64_t m = static_cast<int64_t>(umul32(digit, static_cast<uint32_t>(other >> 32U)) + (low >> 32U));
+    if ((ua >> 32U) == 0U) {
+        const int64_t m = static_cast<int64_t>(product_by_digit(static_cast<uint32_t>(ua), ub));
+        return negative ? -m : m;
+    }
+    if ((ub >> 32U) == 0U) {
+        const int64_t m = static_cast<int64_t>(product_by_digit(static_cast<uint32_t>(ub), ua));
         return negative ? -m : m;
     }
     return with_sign(product_rounded(ua, ub), negative);
