@@ -35,14 +35,16 @@ constexpr int32_t kFracBits64 = 32;
 
 namespace wide {
 
-inline int64_t saturated(const bool negative) {
+// The saturated result, counted. It and add_edge() are the rare paths of the inlined operations: out of line,
+// they keep each inlined multiply and add to its common path (flash, and registers for the caller).
+__attribute__((noinline)) inline int64_t saturated(const bool negative) {
     note_saturation();
     return negative ? kRaw64Min : kRaw64Max;
 }
 
 // The rare sums of add(): an overflow saturates by the inputs' sign, -2^63 (in range, but not a value) to the
 // negative end; the other sums within 2^32 of -2^63 are values.
-constexpr int64_t add_edge(const int64_t a, const uint64_t s, const bool overflow) {
+__attribute__((noinline)) constexpr int64_t add_edge(const int64_t a, const uint64_t s, const bool overflow) {
     if (overflow) {
         return saturated(a < 0);
     }
