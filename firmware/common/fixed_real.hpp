@@ -35,21 +35,32 @@ constexpr int32_t kFracBits64 = 32;
 
 namespace wide {
 
-inline int64_t saturated(const bool negative) {
+// The saturated result, counted. It and add_edge() are the rare paths of the inlined operations: out of line,
+// they keep each inlined multiply and add to its common path (flash, and registers for the caller).
+__attribute__((noinline)) inline int64_t saturated(const bool negative) {
     note_saturation();
     return negative ? kRaw64Min : kRaw64Max;
 }
 
-// a + b saturated: the wrapped unsigned sum overflowed when both inputs share a sign the sum lacks.
-constexpr int64_t add(const int64_t a, const int64_t b) {
-    const uint64_t s = static_cast<uint64_t>(a) + static_cast<uint64_t>(b);
-    const bool a_neg = a < 0;
-    const bool s_neg = (s >> 63U) != 0U;
-    if ((a_neg == (b < 0)) && (a_neg != s_neg)) {
-        return saturated(a_neg);
+// The rare sums of add(): an overflow saturates by the inputs' sign, -2^63 (in range, but not a value) to the
+// negative end; the other sums within 2^32 of -2^63 are values.
+__attribute__((noinline)) constexpr int64_t add_edge(const int64_t a, const uint64_t s, const bool overflow) {
+    if (overflow) {
+        return saturated(a < 0);
     }
     if (s == (static_cast<uint64_t>(1) << 63U)) {
         return saturated(true);
+    }
+    return static_cast<int64_t>(s);
+}
+
+// a + b saturated: the wrapped sum overflowed when it differs in sign from both inputs. One test of the top
+// word sends the overflows and the sums near -2^63 to add_edge().
+constexpr int64_t add(const int64_t a, const int64_t b) {
+    const uint64_t s = static_cast<uint64_t>(a) + static_cast<uint64_t>(b);
+    const bool overflow = (((static_cast<uint64_t>(a) ^ s) & (static_cast<uint64_t>(b) ^ s)) >> 63U) != 0U;
+    if (overflow || ((s >> 32U) == 0x80000000U)) {
+        return add_edge(a, s, overflow);
     }
     return static_cast<int64_t>(s);
 }
@@ -66,44 +77,66 @@ constexpr int64_t with_sign(const uint64_t mag, const bool negative) {
     return negative ? -m : m;
 }
 
-// The 128-bit product hi:lo of two magnitudes from four 32x32 -> 64 partial products (no __int128 on the M3).
+// The 32 x 32 -> 64 multiply (the Cortex-M3's UMULL).
+constexpr uint64_t umul32(const uint32_t x, const uint32_t y) { return static_cast<uint64_t>(x) * y; }
+
 constexpr uint64_t kLow32 = 0xFFFFFFFFULL;
-constexpr uint64_t product_hi(const uint64_t a, const uint64_t b, uint64_t& lo) {
-    const uint64_t ll = (a & kLow32) * (b & kLow32);
-    const uint64_t lh = (a & kLow32) * (b >> 32U);
-    const uint64_t hl = (a >> 32U) * (b & kLow32);
-    const uint64_t mid = (ll >> 32U) + (lh & kLow32) + (hl & kLow32);
-    lo = (mid << 32U) | (ll & kLow32);
-    return ((a >> 32U) * (b >> 32U)) + (lh >> 32U) + (hl >> 32U) + (mid >> 32U);
-}
+constexpr uint64_t kHalf = static_cast<uint64_t>(1) << static_cast<uint32_t>(kFracBits64 - 1);
 
-// (a * b) / 2^F rounded half away from zero (on the magnitudes), saturated.
-constexpr int64_t mul(const int64_t a, const int64_t b) {
-    const bool negative = (a < 0) != (b < 0);
-    uint64_t lo = 0U;
-    uint64_t hi = product_hi(magnitude(a), magnitude(b), lo);
-    constexpr uint64_t kHalf = static_cast<uint64_t>(1) << static_cast<uint32_t>(kFracBits64 - 1);
-    const uint64_t lo_r = lo + kHalf;
-    hi += (lo_r < lo) ? 1U : 0U;
-    if ((hi >> static_cast<uint32_t>(kFracBits64 - 1)) != 0U) {
-        return saturated(negative);
+// (ua * ub + 2^31) / 2^32 for two magnitudes of two digits, accumulated from the four 32 x 32 -> 64 partial
+// products low to high (each sum fits its 64 bits: UMLAL on the M3); 2^63 or more means the result saturates.
+constexpr uint64_t product_rounded(const uint64_t ua, const uint64_t ub) {
+    const uint32_t al = static_cast<uint32_t>(ua);
+    const uint32_t ah = static_cast<uint32_t>(ua >> 32U);
+    const uint32_t bl = static_cast<uint32_t>(ub);
+    const uint32_t bh = static_cast<uint32_t>(ub >> 32U);
+    const uint64_t low = umul32(al, bl) + kHalf;
+    const uint64_t mid = umul32(al, bh) + (low >> 32U);
+    const uint64_t mid2 = umul32(ah, bl) + (mid & kLow32);
+    const uint64_t high = umul32(ah, bh) + (mid >> 32U) + (mid2 >> 32U);
+    if ((high >> 31U) != 0U) {
+        return static_cast<uint64_t>(1) << 63U;
     }
-    const uint64_t q = (hi << static_cast<uint32_t>(64 - kFracBits64)) | (lo_r >> static_cast<uint32_t>(kFracBits64));
-    return with_sign(q, negative);
+    return (high << 32U) | (mid2 & kLow32);
 }
 
-// (u1 * 2^32 + u0) / v for u1 < v, with the rest: two 16-bit digit steps on 32-bit divisions (the Cortex-M3's
-// UDIV), each digit estimate corrected at most twice (Hacker's Delight, divlu).
-constexpr uint32_t divlu(const uint32_t u1, const uint32_t u0, const uint32_t v_in, uint32_t& rest) {
+// (digit * other + 2^31) / 2^32 for a one-digit magnitude: two partial products, below 2^63 (no saturation).
+constexpr uint64_t product_by_digit(const uint32_t digit, const uint64_t other) {
+    const uint64_t low = umul32(digit, static_cast<uint32_t>(other)) + kHalf;
+    return umul32(digit, static_cast<uint32_t>(other >> 32U)) + (low >> 32U);
+}
+
+// (a * b) / 2^F rounded half away from zero (on the magnitudes), saturated. A magnitude below 2^32 (|x| < 1:
+// three products in four of the firmware's) is one digit (product_by_digit); each order has its own branch,
+// so the inlined code moves no operand.
+constexpr int64_t mul(const int64_t a, const int64_t b) {
+    static_assert(kFracBits64 == 32, "the partial products drop exactly the low digit");
+    const bool negative = (a < 0) != (b < 0);
+    const uint64_t ua = magnitude(a);
+    const uint64_t ub = magnitude(b);
+    if ((ua >> 32U) == 0U) {
+        const int64_t m = static_cast<int64_t>(product_by_digit(static_cast<uint32_t>(ua), ub));
+        return negative ? -m : m;
+    }
+    if ((ub >> 32U) == 0U) {
+        const int64_t m = static_cast<int64_t>(product_by_digit(static_cast<uint32_t>(ub), ua));
+        return negative ? -m : m;
+    }
+    return with_sign(product_rounded(ua, ub), negative);
+}
+
+// Division: the quotient (a * 2^F) / b of the magnitudes in 32-bit digits (Knuth, TAOCP 4.3.1, algorithm D):
+// the divisor normalised once (top bit set), each quotient digit from 32/32 divisions (the Cortex-M3's UDIV),
+// corrected against the divisor's next digit, the rest kept normalised for the rounding.
+
+// (u1 * 2^32 + u0) / v for a normalised v (top bit set) and u1 < v, with the rest: two 16-bit digit steps on
+// 32-bit divisions, each digit estimate corrected at most twice (Hacker's Delight, divlu).
+constexpr uint32_t div_2by1(const uint32_t u1, const uint32_t u0, const uint32_t v, uint32_t& rest) {
     constexpr uint32_t kB = 65536U;
-    const uint32_t s = static_cast<uint32_t>(__builtin_clz(v_in));
-    const uint32_t v = v_in << s;
     const uint32_t vn1 = v >> 16U;
     const uint32_t vn0 = v & 0xFFFFU;
-    const uint32_t un32 = (s == 0U) ? u1 : ((u1 << s) | (u0 >> (32U - s)));
-    const uint32_t un10 = u0 << s;
-    const uint32_t un[2] = {un10 >> 16U, un10 & 0xFFFFU};
-    uint32_t top = un32;
+    const uint32_t un[2] = {u0 >> 16U, u0 & 0xFFFFU};
+    uint32_t top = u1;
     uint32_t q = 0U;
     for (const uint32_t digit : un) {
         uint32_t qd = top / vn1;
@@ -115,76 +148,84 @@ constexpr uint32_t divlu(const uint32_t u1, const uint32_t u0, const uint32_t v_
         q = (q * kB) + qd;
         top = ((top * kB) + digit) - (qd * v);
     }
-    rest = top >> s;
+    rest = top;
     return q;
 }
 
-// n / d and n % d of 64-bit values (d != 0) on 32-bit divisions: libgcc's __udivmoddi4 is a bit loop on the M3.
-constexpr uint64_t udivmod64(const uint64_t n, const uint64_t d, uint64_t& rest) {
-    if ((d >> 32U) == 0U) {
-        const uint32_t d32 = static_cast<uint32_t>(d);
-        const uint32_t n_hi = static_cast<uint32_t>(n >> 32U);
-        const uint32_t q_hi = n_hi / d32;
-        uint32_t r = 0U;
-        const uint32_t q_lo = divlu(n_hi - (q_hi * d32), static_cast<uint32_t>(n), d32, r);
-        rest = r;
-        return (static_cast<uint64_t>(q_hi) << 32U) | q_lo;
+// (x2 * 2^64 + x1 * 2^32 + x0) / dn for a normalised two-digit dn with x2:x1 < dn: the one quotient digit and
+// the rest (< dn). The estimate from the top digit is never low and at most two high; the test against the
+// second digit makes it exact (a two-digit divisor has no further digit).
+constexpr uint32_t div_3by2(const uint64_t x21, const uint32_t x0, const uint64_t dn, uint64_t& rest) {
+    const uint32_t x2 = static_cast<uint32_t>(x21 >> 32U);
+    const uint32_t d1 = static_cast<uint32_t>(dn >> 32U);
+    const uint64_t d0 = dn & kLow32;
+    uint32_t q = 0xFFFFFFFFU;
+    uint64_t rhat = x21 - (static_cast<uint64_t>(q) * d1);   // x2 == d1: the estimate B - 1
+    if (x2 < d1) {
+        uint32_t r32 = 0U;
+        q = div_2by1(x2, static_cast<uint32_t>(x21), d1, r32);
+        rhat = r32;
     }
-    // d >= 2^32: the quotient has 32 bits; estimated from the normalised top digit of d, at most one low.
-    const uint32_t s = static_cast<uint32_t>(__builtin_clzll(d));
-    const uint32_t v1 = static_cast<uint32_t>((d << s) >> 32U);
-    const uint64_t half = n >> 1U;
-    uint32_t r = 0U;
-    const uint32_t q1 = divlu(static_cast<uint32_t>(half >> 32U), static_cast<uint32_t>(half), v1, r);
-    uint64_t q = (static_cast<uint64_t>(q1) << s) >> 31U;
-    q = (q != 0U) ? (q - 1U) : q;
-    uint64_t rem = n - (q * d);
-    if (rem >= d) {
-        ++q;
-        rem -= d;
-    }
-    rest = rem;
-    return q;
-}
-
-// The F fraction bits of r / d for r < d (r * 2^F / d), and whether the rest is at least half of d.
-// One 64-bit division when r * 2^F fits; else (d >= 2^(64-F)) one step of Knuth's algorithm D with 32-bit
-// digits: d normalised (top bit set), the quotient digit estimated from the divisor's top digit (never low,
-// at most 2 high) and corrected against the exact 128-bit remainder.
-constexpr uint64_t fraction_of(const uint64_t r, const uint64_t d, bool& round_up) {
-    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
-    if ((r >> (64U - kF)) == 0U) {
-        uint64_t rest = 0U;
-        const uint64_t q = udivmod64(r << kF, d, rest);
-        round_up = rest >= (d - rest);
-        return q;
-    }
-    const uint32_t norm = static_cast<uint32_t>(__builtin_clzll(d));
-    const uint64_t dn = d << norm;
-    const uint64_t rn = r << norm;   // < dn
-    // Numerator rn * 2^F as hi:lo; digit estimate rn * 2^(F-32) / top digit of dn.
-    const uint64_t n_hi = rn >> (64U - kF);
-    const uint64_t n_lo = rn << kF;
-    uint64_t unused = 0U;
-    uint64_t q = udivmod64(rn, dn >> 32U, unused);
-    q = (q >> kF) != 0U ? ((static_cast<uint64_t>(1) << kF) - 1U) : q;
-    uint64_t p_lo = 0U;
-    uint64_t p_hi = product_hi(q, dn, p_lo);
-    // While q * dn exceeds the numerator, step q down (at most twice).
-    for (uint32_t i = 0U; (i < 3U) && ((p_hi > n_hi) || ((p_hi == n_hi) && (p_lo > n_lo))); ++i) {
+    for (uint32_t k = 0U; (k < 2U) && ((rhat >> 32U) == 0U) && ((q * d0) > ((rhat << 32U) | x0)); ++k) {
         --q;
-        p_hi -= (p_lo < dn) ? 1U : 0U;
-        p_lo -= dn;
+        rhat += d1;
     }
-    const uint64_t rest = n_lo - p_lo;   // < dn: the high words agree
-    round_up = rest >= (dn - rest);
+    rest = ((rhat << 32U) | x0) - (q * d0);   // exact modulo 2^64, and the rest is below dn
     return q;
+}
+
+// The quotient of n2:n1:0 (a magnitude times 2^32) by a divisor d below 2^32, rounded half away from zero;
+// 2^63 when the quotient is at least that (the caller saturates). A numerator below 2^32 (n2 = 0) has its
+// top quotient digit from one 32-bit division.
+constexpr uint64_t quotient_by_digit(const uint32_t n2, const uint32_t n1, const uint32_t d) {
+    constexpr uint64_t kOver = static_cast<uint64_t>(1) << 63U;
+    if (n2 >= d) {
+        return kOver;
+    }
+    const uint32_t s = static_cast<uint32_t>(__builtin_clz(d));
+    const uint32_t v = d << s;
+    uint32_t q1 = n1 / d;
+    uint32_t r = (n1 - (q1 * d)) << s;
+    if (n2 != 0U) {
+        const uint32_t w2 = (s == 0U) ? n2 : ((n2 << s) | (n1 >> (32U - s)));
+        q1 = div_2by1(w2, n1 << s, v, r);
+    }
+    if ((q1 >> 31U) != 0U) {
+        return kOver;
+    }
+    const uint32_t q0 = div_2by1(r, 0U, v, r);
+    const uint64_t q = (static_cast<uint64_t>(q1) << 32U) | q0;
+    return q + ((r >= (v - r)) ? 1U : 0U);
+}
+
+// The same for a divisor of two digits (d >= 2^32): the numerator shifted by the divisor's normalisation
+// into u3:u2:u1:0, two digit steps; a numerator below the divisor has the top digit 0 and needs one.
+constexpr uint64_t quotient_by_two_digits(const uint64_t ua, const uint64_t d) {
+    constexpr uint64_t kOver = static_cast<uint64_t>(1) << 63U;
+    const uint32_t s = static_cast<uint32_t>(__builtin_clzll(d));
+    const uint64_t dn = d << s;
+    uint64_t r = ua << s;
+    uint32_t q1 = 0U;
+    if (ua >= d) {
+        const uint64_t u3 = (s == 0U) ? 0U : (ua >> (64U - s));
+        const uint64_t top = (u3 << 32U) | (r >> 32U);
+        if (top >= dn) {
+            return kOver;
+        }
+        q1 = div_3by2(top, static_cast<uint32_t>(r), dn, r);
+        if ((q1 >> 31U) != 0U) {
+            return kOver;
+        }
+    }
+    const uint32_t q0 = div_3by2(r, 0U, dn, r);
+    const uint64_t q = (static_cast<uint64_t>(q1) << 32U) | q0;
+    return q + ((r >= (dn - r)) ? 1U : 0U);
 }
 
 // (a * 2^F) / b rounded half away from zero, saturated; b = 0 saturates by the sign of a (0 / 0 gives 0).
 // Out of line where it runs (one copy in flash, not one per division of the firmware).
 __attribute__((noinline)) constexpr int64_t div(const int64_t a, const int64_t b) {
-    const bool negative = (a < 0) != (b < 0);
+    static_assert(kFracBits64 == 32, "the digit steps place the numerator's fraction one 32-bit digit up");
     if (b == 0) {
         if (a == 0) {
             note_saturation();
@@ -192,17 +233,13 @@ __attribute__((noinline)) constexpr int64_t div(const int64_t a, const int64_t b
         }
         return saturated(a < 0);
     }
+    const bool negative = (a < 0) != (b < 0);
     const uint64_t ua = magnitude(a);
     const uint64_t ub = magnitude(b);
-    uint64_t rest = 0U;
-    const uint64_t whole = udivmod64(ua, ub, rest);
-    constexpr uint32_t kF = static_cast<uint32_t>(kFracBits64);
-    if ((whole >> (63U - kF)) != 0U) {
-        return saturated(negative);
-    }
-    bool round_up = false;
-    const uint64_t frac = fraction_of(rest, ub, round_up);
-    const uint64_t q = (whole << kF) + frac + (round_up ? 1U : 0U);
+    const uint64_t q = ((ub >> 32U) == 0U)
+                           ? quotient_by_digit(static_cast<uint32_t>(ua >> 32U), static_cast<uint32_t>(ua),
+                                               static_cast<uint32_t>(ub))
+                           : quotient_by_two_digits(ua, ub);
     return with_sign(q, negative);
 }
 
