@@ -224,11 +224,10 @@ void BcuCore::tick(const BcuInput& in, BcuOutput& out) {
     const WheelState state[kMaxWheels]{wheel_state(0U), wheel_state(1U), wheel_state(2U), wheel_state(3U)};
     const ReferenceRecord ref = reference(speed.v_hat_mps, state);                // ... reference and slip
     const BrakeMonitorRecord monitors = supervisor_.monitor_brakes(speed, ref.v_ref_mps, state, p_);   // monitor
-    // The plan stage writes every wheel's entry (Supervisor::plan_wheels): it lives in the core's static storage,
-    // not zero-filled on the stack each tick.
-    WheelPlan (&wheel_plan)[kMaxWheels] = plan_;
-    plan(modes, ref, monitors, state, wheel_plan);                                 // plan
-    control(wheel_plan, ref);                                                      // control
+    // The plan stage writes every wheel's entry of plan_ (Supervisor::plan_wheels): it lives in the core's static
+    // storage, not zero-filled on the stack each tick.
+    plan(modes, ref, monitors, state, plan_);                                      // plan
+    control(plan_, ref);                                                           // control
     command(out);                                                                  // command
 }
 

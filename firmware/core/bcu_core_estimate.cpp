@@ -65,11 +65,6 @@ void BcuCore::estimate_speed(const ModeRecord& modes, const Real sum_psi_Nm) {
     if (trusted_now_ != trusted_mask_) {
         speed_.trusted_wheels_changed();
     }
-    // Through a changeover of the hydraulic path nothing is learnt from the grip sum (its torques are neither path's).
-    if (path_settle_ticks_ > 0U) {
-        speed_.torque_model_in_transfer();
-    }
-    path_settle_ticks_ = (path_settle_ticks_ > 0U) ? (path_settle_ticks_ - 1U) : 0U;
     trusted_mask_ = trusted_now_;
     if (braking_) {
         speed_.update_braking(sum_psi_Nm, modes.mass_kg, fastest_mps, free_wheel_speed_mps());
@@ -138,7 +133,12 @@ SpeedRecord BcuCore::estimate(const ModeRecord& modes) {
     // times the grip on ice. Eq. 43 is driven by the grip sum of the tick before the transfer until it is over.
     const Real grip_now_Nm = grip_sum_Nm();
     held_grip_Nm_ = transfer ? held_grip_Nm_ : grip_now_Nm;
+    // Nor is anything learnt from the window spanning it.
+    if (transfer) {
+        speed_.torque_model_in_transfer();
+    }
     estimate_speed(modes, held_grip_Nm_);
+    path_settle_ticks_ = transfer ? (path_settle_ticks_ - 1U) : 0U;
     ground_speed_mps_ = speed_.ground_speed_mps((gear_wheels > 0U) ? modes.mass_kg : p_.radius_reference_mass_kg);
     if (baseline_selected(p_)) {
         update_baseline_references(modes.mass_kg);

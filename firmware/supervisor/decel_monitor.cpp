@@ -38,6 +38,10 @@ void DecelMonitor::restart_windows(const BcuParams& p) {
     suspect_ = false;
     high_ticks_ = 0U;
     settle_ = p.decel_settle_ticks;
+    restart_word();
+}
+
+void DecelMonitor::restart_word() {
     word_f_mps2_ = 0.0f;
     word_exp_f_mps2_ = 0.0f;
     word_window_ = 0U;
@@ -131,10 +135,7 @@ void DecelMonitor::update_high(const Real expected_mps2, const Real wheel_decel_
 void DecelMonitor::update_word(const Real expected_mps2, const bool all_known, const DecelInputs& in,
                                const BcuParams& p) {
     if (!(in.word_ok && all_known)) {
-        word_f_mps2_ = 0.0f;
-        word_exp_f_mps2_ = 0.0f;
-        word_window_ = 0U;
-        word_ticks_ = 0U;
+        restart_word();
         return;
     }
     // Every input is bounded already: the word by its monitor (inertial_accel_max_mps2), the reversers' share by

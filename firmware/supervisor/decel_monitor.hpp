@@ -101,6 +101,7 @@ public:
 private:
     void update_decel(const DecelInputs& in, bool fresh, const BcuParams& p);
     void restart_windows(const BcuParams& p);
+    void restart_word();
     void update_high(Real expected_mps2, Real wheel_decel_mps2, const DecelInputs& in, const BcuParams& p);
     void update_word(Real expected_mps2, bool all_known, const DecelInputs& in, const BcuParams& p);
     void update_silent(const DecelInputs& in, bool fresh, const BcuParams& p);
