@@ -36,6 +36,7 @@ AircraftModel::AircraftModel(const PlantConfig& config)
         BrakedWheel& w = wheels_[static_cast<size_t>(i)];
         w.set_side(Airframe::gear_of_wheel(i) == Airframe::kLeft ? RunwaySide::kLeft : RunwaySide::kRight);
         w.reset(c.v_axle_mps, c.radius_m, c.fz_N, runway_, c.x_m, !l.airborne);  // airborne: not yet spun up
+        w.set_free_twin(airframe_.landing());
         last_contact_[static_cast<size_t>(i)] = c;
         set_faults(i, WheelFaults{});
     }
@@ -77,10 +78,7 @@ void AircraftModel::advance(double dt_s) {
     for (int j = 0; j < plan.outer; ++j) {
         const double along_m = distance_since_onset_m();
         if (airframe_.landing()) {
-            const auto rim = [this](int i) {
-                const WheelTruth& t = wheels_[static_cast<size_t>(i)].truth();
-                return t.omega_rad_s * t.rolling_radius_m;
-            };
+            const auto rim = [this](int i) { return wheels_[static_cast<size_t>(i)].systems_rim_mps(); };
             airframe_.set_landing_inputs(touchdown_.update(time_s(), plan.outer_s, airframe_,
                                                            std::min(rim(0), rim(1)), std::min(rim(2), rim(3))));
         }

@@ -231,7 +231,22 @@ void BrakedWheel::substeps(BrakedWheel* wheels, int count, int n) {
     substeps_impl<true>(wheels, count, n);
 }
 
+void BrakedWheel::spin_free_twin() {
+    for (int k = 0; k < n_; ++k) {
+        const double t = h_ * k;
+        const double v = std::max(in_.v0_mps + in_.dv_mps2 * t, 0.0);
+        const double r = std::max(in_.r0_m + in_.dr_mps * t, 0.1);
+        const double fz = std::max(in_.fz0_N + in_.dfz_Nps * t, 0.0);
+        const double slip = (v - r * free_omega_) / std::max(v, params::kSlipSpeedFloor_mps);
+        const double mu = curve_->eval(slip, speed_factor_at(t)).mu;
+        free_omega_ = std::clamp(free_omega_ + h_ * r * fz * mu * kInvJ, 0.0, v / r);
+    }
+}
+
 double BrakedWheel::end_step() {
+    if (peak_hold_ && free_twin_) {
+        spin_free_twin();
+    }
     const double torque = brake_.torque_Nm(valve_.pressure_Pa() + p_alt_Pa_);
     EndEval e = end_;
     if (!e.ready) {

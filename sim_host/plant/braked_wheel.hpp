@@ -60,6 +60,9 @@ public:
     void set_alternate_Pa(double p_Pa) { p_alt_Pa_ = p_Pa; }
     void set_faults(const WheelFaults& faults, double now_ns);
     void set_peak_hold(bool on, double share_of_peak) {
+        if (on && !peak_hold_) {
+            free_omega_ = omega_;
+        }
         peak_hold_ = on;
         peak_share_ = std::clamp(share_of_peak, 0.0, 1.0);
     }
@@ -75,6 +78,15 @@ public:
     double v_mps() const { return v_; }  // axle speed (the integrated v when mass_kg > 0)
     double omega_rad_s() const { return omega_; }
     const WheelTruth& truth() const { return truth_; }
+    // The rim speed the aircraft's own systems read (the ground spoilers' wheel-speed vote). In peak hold the
+    // kinematic wheel turns at lambda_opt from the first touch, which no real wheel does: there it is the speed of
+    // the same wheel rolling free, spun up by its tyre's grip (eq. 2 with T_b = 0), so that the minimum-distance
+    // reference deploys its spoilers when a real aircraft would.
+    // Only an airborne start has systems that read it (an RTO's peak hold does not pay for the twin).
+    void set_free_twin(bool on) { free_twin_ = on; }
+    double systems_rim_mps() const {
+        return (peak_hold_ ? free_omega_ : truth_.omega_rad_s) * truth_.rolling_radius_m;
+    }
     ToothEdges tooth_edges() const { return speedometer_.edges(); }
     double transducer_Pa() const { return transducer_.reading_Pa(); }
     const ServoValve& valve() const { return valve_; }
@@ -113,6 +125,9 @@ private:
     // substep() of a kinematic wheel (peak hold on an aircraft axle): the same arithmetic without the parts
     // that cannot change the motion (valve, speedometer, the zero-Jacobian ROS2 stages).
     void substep_peak_hold(int k);
+    // Peak hold: the free-rolling twin over the step's sub-steps (explicit; it is clamped at free rolling, where
+    // the tyre pole r^2 F_z dmu/dslip / (J v) times h stays below ~0.05 above the 3 m/s creep speed).
+    void spin_free_twin();
 
     const Runway* runway_ = nullptr;
     const FrictionCurve* curve_ = nullptr;
@@ -127,6 +142,8 @@ private:
     double p_alt_Pa_ = 0.0;  // alternate piston set (0 while braking on the normal path)
 
     double omega_ = 0.0;
+    double free_omega_ = 0.0;  // peak hold: the free-rolling twin of systems_rim_mps()
+    bool free_twin_ = false;
     double v_ = 0.0;
     double x_ = 0.0;              // contact position along track
     double next_change_m_ = 0.0;  // where the surface under this wheel next changes

@@ -76,6 +76,37 @@ TEST(Touchdown, WheelSpinUpTimeMatchesAnalyticEstimate) {
     }
 }
 
+// The minimum-distance reference holds its kinematic wheels at lambda_opt from the first touch; what the aircraft's
+// systems read of them (the ground spoilers' wheel-speed vote) is the same wheel rolling free, which spins up in
+// the analytic time, not at once.
+TEST(Touchdown, PeakHoldWheelReadsAFreeWheelSpinningUp) {
+    for (RunwayCondition c : {RunwayCondition::kDry, RunwayCondition::kIce}) {
+        const Runway runway({RunwaySegment{0.0, c}});
+        BrakedWheel w(1U, 1.0);
+        const double v = 70.0, r = params::kRollingRadius_m, fz = 60e3, slip_end = 0.05;
+        w.reset(v, r, fz, runway, 0.0, false);
+        w.set_free_twin(true);
+        w.set_peak_hold(true, 1.0);
+        const int n = params::kWheelSubsteps / params::kAirframeSubsteps;
+        const double h = kTick / params::kAirframeSubsteps / n;
+        double t = 0.0;
+        double rim = 0.0;
+        while (rim < v * (1.0 - slip_end) && t < 30.0) {
+            w.begin_step(WheelStepInputs{v, 0.0, fz, 0.0, r, 0.0, 0.0, 0.0, 0.0}, runway, n, h, t * 1e9);
+            BrakedWheel::substeps(&w, 1, n);
+            w.end_step();
+            rim = w.systems_rim_mps();
+            t += n * h;
+            EXPECT_LE(rim, v + 1e-9);
+        }
+        EXPECT_NEAR(w.truth().omega_rad_s * r, v * (1.0 - friction_curve(c).slip_opt()), 1e-6);  // kinematic
+        const double t_ref = analytic_spinup_s(friction_curve(c), v, fz, r, slip_end);
+        EXPECT_NEAR(t, t_ref, 0.03 * t_ref + n * h) << runway_condition_name(c);
+        w.set_peak_hold(false, 1.0);
+        EXPECT_DOUBLE_EQ(w.systems_rim_mps(), w.truth().omega_rad_s * w.truth().rolling_radius_m);
+    }
+}
+
 TEST(Touchdown, MainGearFirstThenNoseWithSpoilersAndWeightOnWheels) {
     AircraftModel p(landing_config());
     EXPECT_FALSE(p.weight_on_wheels());
