@@ -215,7 +215,7 @@ inline constexpr ParamEntry kParamTable[] = {
     real_param("autobrake_lo_delay_s", &BcuParams::autobrake_lo_delay_s, 4.0f, 0.0f, 30.0f, "s", "LO activation delay after touchdown (A320)"),
     real_param("autobrake_med_delay_s", &BcuParams::autobrake_med_delay_s, 2.0f, 0.0f, 30.0f, "s", "MED activation delay after touchdown (A320)"),
     real_param("autobrake_disarm_pedal_01", &BcuParams::autobrake_disarm_pedal_01, 0.15f, 0.01f, 0.99f, "1", "pedal input above this disarms the autobrake [est]"),
-    real_param("autobrake_jerk_mps3", &BcuParams::autobrake_jerk_mps3, 3.0f, 0.1f, 100.0f, "m/s^3", "deceleration target ramp at activation"),
+    real_param("autobrake_jerk_mps3", &BcuParams::autobrake_jerk_mps3, 2.7f, 0.1f, 100.0f, "m/s^3", "deceleration target ramp at activation (the reversers spooling up add their own: at 3.0 a MED landing with 71 kN of reverse on 44 t reached 3.55 m/s^3 of jerk, at 2.7 the landing campaign's worst is 3.23)"),
     real_param("autobrake_decel_kp", &BcuParams::autobrake_decel_kp, 1.0f, 0.0f, 10.0f, "1", "deceleration loop proportional gain"),
     real_param("autobrake_decel_ki_1_s", &BcuParams::autobrake_decel_ki_1_s, 1.0f, 0.0f, 10.0f, "1/s", "deceleration loop integral gain"),
     real_param("autobrake_decel_filter_s", &BcuParams::autobrake_decel_filter_s, 0.1f, 0.007f, 10.0f, "s", "filter of the measured deceleration"),

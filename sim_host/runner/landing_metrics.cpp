@@ -80,6 +80,11 @@ double LandingRecorder::add(const LandingSample& s) {
         if (regulated) {
             m_.regulated_end_s = s.time_s;
             m_.regulated_s += tick_s_;
+            bool unbraked = true;
+            for (int i = 0; i < wheels_; ++i) {
+                unbraked = unbraked && s.torque_Nm[i] <= kTorqueSeen_Nm;
+            }
+            m_.unbraked_over_s += (unbraked && decel > m_.autobrake_target_mps2) ? tick_s_ : 0.0;
         }
         // The build-up: from the onset, before any take-over, for kSettle_s.
         buildup = active && last_limited_s_ < 0.0 && m_.autobrake_onset_s >= 0.0 &&

@@ -8,6 +8,8 @@
 //   last antiskid take-over, while the autobrake is active, the unit is in the ground mode (not below the low-speed
 //   cut-out) and the antiskid does not limit. Mean, rms and max error are over the regulated ticks; the jerk over
 //   the build-up (kSettle_s from the onset, before any take-over) and the regulated ticks;
+// - unbraked_over_s: regulated time with no wheel braked (every applied torque below kTorqueSeen_Nm) while the
+//   aircraft still decelerates above the target (reverse thrust and drag alone exceed it: no brake can lower it);
 // - spin-up: every braked wheel's true slip below kSpunUpSlip after main-gear contact;
 // - first brake torque: the first tick any applied brake torque exceeds kTorqueSeen_Nm.
 #ifndef SIM_RUNNER_LANDING_METRICS_HPP
@@ -41,6 +43,7 @@ struct LandingMetrics {
     double max_jerk_mps3 = 0.0;           // build-up and regulated ticks
     bool antiskid_takeover = false;       // the runway could not give the selected deceleration
     double antiskid_takeover_s = -1.0;
+    double unbraked_over_s = 0.0;         // regulated, every brake off, and still above the target
     double max_lateral_deviation_m = 0.0;
     double max_heading_error_deg = 0.0;
     bool split_friction = false;

@@ -49,6 +49,7 @@ void write_landing_json(std::ostream& o, const LandingMetrics& l) {
     o << "  \"max_jerk_mps3\": " << Num{l.max_jerk_mps3} << ",\n";
     o << "  \"antiskid_takeover\": " << (l.antiskid_takeover ? "true" : "false") << ",\n";
     o << "  \"antiskid_takeover_s\": " << Num{l.antiskid_takeover_s} << ",\n";
+    o << "  \"unbraked_over_s\": " << Num{l.unbraked_over_s} << ",\n";
     o << "  \"max_lateral_deviation_m\": " << Num{l.max_lateral_deviation_m} << ",\n";
     o << "  \"max_heading_error_deg\": " << Num{l.max_heading_error_deg} << ",\n";
     o << "  \"split_friction\": " << (l.split_friction ? "true" : "false") << ",\n";

@@ -18,7 +18,7 @@ const std::vector<std::string> kColumns = {
     "spinup_s",          "torque_before_spinup", "wow_s",              "ground_mode_s",      "air_after_ground_s",
     "wow_ok",            "autobrake_target_mps2", "decel_mean_mps2",   "decel_mean_err_pct", "decel_error_rms_mps2",
     "decel_error_max_pct", "max_jerk_mps3",      "regulated_s",        "antiskid_takeover",  "speed_err_pct",
-    "speed_err_spinup_pct", "max_lateral_m",     "runway_exit_s"};
+    "speed_err_spinup_pct", "max_lateral_m",     "runway_exit_s",      "unbraked_over_s"};
 
 double since(double t_s, double from_s) { return (t_s >= 0.0 && from_s >= 0.0) ? t_s - from_s : -1.0; }
 
@@ -45,7 +45,11 @@ struct Rows {
 };
 
 bool regulated(const Rows& r, size_t k) { return r.at(k, "regulated_s") > 0.0; }
-bool reachable(const Rows& r, size_t k) { return regulated(r, k) && r.at(k, "antiskid_takeover") == 0.0; }
+// The target is the BCU's to hold: the runway gives it (no antiskid take-over) and the aircraft does not exceed it
+// with every brake off (reverse thrust on a light aircraft: kUnbrakedOver_s of it).
+bool reachable(const Rows& r, size_t k) {
+    return regulated(r, k) && r.at(k, "antiskid_takeover") == 0.0 && r.at(k, "unbraked_over_s") < kUnbrakedOver_s;
+}
 
 std::string tail(const std::vector<double>& v, const std::vector<std::pair<const char*, double>>& which) {
     if (v.empty()) {
@@ -150,7 +154,7 @@ std::string landing_fields(const sim::Scenario& sc, const sim::RunResult& r, dou
                            wow_ok ? 1.0 : 0.0, target, m.decel_mean_mps2, mean_err, m.decel_error_rms_mps2,
                            m.decel_error_max_pct, m.max_jerk_mps3, m.regulated_s, m.antiskid_takeover ? 1.0 : 0.0,
                            r.max_speed_error_pct, r.max_speed_error_spinup_pct, m.max_lateral_deviation_m,
-                           m.runway_exit_s}) {
+                           m.runway_exit_s, m.unbraked_over_s}) {
         s += "," + fmt(v);
     }
     return s;

@@ -12,7 +12,8 @@
 //   back to it while rolling above v_end (when the touchdown protection then ends is first_torque_s's matter);
 // - decel_*: the autobrake's regulated phase (LO, MED); decel_mean_err_pct = 100 (mean - target) / target;
 //   the *_reachable figures (decel_mean_*, decel_error_max_pct_reachable, max_jerk_mps3_reachable) only over the
-//   landings whose antiskid never took over (the runway gave the target);
+//   landings whose antiskid never took over (the runway gave the target) and that were not above the target with
+//   every brake off for kUnbrakedOver_s (unbraked_over_s: reverse thrust and drag alone exceeded it);
 // - speed_err_pct: |v_hat - v| / v from the first brake torque to v_end; speed_err_spinup_pct from spin-up.
 #ifndef TOOLS_CAMPAIGN_CAMPAIGN_LANDING_STATS_HPP
 #define TOOLS_CAMPAIGN_CAMPAIGN_LANDING_STATS_HPP
@@ -32,6 +33,9 @@ namespace campaign {
 // A landing's unit must have seen the touchdown this long after main-gear contact at the latest (a wheel spins
 // above spinup_detect_mps within ~0.1 s on dry, ~0.3 s on ice).
 constexpr double kWowLatency_s = 1.0;
+// A landing above its LO / MED target this long with every brake off is not the autobrake's to hold (0.1 s: a
+// tick or two of a re-application is not, a light aircraft's full reverse is).
+constexpr double kUnbrakedOver_s = 0.1;
 
 const std::vector<std::string>& landing_columns();
 std::string braking_mode_name(const sim::Scenario& sc);
