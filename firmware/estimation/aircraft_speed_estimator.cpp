@@ -44,6 +44,7 @@ void AircraftSpeedEstimator::reset() {
     bias_var_ = 0.0f;
     inertial_ok_ = false;
     inertial_bias_mps2_ = 0.0f;
+    word_sigma_mps2_ = a_.inertial_drift_sigma_mps2;
     innovation_mps2_ = 0.0f;
     linear_anchor_mps_ = -1.0f;
 }
@@ -84,10 +85,12 @@ void AircraftSpeedEstimator::judge_word(const Real correction_mps, const Real wi
     // The anchors' correction over the window since the previous anchor, as a rate: what the integrated word was
     // off by (a correction down: v_hat was high, the word reads high). Over at least inertial_window_s, so that
     // one anchor's noise over a short window is not taken for a bias.
-    const Real rate_mps2 = -correction_mps / max_of(window_s, a_.inertial_window_s);
-    innovation_mps2_ = clamp(rate_mps2, -kDecelMax_mps2, kDecelMax_mps2);
+    const Real span_s = max_of(window_s, a_.inertial_window_s);
+    innovation_mps2_ = clamp(-correction_mps / span_s, -kDecelMax_mps2, kDecelMax_mps2);
     const Real b = inertial_bias_mps2_ + (a_.inertial_bias_gain * innovation_mps2_);
     inertial_bias_mps2_ = clamp(b, -a_.inertial_bias_max_mps2, a_.inertial_bias_max_mps2);
+    const Real left_mps2 = clamp(1.0f - a_.inertial_bias_gain, 0.0f, 1.0f) * word_sigma_mps2_;
+    word_sigma_mps2_ = min_of(max_of(left_mps2, a_.anchor_noise_mps / span_s), a_.inertial_drift_sigma_mps2);
 }
 
 void AircraftSpeedEstimator::update_free_rolling(const Real fastest_wheel_speed_mps) {
@@ -252,7 +255,7 @@ bool AircraftSpeedEstimator::beyond_likely_error(const Real error_mps, const Rea
     // (the word's drift over the time, with the inertial word), the anchor's own noise, the fastest-wheel bound's
     // lifts, and what the last anchor had to correct.
     const Real d = anchor_drop_mps_;
-    const Real drift_mps = a_.inertial_drift_sigma_mps2 * window_time_s_;
+    const Real drift_mps = word_sigma_mps2_ * window_time_s_;
     const Real model_sq = inertial_ok_ ? (drift_mps * drift_mps) : (scale_var_ * d * d);
     const Real lift = max_of(window_corr_mps_, 0.0f);
     const Real likely_sq = model_sq + (a_.anchor_noise_mps * a_.anchor_noise_mps) + (lift * lift) +
@@ -368,7 +371,7 @@ bool AircraftSpeedEstimator::anchor_wanted(const Real error_budget_mps) const {
     // evidence of at least that much model error, while the truth lies higher by the slip of a braked wheel.
     // On a landing, the residual's spread over the time since the last anchor too.
     const Real t = window_time_s_;
-    const Real drift_mps = a_.inertial_drift_sigma_mps2 * t;
+    const Real drift_mps = word_sigma_mps2_ * t;
     const Real var_mps2 = inertial_ok_ ? (drift_mps * drift_mps)
                                        : ((scale_var_ * d * d) + (landing_stop_ ? (bias_var_ * t * t) : 0.0f));
     return anchor_requested_ || (window_corr_mps_ > error_budget_mps) ||

@@ -177,6 +177,10 @@ private:
     Real accel_mps2_{0.0f};        // its along-track acceleration
     Real reverse_mps2_{0.0f};      // the reversers' deceleration
     Real inertial_bias_mps2_{0.0f};   // its bias estimate
+    // The likely error of that estimate: inertial_drift_sigma_mps2 before any anchor has judged the word, shrunk by
+    // each judgement to the share of the finding left untaken, down to what one judgement resolves (the anchor
+    // noise over its window). The probe schedule and the anchor gate read it.
+    Real word_sigma_mps2_{0.0f};
     Real innovation_mps2_{0.0f};
     Real linear_anchor_mps_{-1.0f};   // the wheels below their peak (set_linear_anchor)
     // One tick with the word: the drop it measures, and the residual b learnt against it (landing).

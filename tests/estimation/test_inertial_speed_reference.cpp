@@ -64,6 +64,38 @@ TEST(InertialSpeedReference, FirstAnchorIsALevelAndALaterOneMeasuresTheWord) {
     EXPECT_LT(e.inertial_innovation_mps2(), 0.9f);
 }
 
+// Seconds from the last of `anchors` free-rolling anchors (every 3 s from the onset) until the estimate asks for
+// another at a 0.5 m/s budget (-1: not within 20 s).
+float seconds_to_wanted_after(const int anchors) {
+    const bcu::BcuParams p = bcu::kDefaultParams;
+    bcu::AircraftSpeedEstimator e = braking_at(60.0f);
+    float v = 60.0f;
+    const int every = static_cast<int>(3.0f / kDt);
+    const int last = anchors * every;
+    for (int k = 1; k <= last + static_cast<int>(20.0f / kDt); ++k) {
+        e.set_aircraft_motion(word(-2.0f));
+        v -= 2.0f * kDt;
+        const bool free = (k <= last + 2) && ((k % every) < 3) && (k >= every);
+        e.update_braking(kSumPsi_Nm, kMass_kg, 0.9f * v, free ? v / (1.0f + p.free_wheel_slip) : -1.0f);
+        if ((k > last + 2) && e.anchor_wanted(0.5f)) {
+            return static_cast<float>(k - last) * kDt;
+        }
+    }
+    return -1.0f;
+}
+
+TEST(InertialSpeedReference, TheProbeScheduleTrustsTheWordMoreOnceAnAnchorHasJudgedIt) {
+    // Before a judgement the word's likely error is inertial_drift_sigma_mps2 (0.1): 0.5 m/s in 5 s. A judged
+    // window (3 s, spread over inertial_window_s 4 s) leaves half of it, but no less than it resolves, 0.3 / 4:
+    // 0.5 m/s in 6.7 s.
+    const bcu::BcuParams p = bcu::kDefaultParams;
+    const float level_only_s = seconds_to_wanted_after(1);
+    EXPECT_NEAR(level_only_s, 0.5f / p.inertial_drift_sigma_mps2, 0.1f);
+    const float judged_s = seconds_to_wanted_after(2);
+    EXPECT_NEAR(judged_s, 0.5f / (p.anchor_noise_mps / p.inertial_window_s), 0.1f);
+    EXPECT_GT(judged_s, level_only_s + 1.0f);
+}
+
 TEST(InertialSpeedReference, FallbackToTheModelWantsAnAnchorAndKeepsOnlyAPositiveResidual) {
     bcu::AircraftSpeedEstimator e;
     e.configure(kDt, kR, 0.2f, 1.0f, bcu::speed_anchor_config(bcu::kDefaultParams));
