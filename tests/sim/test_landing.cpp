@@ -31,8 +31,8 @@ sim::RunResult run(const std::string& file, sim::Scenario* out = nullptr) {
     return r;
 }
 
-// The firmware's autobrake jerk limit (supervisor.cpp kJerk_mps3) and the metric's window tolerance.
-constexpr double kJerkLimit_mps3 = 3.0;
+// The firmware's autobrake onset ramp (parameter autobrake_jerk_mps3) and the metric's window tolerance.
+constexpr double kJerkLimit_mps3 = 2.7;
 constexpr double kJerkTolerance = 1.05;
 
 struct AutobrakeCase {
@@ -76,6 +76,18 @@ TEST(Landing, OverweightLoOnDryHoldsItsSpeedEstimateWithoutProbes) {
     EXPECT_FALSE(r.landing.antiskid_takeover);
     EXPECT_NEAR(r.landing.decel_mean_mps2, 1.7, 0.02 * 1.7);
     EXPECT_LE(r.max_lock_s, 0.1);
+}
+
+// A light aircraft's full reverse decelerates it above LO's target with every brake off: the landing metrics say so
+// (unbraked_over_s), and the campaign does not count it as a target the autobrake could hold
+// (campaign_landing_stats.hpp, kUnbrakedOver_s 0.1 s). A landing the brakes regulate never is.
+TEST(Landing, ReverseAloneAboveTheLoTargetIsMeasuredAsUnbrakedOverTheTarget) {
+    const sim::RunResult over = run("cases/lo_light_reverse_above_target.ini");
+    EXPECT_GT(over.landing.unbraked_over_s, 1.0);
+    EXPECT_GT(over.landing.decel_mean_mps2, 1.7);   // measured 1.76: the reverse alone, 3.7 % above
+    for (const char* file : {"autobrake_lo_dry.ini", "autobrake_med_dry.ini"}) {
+        EXPECT_LT(run(file).landing.unbraked_over_s, 0.1) << file;
+    }
 }
 
 TEST(Landing, OnIceTheAutobrakeHandsOverToTheAntiskidWithoutALockAndSaysSo) {
