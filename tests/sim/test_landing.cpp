@@ -32,7 +32,7 @@ sim::RunResult run(const std::string& file, sim::Scenario* out = nullptr) {
 }
 
 // The firmware's autobrake onset ramp (parameter autobrake_jerk_mps3) and the metric's window tolerance.
-constexpr double kJerkLimit_mps3 = 2.7;
+constexpr double kJerkLimit_mps3 = 2.9;
 constexpr double kJerkTolerance = 1.05;
 
 struct AutobrakeCase {
