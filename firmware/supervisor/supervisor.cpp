@@ -190,8 +190,10 @@ void Supervisor::update_decel_monitor(const Real v_ref_mps, const bool all_pi, c
 
 void Supervisor::limit_yaw(const WheelState wheel[kMaxWheels], const Real v_ref_mps, WheelPlan plan[kMaxWheels],
                            const BcuParams& p) {
-    // Split friction: hold the side torque difference to what the pilot can hold (yaw_limit.hpp). Wheels under
-    // antiskid or open loop only; a metered wheel is already held with its mirror.
+    // Split friction: hold the side torque difference to what the pilot can hold (yaw_limit.hpp), metered wheels
+    // included: a wheel without its speed follows its same-side partner (paired control), so holding its mirror to
+    // it no longer holds the sides together (a speed fault on the dry side of a split runway yawed the aircraft 51-77
+    // deg with the pilot on the centreline).
     yaw_held_mask_ = 0U;
     Real cmd[kMaxWheels]{};
     Real demand[kMaxWheels]{};
@@ -199,7 +201,6 @@ void Supervisor::limit_yaw(const WheelState wheel[kMaxWheels], const Real v_ref_
     for (uint8_t i = 0U; i < kMaxWheels; ++i) {
         cmd[i] = wheel[i].torque_cmd_Nm;
         demand[i] = plan[i].demand_Nm;
-        eligible = eligible && ((i >= wheels_) || (plan[i].mode != WheelMode::kMetered));
     }
     if (!eligible) {
         return;

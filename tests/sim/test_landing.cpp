@@ -7,6 +7,8 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -171,6 +173,31 @@ TEST(Landing, SplitFrictionPilotWithinThreeMetresOnEverySplitPair) {
         EXPECT_TRUE(r.landing.split_friction) << f;
         EXPECT_LE(r.landing.max_lateral_deviation_m, 3.0) << f;
         EXPECT_LE(r.max_lock_s, 0.1) << f;
+    }
+}
+
+// CS 25.735(b): no single failure may lose directional control. A speed-sensor fault on either side of a split runway
+// (left dry, right ice, pilot on the centreline, fault 5 s after the start): the wheel without its speed follows its
+// partner, and the yaw limit still holds the sides together (without it, a fault on the dry side yawed the aircraft
+// 51-77 deg off its heading).
+TEST(Landing, SplitFrictionWithOneSpeedFaultOnAnyWheelKeepsTheHeading) {
+    std::ifstream in(kDir + "split_pilot.ini");
+    std::ostringstream base;
+    base << in.rdbuf();
+    for (const char* fault : {"sensor_open", "missing_teeth 0.2"}) {
+        for (int wheel = 0; wheel < 4; ++wheel) {
+            const std::string text =
+                base.str() + "[faults]\ninject = 5s " + std::to_string(wheel) + " " + fault + "\n";
+            sim::Scenario sc;
+            std::string err;
+            ASSERT_TRUE(sim::parse_scenario_text("split_pilot+fault", text, sc, err)) << err;
+            const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), false);
+            const std::string what = std::string(fault) + " on wheel " + std::to_string(wheel);
+            EXPECT_TRUE(r.reached_v_end) << what;
+            EXPECT_LE(r.landing.max_heading_error_deg, 3.0) << what;   // measured 1.12
+            EXPECT_LE(r.landing.max_lateral_deviation_m, 3.0) << what; // measured <= 1.40
+            EXPECT_LE(r.max_lock_s, 0.1) << what;
+        }
     }
 }
 
