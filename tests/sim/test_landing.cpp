@@ -180,19 +180,31 @@ TEST(Landing, SplitFrictionPilotWithinThreeMetresOnEverySplitPair) {
 // (left dry, right ice, pilot on the centreline, fault 5 s after the start): the wheel without its speed follows its
 // partner, and the yaw limit still holds the sides together (without it, a fault on the dry side yawed the aircraft
 // 51-77 deg off its heading).
+// Every split pair of the study too (sensor_open on each wheel).
 TEST(Landing, SplitFrictionWithOneSpeedFaultOnAnyWheelKeepsTheHeading) {
-    std::ifstream in(kDir + "split_pilot.ini");
-    std::ostringstream base;
-    base << in.rdbuf();
-    for (const char* fault : {"sensor_open", "missing_teeth 0.2"}) {
+    struct Case {
+        const char* file;
+        const char* fault;
+    };
+    const Case cases[] = {{"split_pilot.ini", "sensor_open"},
+                          {"split_pilot.ini", "missing_teeth 0.2"},
+                          {"split_study/split_dry_wet.ini", "sensor_open"},
+                          {"split_study/split_dry_snow.ini", "sensor_open"},
+                          {"split_study/split_wet_ice.ini", "sensor_open"},
+                          {"split_study/split_very_wet_ice.ini", "sensor_open"},
+                          {"split_study/split_ice_dry.ini", "sensor_open"}};
+    for (const Case& c : cases) {
+        std::ifstream in(kDir + c.file);
+        std::ostringstream base;
+        base << in.rdbuf();
         for (int wheel = 0; wheel < 4; ++wheel) {
             const std::string text =
-                base.str() + "[faults]\ninject = 5s " + std::to_string(wheel) + " " + fault + "\n";
+                base.str() + "[faults]\ninject = 5s " + std::to_string(wheel) + " " + c.fault + "\n";
             sim::Scenario sc;
             std::string err;
-            ASSERT_TRUE(sim::parse_scenario_text("split_pilot+fault", text, sc, err)) << err;
+            ASSERT_TRUE(sim::parse_scenario_text(c.file, text, sc, err)) << err;
             const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), false);
-            const std::string what = std::string(fault) + " on wheel " + std::to_string(wheel);
+            const std::string what = std::string(c.file) + ": " + c.fault + " on wheel " + std::to_string(wheel);
             EXPECT_TRUE(r.reached_v_end) << what;
             EXPECT_LE(r.landing.max_heading_error_deg, 3.0) << what;   // measured 1.12
             EXPECT_LE(r.landing.max_lateral_deviation_m, 3.0) << what; // measured <= 1.40
