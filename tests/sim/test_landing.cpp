@@ -213,6 +213,28 @@ TEST(Landing, SplitFrictionWithOneSpeedFaultOnAnyWheelKeepsTheHeading) {
     }
 }
 
+// The same on a rejected take-off (70 m/s, 64.5 t, left dry, right ice, pilot on the centreline, the fault 2 s after
+// the start): with the yaw limit standing aside a sensor_open on wheel 1 turned the aircraft 246 deg and off the
+// runway at 22.9 s.
+TEST(Landing, SplitFrictionRtoWithOneSpeedFaultOnAnyWheelKeepsTheHeading) {
+    const std::string base =
+        "[scenario]\nname = rto_split_fault\nmodel = aircraft\nseed = 5\n[maneuver]\nv0_mps = 70\nv_end_mps = 10\n"
+        "brake_onset_s = 0.5\n[aircraft]\nmass_kg = 64500\n[runway]\nsegment = 0 dry ice\n[crew]\n"
+        "pilot = centreline\n[bcu]\nlaw = slip\n[faults]\n";
+    for (int wheel = 0; wheel < 4; ++wheel) {
+        sim::Scenario sc;
+        std::string err;
+        ASSERT_TRUE(sim::parse_scenario_text("rto_split_fault", base + "inject = 2s " + std::to_string(wheel) +
+                                                                    " sensor_open\n", sc, err)) << err;
+        const sim::RunResult r = sim::run_closed_loop(sc, sim::make_host_firmware_step(), false);
+        EXPECT_TRUE(r.reached_v_end) << wheel;
+        EXPECT_TRUE(r.landing.split_friction) << wheel;   // the split's lateral metrics are recorded
+        EXPECT_LE(r.landing.max_heading_error_deg, 3.0) << wheel;    // measured 0.82 on wheel 1
+        EXPECT_LE(r.landing.max_lateral_deviation_m, 3.0) << wheel;  // measured 1.42 on wheel 1
+        EXPECT_LE(r.max_lock_s, 0.1) << wheel;
+    }
+}
+
 TEST(Landing, NoWheelLocksLongerThanOneTenthOfASecondInAnyLanding) {
     std::vector<std::string> files;
     DIR* d = opendir(kDir.c_str());
