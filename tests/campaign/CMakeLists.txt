@@ -17,3 +17,7 @@ set_tests_properties(campaign_slurm PROPERTIES LABELS "campaign" TIMEOUT 300 SKI
 add_test(NAME campaign_parallel COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/parallel_check.sh $<TARGET_FILE:bcu_campaign>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/parallel_check)
 set_tests_properties(campaign_parallel PROPERTIES LABELS "campaign" TIMEOUT 300 SKIP_RETURN_CODE 77)
+# Directional control: one single fault per split-friction RTO (sim_host/campaigns/faults_split.ini, ~25 s).
+add_test(NAME campaign_faults_split COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/split_faults_check.sh $<TARGET_FILE:bcu_campaign>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/split_faults_check)
+set_tests_properties(campaign_faults_split PROPERTIES LABELS "campaign" TIMEOUT 300)

@@ -163,6 +163,22 @@ TEST(CampaignSpec, DrawsDependOnSeedRunAndKeyAlone) {
     EXPECT_NE(campaign::draw_run(a, 0).scenario_text, campaign::draw_run(a, 1).scenario_text);
 }
 
+// A layout's condition written left/right draws a split runway: the scenario gets both halves and parses as a split.
+TEST(CampaignSpec, ALayoutConditionLeftSlashRightIsASplitRunway) {
+    campaign::Spec s;
+    std::string err;
+    ASSERT_TRUE(campaign::parse_spec("c.ini", kHead + "maneuver.v0_mps = uniform 50 80 digits 2\n"
+                                                      "runway.layout = choice 0:dry/ice;400:wet\n",
+                                     s, err))
+        << err;
+    const campaign::RunDraw d = campaign::draw_run(s, 0);
+    EXPECT_NE(d.scenario_text.find("segment = 0 dry ice\n"), std::string::npos) << d.scenario_text;
+    EXPECT_NE(d.scenario_text.find("segment = 400 wet\n"), std::string::npos) << d.scenario_text;
+    sim::Scenario sc;
+    ASSERT_TRUE(sim::parse_scenario_text("draw", d.scenario_text, sc, err)) << err;
+    ASSERT_EQ(sc.plant.runway.size(), 2U);
+}
+
 TEST(CampaignRng, UniformAndNormalHaveTheirMoments) {
     campaign::Stream s(1, 2, "k");
     double sum = 0.0, sum2 = 0.0, nsum = 0.0, nsum2 = 0.0;

@@ -133,7 +133,10 @@ std::string runway_layout(const Spec& spec, const Picker& pick, Composer& ini) {
     }
     std::string col;
     for (const auto& s : segs) {
-        ini.add("runway", "segment", s.first + " " + s.second, &s == &segs.front() ? line : start_line);
+        // A condition written left/right is a split runway: the segment line takes both halves.
+        std::string halves = s.second;
+        std::replace(halves.begin(), halves.end(), '/', ' ');
+        ini.add("runway", "segment", s.first + " " + halves, &s == &segs.front() ? line : start_line);
         col += (col.empty() ? "" : ";") + s.first + ":" + s.second;
     }
     return col;

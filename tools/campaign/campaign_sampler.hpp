@@ -5,7 +5,8 @@
 //   runway.start_m              start of each further segment [m after brake onset, >= 0] (drawn per segment,
 //                               sorted; a start at 0 or repeated adds no segment)
 //   runway.condition            condition of each segment (choice of dry wet very_wet snow ice)
-//   runway.layout               choice of whole layouts written start:condition;start:condition (e.g. 0:dry;220:ice)
+//   runway.layout               choice of whole layouts written start:condition;start:condition (e.g. 0:dry;220:ice);
+//                               a condition left/right is a split runway (0:dry/ice: left half dry, right half ice)
 //   fault.class                 one injected fault per run (a [faults] class name)
 //   fault.wheel                 its wheel (0..3 or all; default 0)
 //   fault.after_onset_s         its time after brake onset [s]
