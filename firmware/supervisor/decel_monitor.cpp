@@ -22,6 +22,7 @@ void DecelMonitor::reset(const BcuParams& p) {
         omega_prev_rad_s_[i] = 0.0f;
         silent_[i] = ReleasedWindow{0.0f, 0.0f, 0U};
         under_[i] = ReleasedWindow{0.0f, 0.0f, 0U};
+        rolled_[i] = false;
     }
 }
 
@@ -214,8 +215,11 @@ void DecelMonitor::update_silent(const DecelInputs& in, const bool fresh, const 
         const bool stopped = (omega * r) < ((1.0f - p.silent_slip) * v);
         const Real other_rad_s = (i == top_i) ? second_rad_s : top_rad_s;
         const bool under = omega < ((1.0f - p.silent_under_slip) * other_rad_s);
+        // A wheel that has never come up to the others may never have been on the ground long enough to spin up
+        // (a short first contact on a slippery half, then a bounce): its shortfall is not a sensor's.
+        rolled_[i] = rolled_[i] || (w.speed_valid && !under && (other_rad_s > 0.0f));
         const bool silent = step_window(silent_[i], watch && stopped, omega, 1U, p.silent_time_s, p);
-        const bool low = step_window(under_[i], watch && under, omega, p.silent_under_restart_ticks,
+        const bool low = step_window(under_[i], watch && under && rolled_[i], omega, p.silent_under_restart_ticks,
                                      p.silent_under_time_s, p);
         if (silent || low) {
             silent_mask_ = static_cast<uint8_t>(silent_mask_ | (1U << i));

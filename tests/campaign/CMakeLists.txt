@@ -21,3 +21,7 @@ set_tests_properties(campaign_parallel PROPERTIES LABELS "campaign" TIMEOUT 300 
 add_test(NAME campaign_faults_split COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/split_faults_check.sh $<TARGET_FILE:bcu_campaign>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/split_faults_check)
 set_tests_properties(campaign_faults_split PROPERTIES LABELS "campaign" TIMEOUT 300)
+# Split-friction landings, fault-free: no lock (sim_host/campaigns/landing_split.ini, ~20 s).
+add_test(NAME campaign_landing_split COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/landing_split_check.sh $<TARGET_FILE:bcu_campaign>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/landing_split_check)
+set_tests_properties(campaign_landing_split PROPERTIES LABELS "campaign" TIMEOUT 300)

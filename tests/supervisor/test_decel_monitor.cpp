@@ -136,8 +136,12 @@ TEST(DecelMonitor, LockedWheelUnderPressureOrSpinningUpIsNotSilent) {
 
 // Wheel 2 released at `share` of the others' speed (v = 50 m/s, the others braking at 50 kNm); every
 // `true_every`-th tick it reads right (a tick whose edge interval misses the gaps). The tick it latched, or -1.
-int under_latch_tick(float share, int true_every, float torque_Nm = 0.0f, int ticks = 200) {
+// The wheel first reads the others' speed for `rolled_ticks` (it has touched down and spun up), then `share` of it.
+int under_latch_tick(float share, int true_every, float torque_Nm = 0.0f, int ticks = 200, int rolled_ticks = 3) {
     DecelMonitor m = configured();
+    for (int k = 0; k < rolled_ticks; ++k) {
+        m.update(rolling(50.0f, 50000.0f), bcu::kDefaultParams);
+    }
     for (int k = 0; k < ticks; ++k) {
         DecelInputs in = rolling(50.0f, 50000.0f);
         const bool right = (true_every > 0) && (k % true_every == 0);
@@ -166,6 +170,14 @@ TEST(DecelMonitor, AReleasedWheelReadingSteadilyBelowTheOthersIsUnderReading) {
     // 4 % low (within silent_under_slip), or braked (a skid under torque, the slip loop's business): nothing.
     EXPECT_EQ(under_latch_tick(0.96f, 0), -1);
     EXPECT_EQ(under_latch_tick(0.90f, 0, 5000.0f), -1);
+}
+
+TEST(DecelMonitor, AWheelThatNeverCameUpToTheOthersIsNotUnderReading) {
+    // A short first contact on a slippery half, then a bounce: that side's wheels turn at a quarter of the others'
+    // speed in the air, released, and never gain. Their shortfall is not a sensor's (it was latched as one, and the
+    // wheels were metered into a lock on snow); once a wheel has read the others' speed the rule judges it.
+    EXPECT_EQ(under_latch_tick(0.26f, 0, 0.0f, 200, 0), -1);
+    EXPECT_GE(under_latch_tick(0.26f, 0, 0.0f, 200, 1), 0);
 }
 
 TEST(DecelMonitor, AReleasedWheelSpinningUpOrAllWheelsBelowTheReferenceIsNotUnderReading) {
