@@ -17,11 +17,8 @@ set_tests_properties(campaign_slurm PROPERTIES LABELS "campaign" TIMEOUT 300 SKI
 add_test(NAME campaign_parallel COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/parallel_check.sh $<TARGET_FILE:bcu_campaign>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/parallel_check)
 set_tests_properties(campaign_parallel PROPERTIES LABELS "campaign" TIMEOUT 300 SKIP_RETURN_CODE 77)
-# Directional control: one single fault per split-friction RTO (sim_host/campaigns/faults_split.ini, ~25 s).
-add_test(NAME campaign_faults_split COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/split_faults_check.sh $<TARGET_FILE:bcu_campaign>
-         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/split_faults_check)
-set_tests_properties(campaign_faults_split PROPERTIES LABELS "campaign" TIMEOUT 300)
-# Split-friction landings, fault-free: no lock (sim_host/campaigns/landing_split.ini, ~20 s).
-add_test(NAME campaign_landing_split COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/landing_split_check.sh $<TARGET_FILE:bcu_campaign>
-         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/landing_split_check)
-set_tests_properties(campaign_landing_split PROPERTIES LABELS "campaign" TIMEOUT 300)
+# The split-friction campaigns: directional control under one fault (faults_split.ini) and no lock on fault-free
+# split landings (landing_split.ini), ~45 s.
+add_test(NAME campaign_split COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/split_campaigns_check.sh $<TARGET_FILE:bcu_campaign>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/split_check)
+set_tests_properties(campaign_split PROPERTIES LABELS "campaign" TIMEOUT 300)
