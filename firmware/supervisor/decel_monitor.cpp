@@ -216,8 +216,9 @@ void DecelMonitor::update_silent(const DecelInputs& in, const bool fresh, const 
         const Real other_rad_s = (i == top_i) ? second_rad_s : top_rad_s;
         const bool under = omega < ((1.0f - p.silent_under_slip) * other_rad_s);
         // A wheel that has never come up to the others may never have been on the ground long enough to spin up
-        // (a short first contact on a slippery half, then a bounce): its shortfall is not a sensor's.
-        rolled_[i] = rolled_[i] || (w.speed_valid && !under && (other_rad_s > 0.0f));
+        // (a short first contact on a slippery half, then a bounce): its shortfall is not a sensor's. Forgotten
+        // whenever the unit leaves its ground modes, so that the next landing's wheels are judged afresh.
+        rolled_[i] = in.judge && (rolled_[i] || (w.speed_valid && !under && (other_rad_s > 0.0f)));
         const bool silent = step_window(silent_[i], watch && stopped, omega, 1U, p.silent_time_s, p);
         const bool low = step_window(under_[i], watch && under && rolled_[i], omega, p.silent_under_restart_ticks,
                                      p.silent_under_time_s, p);

@@ -136,7 +136,7 @@ private:
     bool decel_low_{false};
     ReleasedWindow silent_[kMaxWheels]{};
     ReleasedWindow under_[kMaxWheels]{};
-    bool rolled_[kMaxWheels]{};   // the wheel has read its fastest other's speed since power-up (it has touched down)
+    bool rolled_[kMaxWheels]{};   // the wheel has read its fastest other's speed in this ground phase (in.judge)
     uint8_t silent_mask_{0U};
 };
 

@@ -178,6 +178,14 @@ TEST(DecelMonitor, AWheelThatNeverCameUpToTheOthersIsNotUnderReading) {
     // wheels were metered into a lock on snow); once a wheel has read the others' speed the rule judges it.
     EXPECT_EQ(under_latch_tick(0.26f, 0, 0.0f, 200, 0), -1);
     EXPECT_GE(under_latch_tick(0.26f, 0, 0.0f, 200, 1), 0);
+    DecelMonitor m = configured();   // rolled at tick 0, off the ground at 1 (forgotten), then under-reading
+    for (int k = 0; k < 202; ++k) {
+        DecelInputs in = rolling(50.0f, 50000.0f);
+        in.judge = k != 1;
+        in.wheel[2] = DecelWheel{((k > 1) ? 0.26f : 1.0f) * 50.0f / kRadius_m, 0.0f, true, true};
+        m.update(in, bcu::kDefaultParams);
+    }
+    EXPECT_EQ(m.silent_wheels(), 0U);
 }
 
 TEST(DecelMonitor, AReleasedWheelSpinningUpOrAllWheelsBelowTheReferenceIsNotUnderReading) {
